@@ -3,16 +3,16 @@
 
 use std::path::Path;
 
-use glidersim::competition::{montecarlo, sweep};
-use glidersim::flight::FlightOptions;
-use glidersim::integration::Method;
+use glidersim::sim::FlightOptions;
+use glidersim::sim::Method;
+use glidersim::tools::{montecarlo, sweep};
 
 fn main() {
     divan::main();
 }
 
-fn baseline() -> glidersim::aircraft::Glider {
-    glidersim::input::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json"))
+fn baseline() -> glidersim::model::Glider {
+    glidersim::model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json"))
         .unwrap()
 }
 

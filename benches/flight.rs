@@ -3,21 +3,21 @@
 
 use std::path::Path;
 
-use glidersim::dynamics::{initial_state, State};
-use glidersim::flight::{fly, rigid_body, FlightOptions};
-use glidersim::integration::Method;
-use glidersim::launch::{competition_start, launch_airspeed};
+use glidersim::sim::Method;
+use glidersim::sim::{competition_start, launch_airspeed};
+use glidersim::sim::{fly, rigid_body, FlightOptions};
+use glidersim::sim::{initial_state, State};
 
 fn main() {
     divan::main();
 }
 
-fn baseline() -> glidersim::aircraft::Glider {
+fn baseline() -> glidersim::model::Glider {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");
-    glidersim::input::load(&path).unwrap()
+    glidersim::model::load(&path).unwrap()
 }
 
-fn start_state(g: &glidersim::aircraft::Glider) -> glidersim::aircraft::InitialState {
+fn start_state(g: &glidersim::model::Glider) -> glidersim::model::InitialState {
     competition_start(
         g,
         launch_airspeed(20.0, g.mass.weight, glidersim::G_STANDARD),
@@ -30,8 +30,8 @@ fn rhs_evaluation(b: divan::Bencher) {
     let g = baseline();
     let model = rigid_body(&g, &FlightOptions::default());
     let mut y: State = initial_state(&start_state(&g));
-    y[glidersim::dynamics::idx::W] = 1.0;
-    y[glidersim::dynamics::idx::Q] = 0.1;
+    y[glidersim::sim::idx::W] = 1.0;
+    y[glidersim::sim::idx::Q] = 0.1;
     b.bench(|| model.derivative(0.0, divan::black_box(&y)));
 }
 

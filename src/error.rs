@@ -20,9 +20,22 @@ pub enum Error {
         path: String,
         reason: String,
     },
-    /// A request that breaks a rule or cannot be flown (energy limit, bad option).
+    /// A request that breaks a rule or cannot be flown.
     #[error("{0}")]
     Invalid(String),
+    /// A run option outside its allowed range. The library names the quantity, never a
+    /// command-line flag: the CLI maps [`Parameter`] to its flag.
+    #[error("{parameter} {value}: {allowed}")]
+    OutOfRange {
+        parameter: Parameter,
+        /// The value as given (a number, or a grid like `1:20:0`).
+        value: String,
+        /// What is allowed, as a sentence fragment ("must be positive").
+        allowed: String,
+    },
+    /// An output file could not be written.
+    #[error("{file}: cannot write: {reason}")]
+    Write { file: PathBuf, reason: String },
     /// The state became non-finite during a flight.
     #[error("flight diverged at t = {time:.6} s: {what}")]
     Diverged { time: f64, what: String },
@@ -32,6 +45,84 @@ pub enum Error {
     /// The integrator gave up.
     #[error("integrator failed: {0}")]
     Integrator(String),
+}
+
+/// A run option of the library, by the physical quantity or setting it is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Parameter {
+    /// Launch kinetic energy [ft-lbf].
+    LaunchEnergy,
+    /// Launch-energy grid of a sweep [ft-lbf].
+    EnergyGrid,
+    /// Refinement tolerance of a sweep's optimum [ft-lbf].
+    SweepTolerance,
+    /// Gravity [ft/s^2].
+    Gravity,
+    /// Air density [slug/ft^3].
+    Density,
+    /// Fixed integration step [s].
+    TimeStep,
+    /// Relative tolerance of an adaptive integrator.
+    RelativeTolerance,
+    /// Absolute tolerance of an adaptive integrator.
+    AbsoluteTolerance,
+    /// Time limit of a flight [s].
+    TimeLimit,
+    /// Log sample rate [Hz].
+    LogRate,
+    /// Angle-of-attack grid [deg].
+    AlphaGrid,
+    /// Aircraft maximum lift coefficient.
+    ClMax,
+    /// CL range of a drag-polar fit.
+    FitClRange,
+    /// Number of Monte Carlo flights.
+    Runs,
+    /// Worker threads.
+    Threads,
+    /// Perturbation amplitude of the cross-check (rad or relative speed).
+    Amplitude,
+    /// The `.rrd` log, which needs the `rerun` feature.
+    RrdLog,
+}
+
+impl std::fmt::Display for Parameter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Parameter::LaunchEnergy => "launch energy [ft-lbf]",
+            Parameter::EnergyGrid => "energy grid [ft-lbf]",
+            Parameter::SweepTolerance => "sweep tolerance [ft-lbf]",
+            Parameter::Gravity => "gravity [ft/s^2]",
+            Parameter::Density => "density [slug/ft^3]",
+            Parameter::TimeStep => "time step [s]",
+            Parameter::RelativeTolerance => "relative tolerance",
+            Parameter::AbsoluteTolerance => "absolute tolerance",
+            Parameter::TimeLimit => "time limit [s]",
+            Parameter::LogRate => "log rate [Hz]",
+            Parameter::AlphaGrid => "angle-of-attack grid [deg]",
+            Parameter::ClMax => "CLmax",
+            Parameter::FitClRange => "CL range of the polar fit",
+            Parameter::Runs => "number of flights",
+            Parameter::Threads => "threads",
+            Parameter::Amplitude => "perturbation amplitude",
+            Parameter::RrdLog => "rerun log",
+        })
+    }
+}
+
+impl Error {
+    /// An [`Error::OutOfRange`].
+    pub fn out_of_range(
+        parameter: Parameter,
+        value: impl ToString,
+        allowed: impl Into<String>,
+    ) -> Self {
+        Error::OutOfRange {
+            parameter,
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
 }
 
 /// Result alias for glidersim.

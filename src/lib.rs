@@ -1,37 +1,40 @@
 //! glidersim: flight dynamics for glider design competitions.
 //!
-//! Data flows one way: an input file is parsed once ([`input`]) into a typed
-//! [`aircraft::Glider`]; the [`flight`] module flies it with the rigid-body
-//! equations of [`dynamics`] (forces from [`aerodynamics`], air from
-//! [`atmosphere`]) through an integrator of [`integration`], from a start set by
-//! [`launch`]; [`modes`] linearizes the same model. Units are the course's:
-//! slug, ft, s, lbf, with angles in radians inside the code.
+//! The crate is layered, each layer importing only from those above it in this list:
+//!
+//! - [`error`], [`numeric`]: errors that name the file, field and reason; generic numerics.
+//! - [`model`]: the course JSON file ([`load`]), the [`Glider`] it describes, the aerodynamic
+//!   model (handout Eqs. 11-17), atmosphere and wind.
+//! - [`sim`]: equations of motion, integrators with exact ground contact, the competition
+//!   launch and flight ([`competition_flight`], [`fly`]), trims, fixed-rate samples.
+//! - [`linear`]: the linearized model, eigenmodes, handling qualities, and the cross-check of
+//!   the linear predictions against the nonlinear simulator.
+//! - [`tools`]: the rules, scoring a field, the energy sweep, gust Monte Carlo, the polar.
+//! - [`io`]: atomic output files, SVG plots, MCAP and rerun logs.
+//!
+//! Units are the course's: slug, ft, s, lbf, with angles in radians inside the code.
+//!
+//! ```no_run
+//! // Fly the course baseline at 8 ft-lbf under the competition rules and print its range.
+//! let glider = glidersim::load("scenarios/baseline.json".as_ref())?;
+//! let options = glidersim::FlightOptions::default();
+//! let (_flight, summary) = glidersim::competition_flight(&glider, 8.0, &options)?;
+//! println!("{}: {:.2} ft in {:.2} s", summary.name, summary.range_ft, summary.flight_time_s);
+//!
+//! // Its linear modes, as `glidersim modes` prints them.
+//! let modes = glidersim::linear::analyze(&glider, &glidersim::linear::ModesOptions::default())?;
+//! println!("{}", modes.render_text());
+//! # Ok::<(), glidersim::Error>(())
+//! ```
 
-pub mod aerodynamics;
-pub mod aircraft;
-pub mod analysis;
-pub mod atmosphere;
-pub mod competition;
-pub mod crosscheck;
-pub mod dynamics;
 pub mod error;
-pub mod flight;
-pub mod handling;
-pub mod identification;
-pub mod input;
-pub mod integration;
-pub mod jacobian;
-pub mod launch;
+pub mod io;
 pub mod linear;
-pub mod modes;
-pub mod optimize;
-pub mod output;
-pub mod plot;
-pub mod polar;
-pub mod sampling;
-pub mod sinks;
-pub mod trim;
-pub mod wind;
+pub mod model;
+pub mod numeric;
+pub mod sim;
+pub mod tools;
 
-/// Standard gravity used by the course handout (Eq. 2) [ft/s^2].
-pub const G_STANDARD: f64 = 32.174;
+pub use error::{Error, Parameter, Result};
+pub use model::{load, parse, Glider, InitialState, G_STANDARD};
+pub use sim::{competition_flight, fly, Flight, FlightOptions, FlightSummary, Method};

@@ -47,7 +47,10 @@ fn fly_json_has_the_scored_fields() {
 #[test]
 fn modes_json_has_matrices_modes_and_cap() {
     let f = common::repo().join("scenarios/baseline.json");
-    let j = run_json(&["modes", f.to_str().unwrap(), "--json", "--gravity", "32.17"]);
+    let all = run_json(&["modes", f.to_str().unwrap(), "--json", "--gravity", "32.17"]);
+    // One shape for any number of files: an array, here of one analysis.
+    assert_eq!(all.as_array().map(Vec::len), Some(1));
+    let j = &all[0];
     assert!((j["V0_ft_s"].as_f64().unwrap() - 15.80216).abs() < 1e-4);
     assert!(j["cap"]["cap_per_s2"].as_f64().unwrap() > 0.0);
     for group in ["longitudinal", "lateral"] {

@@ -2,9 +2,9 @@
 
 mod common;
 
-use glidersim::competition::{self, flight_at, montecarlo, score, sweep, Status};
-use glidersim::flight::FlightOptions;
-use glidersim::wind::{GustField, Wind};
+use glidersim::model::{GustField, Wind};
+use glidersim::sim::FlightOptions;
+use glidersim::tools::{self, flight_at, montecarlo, score, sweep, Status};
 use serde_json::{json, Value};
 
 fn write(dir: &std::path::Path, name: &str, v: &Value) -> std::path::PathBuf {
@@ -47,7 +47,7 @@ fn score_ranks_by_range_breaks_ties_and_disqualifies_with_reasons() {
     .unwrap();
     files.push(broken);
     let entries = score(
-        &competition::collect_files(&[dir.clone()]).unwrap(),
+        &tools::collect_files(&[dir.clone()]).unwrap(),
         &FlightOptions::default(),
     );
     assert_eq!(entries.len(), 6);

@@ -2,12 +2,12 @@
 
 mod common;
 
-use glidersim::crosscheck::{crosscheck, CrosscheckOptions};
-use glidersim::dynamics::{idx, State};
-use glidersim::flight::{rigid_body, DensityChoice, FlightOptions};
-use glidersim::integration::{integrate, Method, Never};
-use glidersim::modes::ModeName;
-use glidersim::trim::{trim, TrimKind};
+use glidersim::linear::ModeName;
+use glidersim::linear::{crosscheck, CrosscheckOptions};
+use glidersim::sim::{idx, State};
+use glidersim::sim::{integrate, Method, Never};
+use glidersim::sim::{rigid_body, DensityChoice, FlightOptions};
+use glidersim::sim::{trim, TrimKind};
 use serde_json::{json, Value};
 
 /// The three gliders of the modes tests: the baseline (overdamped short period, divergent

@@ -2,11 +2,11 @@
 
 mod common;
 
-use glidersim::aircraft::InitialState;
-use glidersim::dynamics::{idx, quaternion_to_euler, unit_quaternion};
-use glidersim::flight::{fly, FlightOptions};
-use glidersim::integration::{integrate, Method, Never};
-use glidersim::launch::{competition_start, launch_airspeed};
+use glidersim::model::InitialState;
+use glidersim::sim::{competition_start, launch_airspeed};
+use glidersim::sim::{fly, FlightOptions};
+use glidersim::sim::{idx, quaternion_to_euler, unit_quaternion};
+use glidersim::sim::{integrate, Method, Never};
 use serde_json::Value;
 
 const G: f64 = glidersim::G_STANDARD;
@@ -61,7 +61,7 @@ fn ballistic_flight_matches_the_projectile_solution() {
 }
 
 /// Trim of the clean model at qbar = alpha_hat = 0: Cm0 + Cm_a alpha = 0.
-fn trimmed_glide(v: &Value) -> (glidersim::aircraft::Glider, InitialState, f64) {
+fn trimmed_glide(v: &Value) -> (glidersim::model::Glider, InitialState, f64) {
     let g = common::glider(v);
     let a = &g.aero;
     let alpha = -a.pitch.cm0 / a.pitch.alpha;
@@ -129,12 +129,12 @@ fn without_drag_translational_energy_is_conserved() {
         method: tight(),
         ..Default::default()
     };
-    let model = glidersim::flight::rigid_body(&g, &opts);
-    let rhs = |t: f64, y: &glidersim::dynamics::State| model.derivative(t, y);
-    let y0 = glidersim::dynamics::initial_state(&start);
+    let model = glidersim::sim::rigid_body(&g, &opts);
+    let rhs = |t: f64, y: &glidersim::sim::State| model.derivative(t, y);
+    let y0 = glidersim::sim::initial_state(&start);
     let f = integrate(&rhs, y0, 0.0, 60.0, opts.method, &Never).unwrap();
     let m = g.mass.weight / G;
-    let energy = |y: &glidersim::dynamics::State| {
+    let energy = |y: &glidersim::sim::State| {
         let v2 = y[idx::U].powi(2) + y[idx::V].powi(2) + y[idx::W].powi(2);
         0.5 * m * v2 + g.mass.weight * (-y[idx::Z] - g.simulation.ground_altitude)
     };

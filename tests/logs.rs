@@ -5,11 +5,11 @@ mod common;
 use std::path::PathBuf;
 use std::process::Command;
 
-use glidersim::dynamics::{idx, initial_state, State};
-use glidersim::flight::{fly, FlightOptions};
-use glidersim::integration::{integrate, Method, Never};
-use glidersim::launch::{competition_start, launch_airspeed};
-use glidersim::sinks::{write_flight_logs, LogRequest};
+use glidersim::io::{write_flight_logs, LogRequest};
+use glidersim::sim::{competition_start, launch_airspeed};
+use glidersim::sim::{fly, FlightOptions};
+use glidersim::sim::{idx, initial_state, State};
+use glidersim::sim::{integrate, Method, Never};
 
 fn temp_dir(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("glidersim-{tag}-{}", std::process::id()));
@@ -17,7 +17,7 @@ fn temp_dir(tag: &str) -> PathBuf {
     d
 }
 
-fn flight(method: Method) -> (glidersim::aircraft::Glider, glidersim::flight::Flight) {
+fn flight(method: Method) -> (glidersim::model::Glider, glidersim::sim::Flight) {
     let g = common::glider(&common::baseline_value());
     let start = competition_start(&g, launch_airspeed(6.0, g.mass.weight, 32.174));
     let f = fly(
@@ -196,6 +196,11 @@ fn glidersim() -> Command {
 #[test]
 fn an_unwritable_output_path_fails_before_flying() {
     let baseline = common::repo().join("scenarios/baseline.json");
+    // A folder that cannot exist: its parent is a regular file (root may create any other).
+    let dir = temp_dir("unwritable");
+    let blocker = dir.join("not-a-folder");
+    std::fs::write(&blocker, b"x").unwrap();
+    let target = blocker.join("x.mcap");
     // A time limit the flight cannot meet: had it flown first, that would be the error.
     let out = glidersim()
         .args([
@@ -204,14 +209,40 @@ fn an_unwritable_output_path_fails_before_flying() {
             "--time-limit",
             "0.5",
             "--mcap",
-            "/nonexistent-dir/x.mcap",
+            target.to_str().unwrap(),
         ])
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success());
-    assert!(err.contains("/nonexistent-dir/x.mcap"), "{err}");
+    assert!(err.contains("not-a-folder"), "{err}");
+    assert!(err.contains("cannot write"), "{err}");
+    assert!(!err.contains("cannot read"), "{err}");
     assert!(!err.contains("time limit"), "{err}");
+}
+
+#[test]
+fn a_missing_output_folder_is_created() {
+    let dir = temp_dir("created");
+    let target = dir.join("new/deeper/flight.mcap");
+    let baseline = common::repo().join("scenarios/baseline.json");
+    let out = glidersim()
+        .args([
+            "fly",
+            baseline.to_str().unwrap(),
+            "--mcap",
+            target.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let bytes = std::fs::read(&target).unwrap();
+    // MCAP files begin with the magic bytes 0x89 "MCAP0" \r \n.
+    assert_eq!(&bytes[..8], b"\x89MCAP0\r\n");
 }
 
 #[test]
@@ -256,9 +287,9 @@ fn a_failed_write_leaves_neither_the_file_nor_its_temporary() {
     let dir = temp_dir("fail");
     let path = dir.join("x.svg");
     std::fs::write(&path, b"the previous, complete file").unwrap();
-    let e = glidersim::output::write_via_temp(&path, |tmp| {
+    let e = glidersim::io::write_via_temp(&path, |tmp| {
         std::fs::write(tmp, b"half a fi").unwrap();
-        Err(glidersim::error::Error::Invalid("disk full".into()))
+        Err(glidersim::Error::Invalid("disk full".into()))
     });
     assert!(e.is_err());
     // What was already written is not lost, and nothing half-written is left behind.

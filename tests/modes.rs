@@ -4,9 +4,9 @@ mod common;
 
 use std::path::Path;
 
-use glidersim::analysis::{analyze, ModalAnalysis, ModesOptions};
+use glidersim::linear::{self, Character, ModeName};
+use glidersim::linear::{analyze, ModalAnalysis, ModesOptions};
 use glidersim::linear::{generalized_eigen, relative_residual, Cm0Convention, LinearModel};
-use glidersim::modes::{self, Character, ModeName};
 use nalgebra::Matrix6;
 use num_complex::Complex64;
 use serde_json::{json, Value};
@@ -109,7 +109,7 @@ fn eigenvalues_agree_with_the_schur_eigenvalues_of_b_inverse_a() {
     }
 }
 
-fn mode<'a>(a: &'a ModalAnalysis, name: ModeName) -> &'a modes::Mode {
+fn mode<'a>(a: &'a ModalAnalysis, name: ModeName) -> &'a linear::ModeReport {
     a.longitudinal
         .mode(name)
         .or_else(|| a.lateral.mode(name))
@@ -152,7 +152,7 @@ fn modes_are_named_from_magnitudes_and_eigenvector_content() {
     assert!(sp.damping_ratio.unwrap() > 0.0);
     let ph = mode(&osc, ModeName::Phugoid);
     // Airspeed content: the phugoid carries mu, the short period alpha.
-    let content = |m: &modes::Mode| {
+    let content = |m: &linear::ModeReport| {
         let v = &m.eigenvectors[0];
         v[0].amplitude / (v[0].amplitude + v[1].amplitude)
     };
@@ -222,7 +222,7 @@ fn pencil2(a: [[f64; 2]; 2], b: [[f64; 2]; 2]) -> [Complex64; 2] {
     let qa = b[0][0] * b[1][1] - b[0][1] * b[1][0];
     let qb = -(a[0][0] * b[1][1] + a[1][1] * b[0][0] - a[0][1] * b[1][0] - a[1][0] * b[0][1]);
     let qc = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    modes::quadratic_roots(qa, qb, qc)
+    linear::quadratic_roots(qa, qb, qc)
 }
 
 fn close_roots(x: [Complex64; 2], y: [Complex64; 2], tol: f64) -> bool {
@@ -243,7 +243,7 @@ fn approximations_reproduce_their_formulas() {
             [[b[(1, 1)], b[(1, 2)]], [b[(2, 1)], b[(2, 2)]]],
         )
         .map(|x| x * s);
-        assert!(close_roots(modes::short_period_roots(&m), sub, 1e-12));
+        assert!(close_roots(linear::short_period_roots(&m), sub, 1e-12));
         // Dutch roll = the beta-rbar sub-pencil with the Ixz coupling removed.
         let (a, b) = m.lateral();
         let s = m.reference.lateral_time_scale();
@@ -252,16 +252,16 @@ fn approximations_reproduce_their_formulas() {
             [[b[(0, 0)], 0.0], [0.0, b[(2, 2)]]],
         )
         .map(|x| x * s);
-        assert!(close_roots(modes::dutch_roll_roots(&m), sub, 1e-12));
+        assert!(close_roots(linear::dutch_roll_roots(&m), sub, 1e-12));
     }
     // Hand check on the baseline at g = 32.174, rho = 0.0020664:
     // V0 = 15.80215 ft/s, 2V0/b = 3.511589 1/s, R_xx = 8(0.0707756)/(0.0020664 6.75 9^3) = 0.0556837,
     // roll: Cl_pbar/R_xx = -0.6308458/0.0556837 = -11.32915 -> -39.7832 1/s.
     let m = model_of(&baseline());
     assert!(
-        (modes::roll_root(&m).re - -39.7832).abs() < 1e-3,
+        (linear::roll_root(&m).re - -39.7832).abs() < 1e-3,
         "{}",
-        modes::roll_root(&m)
+        linear::roll_root(&m)
     );
     // Spiral: R_gy = 32.174 9/(2 15.80215^2) = 0.579806; Cl_rbar = 0.2739430 0.6321673 + 0.1026843
     // = 0.2758621, Cn_pbar = -0.1623731 0.6321673 + 0.0516700 = -0.0509770;
@@ -269,9 +269,9 @@ fn approximations_reproduce_their_formulas() {
     // den = (-0.1429725)(-0.0509770) - (-0.6308458)(0.0851956) = 0.0610336,
     // lambda = -0.579806 (-0.0121107/0.0610336) = 0.1150478 -> 0.404 1/s (divergent).
     assert!(
-        (modes::spiral_root(&m).re - 0.40400).abs() < 2e-4,
+        (linear::spiral_root(&m).re - 0.40400).abs() < 2e-4,
         "{}",
-        modes::spiral_root(&m)
+        linear::spiral_root(&m)
     );
     // Phugoid with Cm_qbar = CD_qbar = 0 reduces to Lanchester's: omega_n = sqrt(2) g/V0,
     // sigma = (g/V0) CD0/CL0.
@@ -281,7 +281,7 @@ fn approximations_reproduce_their_formulas() {
         v["aerodynamics"]["CD"][k] = json!(0.0);
     }
     let m = model_of(&v);
-    let r = modes::phugoid_roots(&m);
+    let r = linear::phugoid_roots(&m);
     let g_v = 32.174 / m.reference.airspeed;
     let d = &m.derivatives;
     assert!(((r[0] * r[1]).re.sqrt() - 2f64.sqrt() * g_v).abs() < 1e-12 * g_v);
@@ -360,7 +360,7 @@ fn bad_input_for_the_linear_analysis_is_refused_clearly() {
     v.as_object_mut().unwrap().remove("analysis");
     let a = analyze(&common::glider(&v), &ModesOptions::default()).unwrap();
     assert!(a.density.source.contains("standard atmosphere"));
-    assert!((a.density.density - glidersim::atmosphere::standard_density(4761.0)).abs() < 1e-15);
+    assert!((a.density.density - glidersim::model::standard_density(4761.0)).abs() < 1e-15);
     // Zero CL0.
     let mut v = baseline();
     v["aerodynamics"]["CL"]["0"] = json!(0.0);
@@ -383,7 +383,7 @@ fn the_eigenvalue_plot_labels_every_mode_and_file() {
     let a = analysis_of(&baseline());
     let mut b = analysis_of(&oscillatory_short_period());
     b.name = "stiff".into();
-    let svg = glidersim::plot::eigenvalue_plot_svg(&[a, b]).unwrap();
+    let svg = glidersim::io::eigenvalue_plot_svg(&[a, b]).unwrap();
     for label in [
         "\nSP\n",
         "\nPh\n",
@@ -399,7 +399,72 @@ fn the_eigenvalue_plot_labels_every_mode_and_file() {
     let dir = std::env::temp_dir().join(format!("glidersim-plot-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("eig.svg");
-    glidersim::plot::write_atomic(Path::new(&path), svg.as_bytes()).unwrap();
+    glidersim::io::write_atomic(Path::new(&path), svg.as_bytes()).unwrap();
     assert_eq!(std::fs::read_to_string(&path).unwrap(), svg);
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Entries of [A] and [B] for the course baseline against values computed by hand (Python,
+/// double precision) from `scenarios/baseline.json` with handout Section IV.A's definitions,
+/// at rho = 0.0020664 slug/ft^3 (the file's analysis density) and g = 32.174 ft/s^2:
+/// V0 = sqrt(2W/(rho S CL0)) = 15.802159722669 ft/s, c = S/b = 0.75 ft,
+/// CD0 = CD_L0 + CD_L CL0 + CD_L2 CL0^2, CD_alpha = CD_L CL_alpha + 2 CD_L2 CL0 CL_alpha,
+/// CD_qbar = CD_L2qbar CL0^2 + CD_Lqbar CL0 + CD_qbar, R_rho_x = 4(W/g)/(rho S c),
+/// R_rho_y = 4(W/g)/(rho S b), R_gx = g c/(2 V0^2), R_gy = g b/(2 V0^2),
+/// R_yy = 8 Iyy/(rho S c^3), R_xx = 8 Ixx/(rho S b^3), R_zz = 8 Izz/(rho S b^3),
+/// R_xz = 8 Ixz/(rho S b^3). The values are printed to 11 significant digits: 1e-9 relative.
+#[test]
+fn baseline_matrix_entries_match_a_hand_computation() {
+    let g = glidersim::load(&common::repo().join("scenarios/baseline.json")).unwrap();
+    let a = analyze(&g, &ModesOptions::default()).unwrap();
+    assert!((a.v0_ft_s - 15.802159722669).abs() < 1e-9);
+    let long = [
+        ("A", 0, 0, -4.9512819284e-02), // -2 CD0
+        ("A", 0, 1, 4.0305080404e-01),  // CL0 - CD_alpha
+        ("A", 0, 2, -1.2464927159e-01), // -CD_qbar
+        ("A", 0, 5, -6.3216728202e-01), // -R_rho_x R_gx (= -CL0)
+        ("A", 1, 0, -1.2643345640e+00), // -2 CL0
+        ("A", 1, 1, -5.4974719674e+00), // -CL_alpha - CD0
+        ("A", 1, 2, 1.0745691962e+01),  // -CL_qbar + R_rho_x
+        ("A", 2, 0, -7.9693536651e-03), // 2 Cm0 (the file's)
+        ("A", 2, 1, -1.2942101391e+00), // Cm_alpha
+        ("A", 2, 2, -9.7225187286e+00), // Cm_qbar
+        ("B", 0, 0, 1.3083639950e+01),  // R_rho_x
+        ("B", 1, 1, 1.3948239950e+01),  // R_rho_x + CL_alphahat
+        ("B", 2, 1, 2.1773000000e+00),  // -Cm_alphahat
+        ("B", 2, 2, 7.1566783979e+01),  // R_yy
+    ];
+    let lat = [
+        ("A", 0, 0, -3.7925950762e-01), // CY_beta
+        ("A", 0, 1, -3.4628678685e-01), // CS_Lpbar CL0 + CS_pbar
+        ("A", 0, 2, -7.3993194357e-01), // CY_rbar - R_rho_y
+        ("A", 0, 4, 6.3216728202e-01),  // R_rho_y R_gy
+        ("A", 1, 2, 2.7586213934e-01),  // Cl_Lrbar CL0 + Cl_rbar
+        ("A", 2, 1, -5.0977006008e-02), // Cn_Lpbar CL0 + Cn_pbar
+        ("B", 0, 0, 1.0903033291e+00),  // R_rho_y
+        ("B", 1, 1, 5.5683670183e-02),  // R_xx
+        ("B", 1, 2, -1.7874247591e-03), // -R_xz
+        ("B", 2, 1, -1.7874247591e-03), // -R_xz
+        ("B", 2, 2, 9.3986204768e-02),  // R_zz
+    ];
+    for (group, entries) in [(&a.longitudinal, &long[..]), (&a.lateral, &lat[..])] {
+        for &(m, i, j, hand) in entries {
+            let got = if m == "A" {
+                group.a[i][j]
+            } else {
+                group.b[i][j]
+            };
+            assert!(
+                ((got - hand) / hand).abs() < 1e-9,
+                "{m}[{i}][{j}] = {got}, hand {hand}"
+            );
+        }
+    }
+    // The kinematic rows are exact at theta0 = 0.
+    assert_eq!(a.longitudinal.a[3][0], 1.0);
+    assert_eq!(a.longitudinal.a[4][1], 1.0);
+    assert_eq!(a.longitudinal.a[4][5], -1.0);
+    assert_eq!(a.longitudinal.a[5][2], 1.0);
+    assert_eq!(a.lateral.a[3][0], 1.0);
+    assert_eq!(a.lateral.a[5][2], 1.0);
 }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use glidersim::polar::{polar, PolarOptions, PolarReport};
+use glidersim::tools::{polar, PolarOptions, PolarReport};
 use serde_json::{json, Value};
 
 fn report(v: &Value, stall: bool, alpha: (f64, f64, f64)) -> PolarReport {
@@ -54,10 +54,10 @@ fn best_glide_is_where_the_slope_of_lift_to_drag_changes_sign() {
     let g = common::glider(&v);
     let r = report(&v, true, (-10.0, 10.0, 1.0));
     let best = r.best_glide.unwrap();
-    let sf = glidersim::polar::SteadyFlight {
+    let sf = glidersim::tools::SteadyFlight {
         glider: &g,
         density: g.analysis_density.unwrap(),
-        switches: glidersim::aerodynamics::AeroSwitches {
+        switches: glidersim::model::AeroSwitches {
             stall: true,
             ground_effect: false,
         },

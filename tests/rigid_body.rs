@@ -2,11 +2,11 @@
 
 mod common;
 
-use glidersim::aircraft::InitialState;
-use glidersim::atmosphere;
-use glidersim::dynamics::{body_to_earth, idx, initial_state, unit_quaternion, State};
-use glidersim::flight::{rigid_body, FlightOptions};
-use glidersim::integration::{integrate, Method, Never};
+use glidersim::model;
+use glidersim::model::InitialState;
+use glidersim::sim::{body_to_earth, idx, initial_state, unit_quaternion, State};
+use glidersim::sim::{integrate, Method, Never};
+use glidersim::sim::{rigid_body, FlightOptions};
 use nalgebra::Vector3;
 use serde_json::{json, Value};
 
@@ -223,7 +223,7 @@ fn nesc_case_04_dropped_sphere_with_drag_matches_the_flat_earth_solution() {
     let ours = states_at(&rhs, y0, &nasa_times);
     let mut worst_euler = 0.0f64;
     for (k, y) in ours.iter().enumerate() {
-        let e = glidersim::dynamics::quaternion_to_euler(unit_quaternion(y));
+        let e = glidersim::sim::quaternion_to_euler(unit_quaternion(y));
         let wrap = |d: f64| (d + 540.0).rem_euclid(360.0) - 180.0;
         for (ours, theirs) in [
             (e[2], nasa[k][cy]),
@@ -241,7 +241,7 @@ fn standard_atmosphere_matches_nasa_densities() {
     // The NESC sims evaluate US-1976; sim 05 samples densities from 30,000 ft down to ~16,000 ft.
     let (h, rows) = common::read_csv(
         &common::nesc_dir()
-            .join("Atmos_06_DroppedSphereEllipsoidalNoWind/Atmos_06_sim_05_trimmed.csv"),
+            .join("Atmos_06_DroppedSphereEllipsoidalNoWind/Atmos_06_sim_05_density.csv"),
     );
     let (ca, cr) = (
         common::column(&h, "altitudeMsl_ft"),
@@ -249,7 +249,7 @@ fn standard_atmosphere_matches_nasa_densities() {
     );
     let worst = rows
         .iter()
-        .map(|r| ((atmosphere::standard_density(r[ca]) - r[cr]) / r[cr]).abs())
+        .map(|r| ((model::standard_density(r[ca]) - r[cr]) / r[cr]).abs())
         .fold(0.0f64, f64::max);
     eprintln!("US-1976 density vs NASA sim 05: worst relative error {worst:e}");
     // The README's recommended bound for atmosphere properties.

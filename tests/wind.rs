@@ -4,11 +4,11 @@ mod common;
 
 use std::sync::Arc;
 
-use glidersim::aircraft::InitialState;
-use glidersim::dynamics::{body_to_earth, idx, initial_state, unit_quaternion, State};
-use glidersim::flight::{rigid_body, FlightOptions};
-use glidersim::integration::{integrate, Method, Never};
-use glidersim::wind::{LinearShear, SteadyWind, Wind};
+use glidersim::model::InitialState;
+use glidersim::model::{LinearShear, SteadyWind, Wind};
+use glidersim::sim::{body_to_earth, idx, initial_state, unit_quaternion, State};
+use glidersim::sim::{integrate, Method, Never};
+use glidersim::sim::{rigid_body, FlightOptions};
 use nalgebra::Vector3;
 use serde_json::{json, Value};
 
@@ -125,4 +125,79 @@ fn nesc_case_08_linear_shear_increment() {
         direction: [0.0, 1.0, 0.0],
     };
     check_increment("Atmos_08_DroppedSphere2DWindShear", Arc::new(shear), 0.1);
+}
+
+/// The flight summary takes airspeed and angle of attack from the air-relative flow, the same
+/// evaluation the log events use: recomputed here by hand from each step's state and the wind
+/// field, they match the summary; the ground-relative values do not.
+#[test]
+fn gust_summary_extremes_are_air_relative() {
+    use glidersim::model::GustField;
+    use glidersim::sim::{fly_in_wind, launch_state};
+    let mut v = common::baseline_value();
+    v["aerodynamics"]["stall"]["use_stall_model"] = Value::Bool(false);
+    let g = common::glider(&v);
+    let opts = FlightOptions::default();
+    let start = launch_state(&g, 8.0, opts.gravity);
+    // A 5 ft/s headwind in air sinking at 1 ft/s (felt from launch on) plus 3 ft/s gusts, so
+    // the two frames differ at every extreme.
+    #[derive(Debug)]
+    struct Sum(SteadyWind, GustField);
+    impl Wind for Sum {
+        fn velocity(&self, t: f64, p: [f64; 3]) -> [f64; 3] {
+            let (a, b) = (self.0.velocity(t, p), self.1.velocity(t, p));
+            [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+        }
+        fn rate(&self, t: f64, p: [f64; 3], v: [f64; 3]) -> [f64; 3] {
+            let (a, b) = (self.0.rate(t, p, v), self.1.rate(t, p, v));
+            [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+        }
+        fn breakpoints(&self) -> Vec<f64> {
+            self.1.breakpoints()
+        }
+    }
+    let field: Arc<dyn Wind> = Arc::new(Sum(
+        SteadyWind([-5.0, 0.0, 1.0]),
+        GustField::generate(3.0, 400.0, 7),
+    ));
+    let flight = fly_in_wind(&g, &start, &opts, Some(field.clone())).unwrap();
+    let summary = flight.summary(&g, None);
+    let traj = &flight.solution.trajectory;
+    let (mut air_v, mut air_a) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut ground_v, mut ground_a) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (&t, y) in traj.times.iter().zip(&traj.states) {
+        let rot = body_to_earth(unit_quaternion(y));
+        let wind_e = Vector3::from(field.velocity(t, [y[idx::X], y[idx::Y], y[idx::Z]]));
+        let ground = Vector3::new(y[idx::U], y[idx::V], y[idx::W]);
+        let air = ground - rot.transpose() * wind_e;
+        air_v = air_v.min(air.norm());
+        air_a = air_a.max(air.z.atan2(air.x));
+        ground_v = ground_v.min(ground.norm());
+        ground_a = ground_a.max(ground.z.atan2(ground.x));
+    }
+    // Same formulas on the same states: only rounding separates them.
+    assert!(
+        (summary.min_airspeed_ft_s - air_v).abs() < 1e-9,
+        "{} vs {air_v}",
+        summary.min_airspeed_ft_s
+    );
+    assert!((summary.max_alpha_deg - air_a.to_degrees()).abs() < 1e-9);
+    let (_, y_end) = traj.last();
+    let t_end = *traj.times.last().unwrap();
+    let rot = body_to_earth(unit_quaternion(&y_end));
+    let wind_e =
+        Vector3::from(field.velocity(t_end, [y_end[idx::X], y_end[idx::Y], y_end[idx::Z]]));
+    let ground_end = Vector3::new(y_end[idx::U], y_end[idx::V], y_end[idx::W]);
+    let air_end = (ground_end - rot.transpose() * wind_e).norm();
+    assert!((summary.touchdown_airspeed_ft_s - air_end).abs() < 1e-9);
+    eprintln!(
+        "min V air {air_v} ground {ground_v}; max alpha air {} ground {}; touchdown air {air_end} ground {}",
+        air_a.to_degrees(),
+        ground_a.to_degrees(),
+        ground_end.norm()
+    );
+    // The wind moves every extreme well beyond rounding.
+    assert!((summary.min_airspeed_ft_s - ground_v).abs() > 0.5);
+    assert!((summary.max_alpha_deg - ground_a.to_degrees()).abs() > 1.0);
+    assert!((summary.touchdown_airspeed_ft_s - ground_end.norm()).abs() > 0.05);
 }

@@ -3,16 +3,16 @@
 
 use std::path::{Path, PathBuf};
 
-use glidersim::aircraft::Glider;
+use glidersim::model::Glider;
 use serde_json::Value;
 
 pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// `../shared/reference/nesc` beside the repository (CI lays `shared/` beside the clone).
+/// The NASA NESC check-case data vendored under `tests/data/nesc` (see its README).
 pub fn nesc_dir() -> PathBuf {
-    repo().join("../shared/reference/nesc")
+    repo().join("tests/data/nesc")
 }
 
 pub fn baseline_value() -> Value {
@@ -21,7 +21,7 @@ pub fn baseline_value() -> Value {
 }
 
 pub fn glider(v: &Value) -> Glider {
-    glidersim::input::parse(&v.to_string(), Path::new("test.json")).unwrap()
+    glidersim::model::parse(&v.to_string(), Path::new("test.json")).unwrap()
 }
 
 /// Set every aerodynamic coefficient of every block to zero.

@@ -1,0 +1,312 @@
+//! The command line: argument definitions only. Everything here is parsed by clap and turned
+//! into library options in `main.rs`; the library never sees a flag.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use glidersim::sim::{DEFAULT_LOG_RATE, DEFAULT_TOLERANCE};
+use glidersim::G_STANDARD;
+
+#[derive(Parser)]
+#[command(
+    name = "glidersim",
+    version,
+    about = "Flight dynamics for glider design competitions"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// A number whose default prints the way a person writes it (`1e-9`, not `0.000000001`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
+            write!(f, "{x:e}")
+        } else {
+            write!(f, "{x}")
+        }
+    }
+}
+
+impl std::str::FromStr for Num {
+    type Err = std::num::ParseFloatError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        s.trim().parse().map(Num)
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Integrator {
+    Rk4,
+    Dopri5,
+    Dop853,
+}
+
+/// The density model; its value is `--density` (or the file's).
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Atmosphere {
+    /// U.S. Standard Atmosphere 1976 at the flight's altitude.
+    Standard,
+    /// One density throughout: `--density`, else the file's analysis density.
+    Constant,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum TrimArg {
+    Glide,
+    Level,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Cm0Arg {
+    File,
+    Zero,
+}
+
+/// `--atmosphere` and `--density`, the same in every command that has them.
+#[derive(Args, Clone, Copy)]
+pub struct AirArgs {
+    /// Density model [default: the file's choice; `--density` alone implies constant].
+    #[arg(long, value_enum, ignore_case = true)]
+    pub atmosphere: Option<Atmosphere>,
+    /// Density [slug/ft^3] of the constant-density model.
+    #[arg(long)]
+    pub density: Option<f64>,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Fly a competition flight (50 ft platform, 0 deg alpha and elevation) and score its range.
+    Fly(FlyArgs),
+    /// Linearized eigenmode analysis: [A], [B], every mode, approximations, handling qualities.
+    Modes {
+        /// Glider files in the course JSON layout (all go on the same plot).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// Gravity [ft/s^2] (the course's published results used 32.17).
+        #[arg(long, default_value_t = G_STANDARD)]
+        gravity: f64,
+        /// Density [slug/ft^3] [default: the file's analysis.density, else the 1976 standard
+        /// atmosphere at the launch altitude].
+        #[arg(long)]
+        density: Option<f64>,
+        /// Pitching moment in A31: the file's Cm.0 (course convention) or zero (trim).
+        #[arg(long, value_enum, ignore_case = true, default_value = "file")]
+        cm0: Cm0Arg,
+        /// Write a complex-plane SVG of the dimensional eigenvalues of every file.
+        #[arg(short = 'o', long)]
+        plot: Option<PathBuf>,
+        /// Print JSON (an array, one object per file).
+        #[arg(short, long)]
+        json: bool,
+    },
+    /// Static performance and stability table against angle of attack, drag polar, speeds, plots.
+    Polar(PolarArgs),
+    /// Fly a field of gliders under the competition rules and rank them by range.
+    Score {
+        /// Glider files, or folders of *.json files.
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// Print the table as CSV.
+        #[arg(long, conflicts_with = "json")]
+        csv: bool,
+        /// Print JSON (an array, one object per entry).
+        #[arg(short, long)]
+        json: bool,
+    },
+    /// Range against launch energy, and the energy of the longest range.
+    Sweep {
+        /// Glider file in the course JSON layout.
+        file: PathBuf,
+        /// Energy grid MIN:MAX:STEP [ft-lbf], within the 20 ft-lbf rule.
+        #[arg(short, long, value_parser = parse_grid, default_value = "0.5:20:0.5")]
+        energy: (f64, f64, f64),
+        /// Tolerance of the refined optimum [ft-lbf].
+        #[arg(long, default_value_t = Num(1e-4))]
+        tol: Num,
+        /// Write an SVG of range and flight time against energy.
+        #[arg(short = 'o', long)]
+        plot: Option<PathBuf>,
+        /// Print JSON.
+        #[arg(short, long)]
+        json: bool,
+    },
+    /// Cross-check the linear modes against the nonlinear simulator: trims, Jacobian, flights.
+    Crosscheck {
+        /// Glider file in the course JSON layout.
+        file: PathBuf,
+        /// Reference trim: the steady glide, or level flight with thrust equal to drag.
+        #[arg(long, value_enum, ignore_case = true, default_value = "glide")]
+        trim: TrimArg,
+        /// Perturbation size (largest angle in rad, or relative speed).
+        #[arg(long, default_value_t = Num(1e-3))]
+        amplitude: Num,
+        /// Density model [default: constant, the linear model's assumption].
+        #[arg(long, value_enum, ignore_case = true)]
+        atmosphere: Option<Atmosphere>,
+        /// Keep the stall blend in the model.
+        #[arg(long)]
+        stall: bool,
+        /// Write an SVG per mode overlaying the response and its linear prediction here.
+        #[arg(short = 'o', long)]
+        plot_dir: Option<PathBuf>,
+        /// Write the perturbation flights as logs/<name>-crosscheck-<mode>.mcap/.rrd.
+        #[arg(long)]
+        log: bool,
+        /// Print JSON.
+        #[arg(short, long)]
+        json: bool,
+    },
+    /// Competition flights through the file's seeded gust model: statistics of range and time.
+    Montecarlo {
+        /// Glider file in the course JSON layout.
+        file: PathBuf,
+        /// Number of flights.
+        #[arg(short = 'n', long, default_value_t = 1000)]
+        runs: usize,
+        /// Seed of the gust fields (same seed, same numbers, on any thread count).
+        #[arg(short, long, default_value_t = 1)]
+        seed: u64,
+        /// Launch energy [ft-lbf] [default: the file's, else 20].
+        #[arg(short, long)]
+        energy: Option<f64>,
+        /// Worker threads [default: all cores].
+        #[arg(short, long)]
+        threads: Option<usize>,
+        /// Relative and absolute tolerance of the Dop853 integrator (the gusts' spread dwarfs
+        /// the integration error at this default).
+        #[arg(long, default_value_t = Num(1e-7))]
+        rtol: Num,
+        /// Write a histogram of the ranges as SVG.
+        #[arg(short = 'o', long)]
+        hist: Option<PathBuf>,
+        /// Print JSON (statistics and every run).
+        #[arg(short, long)]
+        json: bool,
+    },
+    /// Print shell completions for glidersim.
+    Completions {
+        /// The shell.
+        #[arg(value_enum, ignore_case = true)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page (roff), or write it with -o.
+    Man {
+        /// Write the page here instead of printing it.
+        #[arg(short = 'o', long)]
+        output: Option<PathBuf>,
+    },
+}
+
+#[derive(Args)]
+pub struct FlyArgs {
+    /// Glider file in the course JSON layout.
+    pub file: PathBuf,
+    /// Launch kinetic energy [ft-lbf] [default: the file's, else the 20 ft-lbf rule maximum].
+    #[arg(short, long)]
+    pub energy: Option<f64>,
+    /// Integration method.
+    #[arg(long, value_enum, ignore_case = true, default_value = "dop853")]
+    pub integrator: Integrator,
+    /// RK4 time step [s] [default: the file's time_step, else 0.01].
+    #[arg(long)]
+    pub dt: Option<f64>,
+    /// Relative tolerance of the adaptive integrators.
+    #[arg(long, default_value_t = Num(DEFAULT_TOLERANCE))]
+    pub rtol: Num,
+    /// Absolute tolerance of the adaptive integrators.
+    #[arg(long, default_value_t = Num(DEFAULT_TOLERANCE))]
+    pub atol: Num,
+    #[command(flatten)]
+    pub air: AirArgs,
+    /// Switch the stall model off.
+    #[arg(long)]
+    pub no_stall: bool,
+    /// Switch ground effect off.
+    #[arg(long)]
+    pub no_ground_effect: bool,
+    /// Gravity [ft/s^2].
+    #[arg(long, default_value_t = G_STANDARD)]
+    pub gravity: f64,
+    /// Time limit [s] [default: the file's total_time, else 600].
+    #[arg(long)]
+    pub time_limit: Option<f64>,
+    /// Fly the file's own `initial` block (a free simulation, not a scored flight).
+    #[arg(long, conflicts_with = "energy")]
+    pub initial_from_file: bool,
+    /// Print one JSON object instead of the summary.
+    #[arg(short, long)]
+    pub json: bool,
+    /// Write logs/<name>.mcap and logs/<name>.rrd.
+    #[arg(long)]
+    pub log: bool,
+    /// Write the MCAP (Foxglove) log here.
+    #[arg(long)]
+    pub mcap: Option<PathBuf>,
+    /// Write the rerun .rrd log here.
+    #[arg(long)]
+    pub rrd: Option<PathBuf>,
+    /// Log sample rate [Hz].
+    #[arg(long, default_value_t = DEFAULT_LOG_RATE)]
+    pub log_rate: f64,
+}
+
+#[derive(Args)]
+pub struct PolarArgs {
+    /// Glider files in the course JSON layout (side by side on the plots).
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Angle-of-attack grid MIN:MAX:STEP [deg].
+    #[arg(long, value_parser = parse_grid, default_value = "-10:10:1", allow_hyphen_values = true)]
+    pub alpha: (f64, f64, f64),
+    /// Density [slug/ft^3] [default: the file's analysis.density, else the 1976 standard
+    /// atmosphere at the launch altitude].
+    #[arg(long)]
+    pub density: Option<f64>,
+    /// Leave the stall blend out of the coefficients.
+    #[arg(long)]
+    pub no_stall: bool,
+    /// Aircraft CLmax for the stall speed [default: CL at the stall model's blend angle].
+    #[arg(long)]
+    pub cl_max: Option<f64>,
+    /// CL range MIN:MAX of the drag-polar fit [default: the attached-flow points].
+    #[arg(long, value_parser = parse_interval, allow_hyphen_values = true)]
+    pub fit_cl: Option<(f64, f64)>,
+    /// Print the table as CSV.
+    #[arg(long, conflicts_with = "json")]
+    pub csv: bool,
+    /// Print JSON (an array, one object per file).
+    #[arg(short, long)]
+    pub json: bool,
+    /// Write one SVG per quantity against velocity into this folder.
+    #[arg(short = 'o', long)]
+    pub plot_dir: Option<PathBuf>,
+    /// Skip the simulated competition flight shown beside the steady-glide distance.
+    #[arg(long)]
+    pub no_flight: bool,
+}
+
+/// Parse MIN:MAX:STEP.
+fn parse_grid(s: &str) -> Result<(f64, f64, f64), String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    if parts.len() != 3 {
+        return Err(format!("expected MIN:MAX:STEP, got `{s}`"));
+    }
+    let n = |x: &str| x.trim().parse::<f64>().map_err(|e| format!("`{x}`: {e}"));
+    Ok((n(parts[0])?, n(parts[1])?, n(parts[2])?))
+}
+
+/// Parse MIN:MAX.
+fn parse_interval(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = s
+        .split_once(':')
+        .ok_or_else(|| format!("expected MIN:MAX, got `{s}`"))?;
+    let n = |x: &str| x.trim().parse::<f64>().map_err(|e| format!("`{x}`: {e}"));
+    Ok((n(a)?, n(b)?))
+}

@@ -1,0 +1,500 @@
+//! The `glidersim` command line: parses arguments, resolves them into library options,
+//! calls the library and renders the results. No physics here.
+
+mod args;
+mod render;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{CommandFactory, Parser};
+
+use args::{Atmosphere, Cli, Cm0Arg, Command, FlyArgs, Integrator, PolarArgs, TrimArg};
+use glidersim::io::{self as gio, LogRequest};
+use glidersim::linear::{self, Cm0Convention, ModesOptions};
+use glidersim::sim::{self, DensityChoice, FlightOptions, Method, DEFAULT_RK4_STEP};
+use glidersim::tools;
+use glidersim::{Error, Parameter};
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {}", describe(&e));
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The command-line flag of a library parameter.
+fn flag(p: Parameter) -> &'static str {
+    match p {
+        Parameter::LaunchEnergy | Parameter::EnergyGrid => "--energy",
+        Parameter::SweepTolerance => "--tol",
+        Parameter::Gravity => "--gravity",
+        Parameter::Density => "--density",
+        Parameter::TimeStep => "--dt",
+        Parameter::RelativeTolerance => "--rtol",
+        Parameter::AbsoluteTolerance => "--atol",
+        Parameter::TimeLimit => "--time-limit",
+        Parameter::LogRate => "--log-rate",
+        Parameter::AlphaGrid => "--alpha",
+        Parameter::ClMax => "--cl-max",
+        Parameter::FitClRange => "--fit-cl",
+        Parameter::Runs => "--runs",
+        Parameter::Threads => "--threads",
+        Parameter::Amplitude => "--amplitude",
+        Parameter::RrdLog => "--rrd",
+    }
+}
+
+/// The error as the user reads it: a parameter error names its flag.
+fn describe(e: &Error) -> String {
+    match e {
+        Error::OutOfRange { parameter, .. } => format!("{}: {e}", flag(*parameter)),
+        _ => e.to_string(),
+    }
+}
+
+fn run(cli: Cli) -> Result<(), Error> {
+    match cli.command {
+        Command::Fly(a) => run_fly(a),
+        Command::Modes {
+            files,
+            gravity,
+            density,
+            cm0,
+            plot,
+            json,
+        } => run_modes(files, gravity, density, cm0, plot, json),
+        Command::Polar(args) => run_polar(args),
+        Command::Score { paths, csv, json } => run_score(&paths, csv, json),
+        Command::Crosscheck {
+            file,
+            trim,
+            amplitude,
+            atmosphere,
+            stall,
+            plot_dir,
+            log,
+            json,
+        } => run_crosscheck(
+            &file,
+            trim,
+            amplitude.0,
+            atmosphere,
+            stall,
+            plot_dir,
+            log,
+            json,
+        ),
+        Command::Sweep {
+            file,
+            energy,
+            tol,
+            plot,
+            json,
+        } => run_sweep(&file, energy, tol.0, plot, json),
+        Command::Montecarlo {
+            file,
+            runs,
+            seed,
+            energy,
+            threads,
+            rtol,
+            hist,
+            json,
+        } => run_montecarlo(&file, runs, seed, energy, threads, rtol.0, hist, json),
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "glidersim",
+                &mut std::io::stdout(),
+            );
+            Ok(())
+        }
+        Command::Man { output } => {
+            let mut page = Vec::new();
+            clap_mangen::Man::new(Cli::command())
+                .render(&mut page)
+                .map_err(|e| Error::Invalid(format!("cannot render the man page: {e}")))?;
+            match output {
+                Some(p) => {
+                    gio::check_writable(&p)?;
+                    gio::write_atomic(&p, &page)
+                }
+                None => {
+                    use std::io::Write;
+                    std::io::stdout()
+                        .write_all(&page)
+                        .map_err(|e| Error::Invalid(format!("cannot print the man page: {e}")))
+                }
+            }
+        }
+    }
+}
+
+/// The file's stem, for default log names.
+fn stem(file: &Path, fallback: &str) -> String {
+    file.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| fallback.to_string())
+}
+
+/// `--atmosphere` with `--density`: a given density is a constant-density model.
+fn density_choice(
+    atmosphere: Option<Atmosphere>,
+    density: Option<f64>,
+) -> Result<DensityChoice, Error> {
+    match (atmosphere, density) {
+        (Some(Atmosphere::Standard), Some(_)) => Err(Error::Invalid(
+            "--density gives a constant density; it cannot go with --atmosphere standard".into(),
+        )),
+        (_, Some(rho)) => Ok(DensityChoice::Given(rho)),
+        (Some(Atmosphere::Standard), None) => Ok(DensityChoice::Standard),
+        (Some(Atmosphere::Constant), None) => Ok(DensityChoice::Constant),
+        (None, None) => Ok(DensityChoice::FromFile),
+    }
+}
+
+fn run_fly(a: FlyArgs) -> Result<(), Error> {
+    let glider = glidersim::load(&a.file)?;
+    let name = stem(&a.file, &glider.name);
+    let mut logs = if a.log {
+        let dir = PathBuf::from("logs");
+        gio::create_dir(&dir)?;
+        LogRequest::default_paths(&dir, &name, a.log_rate)
+    } else {
+        LogRequest {
+            mcap: None,
+            rrd: None,
+            rate: a.log_rate,
+        }
+    };
+    if a.mcap.is_some() {
+        logs.mcap = a.mcap;
+    }
+    if a.rrd.is_some() {
+        logs.rrd = a.rrd;
+    }
+    let logging = logs.mcap.is_some() || logs.rrd.is_some();
+    if logging {
+        logs.check()?;
+    }
+    let method = match a.integrator {
+        Integrator::Rk4 => Method::Rk4 {
+            dt: a
+                .dt
+                .or(glider.simulation.time_step)
+                .unwrap_or(DEFAULT_RK4_STEP),
+        },
+        Integrator::Dopri5 => Method::Dopri5 {
+            rtol: a.rtol.0,
+            atol: a.atol.0,
+        },
+        Integrator::Dop853 => Method::Dop853 {
+            rtol: a.rtol.0,
+            atol: a.atol.0,
+        },
+    };
+    let opts = FlightOptions {
+        method,
+        gravity: a.gravity,
+        density: density_choice(a.air.atmosphere, a.air.density)?,
+        stall: !a.no_stall,
+        ground_effect: !a.no_ground_effect,
+        time_limit: a.time_limit,
+    };
+    let (flight, summary) = if a.initial_from_file {
+        let flight = sim::fly(&glider, &sim::file_start(&glider)?, &opts)?;
+        let summary = flight.summary(&glider, None);
+        (flight, summary)
+    } else {
+        let energy = sim::resolve_energy(a.energy, &glider)?;
+        sim::competition_flight(&glider, energy, &opts)?
+    };
+    let written = if logging {
+        gio::write_flight_logs(&logs, &glider, &flight, &summary)?
+    } else {
+        Vec::new()
+    };
+    if a.log && !gio::RERUN_AVAILABLE && !a.json {
+        println!("note: built without the `rerun` feature, no .rrd written");
+    }
+    if a.json {
+        println!("{}", to_json(&summary));
+    } else {
+        render::flight_summary(&summary);
+        for p in &written {
+            println!("  log written to {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+fn to_json<T: serde::Serialize>(value: &T) -> String {
+    serde_json::to_string_pretty(value).expect("results serialize")
+}
+
+fn run_modes(
+    files: Vec<PathBuf>,
+    gravity: f64,
+    density: Option<f64>,
+    cm0: Cm0Arg,
+    plot: Option<PathBuf>,
+    json: bool,
+) -> Result<(), Error> {
+    if let Some(p) = &plot {
+        gio::check_writable(p)?;
+    }
+    let opts = ModesOptions {
+        gravity,
+        density,
+        cm0: match cm0 {
+            Cm0Arg::File => Cm0Convention::File,
+            Cm0Arg::Zero => Cm0Convention::Zero,
+        },
+    };
+    let mut all = Vec::new();
+    for f in &files {
+        let g = glidersim::load(f)?;
+        all.push(linear::analyze(&g, &opts)?);
+    }
+    if json {
+        println!("{}", to_json(&all));
+    } else {
+        for a in &all {
+            println!("{}", a.render_text());
+        }
+    }
+    if let Some(p) = &plot {
+        let svg = gio::eigenvalue_plot_svg(&all)?;
+        gio::write_atomic(p, svg.as_bytes())?;
+        if !json {
+            println!("eigenvalue plot written to {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+fn run_polar(a: PolarArgs) -> Result<(), Error> {
+    if let Some(dir) = &a.plot_dir {
+        gio::create_dir(dir)?;
+        gio::check_writable(&dir.join("probe.svg"))?;
+    }
+    let mut reports = Vec::new();
+    let mut ranges = Vec::new();
+    for f in &a.files {
+        let g = glidersim::load(f)?;
+        let density = linear::analysis_density(&g, a.density)?;
+        let opts = tools::PolarOptions {
+            alpha_deg: a.alpha,
+            density: density.density,
+            stall: !a.no_stall,
+            cl_max: a.cl_max,
+            fit_cl: a.fit_cl,
+        };
+        reports.push(tools::polar(&g, &opts)?);
+        ranges.push(if a.no_flight {
+            None
+        } else {
+            Some(tools::simulated_range(&g))
+        });
+    }
+    if a.csv {
+        print!("{}", tools::to_csv(&reports));
+    } else if a.json {
+        println!("{}", to_json(&reports));
+    } else {
+        for (r, range) in reports.iter().zip(&ranges) {
+            print!("{}", r.render_text());
+            match range {
+                Some(Ok(x)) => println!(
+                    "  simulated competition flight (6-DOF, launch rules): range {x:.3} ft"
+                ),
+                Some(Err(e)) => println!("  simulated competition flight failed: {}", describe(e)),
+                None => {}
+            }
+            println!();
+        }
+    }
+    if let Some(dir) = &a.plot_dir {
+        for q in gio::polar_quantities() {
+            let svg = gio::polar_plot_svg(&reports, &q)?;
+            gio::write_atomic(&dir.join(format!("polar_{}.svg", q.key)), svg.as_bytes())?;
+        }
+        if !a.json && !a.csv {
+            println!("plots written to {}", dir.display());
+        }
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_crosscheck(
+    file: &Path,
+    trim: TrimArg,
+    amplitude: f64,
+    atmosphere: Option<Atmosphere>,
+    stall: bool,
+    plot_dir: Option<PathBuf>,
+    log: bool,
+    json: bool,
+) -> Result<(), Error> {
+    if let Some(dir) = &plot_dir {
+        gio::create_dir(dir)?;
+        gio::check_writable(&dir.join("probe.svg"))?;
+    }
+    let g = glidersim::load(file)?;
+    let opts = linear::CrosscheckOptions {
+        trim: match trim {
+            TrimArg::Glide => sim::TrimKind::Glide,
+            TrimArg::Level => sim::TrimKind::LevelWithThrust,
+        },
+        amplitude,
+        density: match atmosphere {
+            Some(Atmosphere::Standard) => DensityChoice::Standard,
+            Some(Atmosphere::Constant) | None => DensityChoice::Constant,
+        },
+        stall,
+        ..Default::default()
+    };
+    let name = stem(file, &g.name);
+    let (cc, flights) = linear::crosscheck(&g, &opts)?;
+    if json {
+        println!("{}", to_json(&cc));
+    } else {
+        print!("{}", linear::render_text(&cc));
+    }
+    if let Some(dir) = &plot_dir {
+        for (label, p) in &flights {
+            let svg = gio::response_plot_svg(label, p)?;
+            let file_name = label.replace([' ', '(', ')'], "_").replace("__", "_");
+            gio::write_atomic(
+                &dir.join(format!("crosscheck_{}.svg", file_name.trim_matches('_'))),
+                svg.as_bytes(),
+            )?;
+        }
+    }
+    if log {
+        let dir = PathBuf::from("logs");
+        gio::create_dir(&dir)?;
+        for (label, p) in &flights {
+            let log_name = format!(
+                "{name}-crosscheck-{}",
+                label
+                    .replace([' ', '(', ')'], "-")
+                    .replace("--", "-")
+                    .trim_matches('-')
+            );
+            let req = LogRequest::default_paths(&dir, &log_name, sim::DEFAULT_LOG_RATE);
+            req.check()?;
+            let f = linear::as_flight(p);
+            let summary = f.summary(&g, None);
+            gio::write_flight_logs(&req, &g, &f, &summary)?;
+        }
+    }
+    if !cc.pass {
+        return Err(Error::Invalid(format!(
+            "cross-check failed: a comparison is outside the tolerances ({})",
+            cc.tolerances
+        )));
+    }
+    Ok(())
+}
+
+fn run_score(paths: &[PathBuf], csv: bool, json: bool) -> Result<(), Error> {
+    let files = tools::collect_files(paths)?;
+    if files.is_empty() {
+        return Err(Error::Invalid("score: no glider files found".into()));
+    }
+    let entries = tools::score(&files, &FlightOptions::default());
+    if csv {
+        print!("{}", tools::score_csv(&entries));
+    } else if json {
+        println!("{}", to_json(&entries));
+    } else {
+        render::score_table(&entries);
+    }
+    Ok(())
+}
+
+fn run_sweep(
+    file: &Path,
+    energy: (f64, f64, f64),
+    tol: f64,
+    plot: Option<PathBuf>,
+    json: bool,
+) -> Result<(), Error> {
+    if let Some(p) = &plot {
+        gio::check_writable(p)?;
+    }
+    let g = glidersim::load(file)?;
+    let sw = tools::sweep(&g, energy, tol, &FlightOptions::default())?;
+    if json {
+        println!("{}", to_json(&sw));
+    } else {
+        render::sweep(&sw, tol);
+    }
+    if let Some(p) = &plot {
+        gio::write_atomic(p, gio::sweep_plot_svg(&sw)?.as_bytes())?;
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_montecarlo(
+    file: &Path,
+    runs: usize,
+    seed: u64,
+    energy: Option<f64>,
+    threads: Option<usize>,
+    rtol: f64,
+    hist: Option<PathBuf>,
+    json: bool,
+) -> Result<(), Error> {
+    if let Some(p) = &hist {
+        gio::check_writable(p)?;
+    }
+    let g = glidersim::load(file)?;
+    let e = sim::resolve_energy(energy, &g)?;
+    let bar = indicatif::ProgressBar::new(runs as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} flights {eta}")
+    {
+        bar.set_style(style);
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|err| {
+            Error::out_of_range(Parameter::Threads, threads.unwrap_or(0), err.to_string())
+        })?;
+    let tick = || bar.inc(1);
+    let opts = FlightOptions {
+        method: Method::Dop853 { rtol, atol: rtol },
+        ..Default::default()
+    };
+    let mc = pool.install(|| tools::montecarlo(&g, e.energy, runs, seed, &opts, &tick))?;
+    bar.finish_and_clear();
+    if json {
+        println!("{}", to_json(&mc));
+    } else {
+        render::montecarlo(&mc, runs, seed);
+    }
+    if let Some(p) = &hist {
+        let ranges: Vec<f64> = mc.runs.iter().map(|r| r.range_ft).collect();
+        let svg = gio::histogram_svg(
+            &format!(
+                "{}: range through gusts ({runs} flights, seed {seed})",
+                mc.name
+            ),
+            "range [ft]",
+            &ranges,
+            40,
+        )?;
+        gio::write_atomic(p, svg.as_bytes())?;
+    }
+    Ok(())
+}

@@ -1,0 +1,95 @@
+//! Logging sinks: MCAP (Foxglove) and rerun `.rrd`, both written through
+//! [`crate::io::output::write_via_temp`].
+
+use std::path::{Path, PathBuf};
+
+use crate::error::{Error, Parameter, Result};
+
+/// Whether this build can write `.rrd` files.
+pub const RERUN_AVAILABLE: bool = cfg!(feature = "rerun");
+
+/// Nanoseconds of a time in seconds.
+pub fn nanos(t: f64) -> u64 {
+    (t * 1e9).round().max(0.0) as u64
+}
+
+/// Earth NED position and body-to-NED quaternion (w, x, y, z) converted to a z-up world
+/// (x north, y west, z up) and a forward-left-up body: both frames turn by 180 deg about x,
+/// so (x, y, z) -> (x, -y, -z) and the quaternion (w, x, y, z) -> (w, x, -y, -z).
+pub fn z_up(position_ned: [f64; 3], q_ned: [f64; 4]) -> ([f64; 3], [f64; 4]) {
+    (
+        [position_ned[0], -position_ned[1], -position_ned[2]],
+        [q_ned[0], q_ned[1], -q_ned[2], -q_ned[3]],
+    )
+}
+
+/// Which logs to write for a flight.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LogRequest {
+    pub mcap: Option<PathBuf>,
+    pub rrd: Option<PathBuf>,
+    /// Sample rate [Hz].
+    pub rate: f64,
+}
+
+impl LogRequest {
+    /// `logs/<name>.mcap` and `logs/<name>.rrd` (the `.rrd` only when this build has rerun).
+    pub fn default_paths(dir: &Path, name: &str, rate: f64) -> Self {
+        LogRequest {
+            mcap: Some(dir.join(format!("{name}.mcap"))),
+            rrd: RERUN_AVAILABLE.then(|| dir.join(format!("{name}.rrd"))),
+            rate,
+        }
+    }
+
+    /// Refuse what cannot be done before anything is flown: an `.rrd` without rerun, an
+    /// output folder that does not exist or cannot be written.
+    pub fn check(&self) -> Result<()> {
+        if self.rrd.is_some() && !RERUN_AVAILABLE {
+            return Err(Error::out_of_range(
+                Parameter::RrdLog,
+                self.rrd.as_ref().map(|p| p.display().to_string()).unwrap_or_default(),
+                "this glidersim was built without the `rerun` feature; rebuild with default features",
+            ));
+        }
+        if !(self.rate.is_finite() && self.rate > 0.0) {
+            return Err(Error::out_of_range(
+                Parameter::LogRate,
+                self.rate,
+                "must be positive",
+            ));
+        }
+        for p in self.mcap.iter().chain(&self.rrd) {
+            crate::io::output::check_writable(p)?;
+        }
+        Ok(())
+    }
+}
+
+/// Sample a finished flight and write the requested logs; returns the paths written.
+pub fn write_flight_logs(
+    req: &LogRequest,
+    glider: &crate::model::aircraft::Glider,
+    flight: &crate::sim::flight::Flight,
+    summary: &crate::sim::flight::FlightSummary,
+) -> Result<Vec<PathBuf>> {
+    let samples = crate::sim::sampling::sample(flight, req.rate)?;
+    let stall = glider.aero.stall.map(|s| s.alpha_blend);
+    let events = crate::sim::sampling::events(
+        &samples,
+        glider.simulation.ground_altitude,
+        stall,
+        summary.range_ft,
+    );
+    let mut written = Vec::new();
+    if let Some(p) = &req.mcap {
+        super::mcap_sink::write(p, glider, &samples, &events, summary)?;
+        written.push(p.clone());
+    }
+    #[cfg(feature = "rerun")]
+    if let Some(p) = &req.rrd {
+        super::rrd_sink::write(p, glider, &samples, &events, summary)?;
+        written.push(p.clone());
+    }
+    Ok(written)
+}

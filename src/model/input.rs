@@ -1,0 +1,578 @@
+//! Reading the course JSON layout (as MachUp 6 exports it) into a typed [`Glider`].
+//!
+//! The raw structs mirror the file key for key (units in brackets); they are parsed
+//! once with `serde_path_to_error` so that every error names the JSON path of the
+//! offending field, then validated and converted to radians and typed values.
+//! Unknown keys are allowed; missing optional keys default to zero.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::model::aerodynamics::{
+    AeroModel, DragCoefficients, GroundEffect, LiftCoefficients, PitchCoefficients,
+    RollCoefficients, SideCoefficients, Stall, YawCoefficients,
+};
+use crate::model::aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
+
+#[derive(Debug, Deserialize)]
+struct RawFile {
+    #[serde(default)]
+    simulation: RawSimulation,
+    aircraft: RawAircraft,
+    #[serde(default)]
+    initial: Option<RawInitial>,
+    #[serde(default)]
+    analysis: Option<RawAnalysis>,
+    aerodynamics: RawAerodynamics,
+}
+
+#[derive(Debug, Deserialize, Default)]
+struct RawSimulation {
+    #[serde(rename = "time_step[sec]", default)]
+    time_step: Option<f64>,
+    #[serde(rename = "total_time[sec]", default)]
+    total_time: Option<f64>,
+    #[serde(default)]
+    constant_density: bool,
+    #[serde(rename = "ground_altitude[ft]", default)]
+    ground_altitude: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawAircraft {
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(rename = "wing_area[ft^2]")]
+    wing_area: f64,
+    #[serde(rename = "wing_span[ft]")]
+    wing_span: f64,
+    #[serde(rename = "weight[lbf]")]
+    weight: f64,
+    #[serde(rename = "Ixx[slug-ft^2]", alias = "Ixx[slugs*ft^2]")]
+    ixx: f64,
+    #[serde(rename = "Iyy[slug-ft^2]", alias = "Iyy[slugs*ft^2]")]
+    iyy: f64,
+    #[serde(rename = "Izz[slug-ft^2]", alias = "Izz[slugs*ft^2]")]
+    izz: f64,
+    #[serde(rename = "Ixy[slug-ft^2]", alias = "Ixy[slugs*ft^2]", default)]
+    ixy: f64,
+    #[serde(rename = "Ixz[slug-ft^2]", alias = "Ixz[slugs*ft^2]", default)]
+    ixz: f64,
+    #[serde(rename = "Iyz[slug-ft^2]", alias = "Iyz[slugs*ft^2]", default)]
+    iyz: f64,
+    #[serde(rename = "hx[slug-ft^2/s]", alias = "hx[slugs*ft^2/s]", default)]
+    hx: f64,
+    #[serde(rename = "hy[slug-ft^2/s]", alias = "hy[slugs*ft^2/s]", default)]
+    hy: f64,
+    #[serde(rename = "hz[slug-ft^2/s]", alias = "hz[slugs*ft^2/s]", default)]
+    hz: f64,
+    #[serde(rename = "launch_kinetic_energy[ft-lbf]", default)]
+    launch_kinetic_energy: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawInitial {
+    #[serde(rename = "airspeed[ft/s]")]
+    airspeed: f64,
+    #[serde(rename = "altitude[ft]")]
+    altitude: f64,
+    #[serde(rename = "heading[deg]", default)]
+    heading: f64,
+    #[serde(default)]
+    state: RawInitialState,
+}
+
+#[derive(Debug, Deserialize, Default)]
+struct RawInitialState {
+    #[serde(rename = "elevation_angle[deg]", default)]
+    elevation_angle: f64,
+    #[serde(rename = "bank_angle[deg]", default)]
+    bank_angle: f64,
+    #[serde(rename = "alpha[deg]", default)]
+    alpha: f64,
+    #[serde(rename = "beta[deg]", default)]
+    beta: f64,
+    #[serde(rename = "p[deg/s]", default)]
+    p: f64,
+    #[serde(rename = "q[deg/s]", default)]
+    q: f64,
+    #[serde(rename = "r[deg/s]", default)]
+    r: f64,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawAnalysis {
+    #[serde(rename = "density[slugs/ft^3]", default)]
+    density: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawAerodynamics {
+    #[serde(default)]
+    ground_effect: RawGroundEffect,
+    #[serde(rename = "gust_magnitude[ft/s]", default)]
+    gust_magnitude: f64,
+    #[serde(default)]
+    stall: RawStall,
+    #[serde(rename = "CL")]
+    cl: RawCL,
+    #[serde(rename = "CS", alias = "CY", default)]
+    cs: RawCS,
+    #[serde(rename = "CD")]
+    cd: RawCD,
+    #[serde(rename = "Cl", default)]
+    roll: RawRoll,
+    #[serde(rename = "Cm")]
+    cm: RawCm,
+    #[serde(rename = "Cn", default)]
+    cn: RawCn,
+}
+
+#[derive(Debug, Deserialize, Default)]
+struct RawGroundEffect {
+    #[serde(default)]
+    use_ground_effect: bool,
+    #[serde(default)]
+    taper_ratio: Option<f64>,
+}
+
+#[derive(Debug, Deserialize, Default)]
+struct RawStall {
+    #[serde(default)]
+    use_stall_model: bool,
+    #[serde(rename = "alpha_blend[deg]", default)]
+    alpha_blend: Option<f64>,
+    #[serde(default)]
+    blending_factor: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawCL {
+    #[serde(rename = "0")]
+    zero: f64,
+    alpha: f64,
+    #[serde(default)]
+    alpha_hat: f64,
+    #[serde(default)]
+    qbar: f64,
+    #[serde(default)]
+    de: f64,
+}
+
+#[derive(Debug, Deserialize, Default)]
+struct RawCS {
+    #[serde(default)]
+    beta: f64,
+    #[serde(default)]
+    pbar: f64,
+    #[serde(rename = "Lpbar", default)]
+    lpbar: f64,
+    #[serde(default)]
+    rbar: f64,
+    #[serde(default)]
+    da: f64,
+    #[serde(default)]
+    dr: f64,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawCD {
+    #[serde(rename = "L0")]
+    l0: f64,
+    #[serde(rename = "L", default)]
+    l: f64,
+    #[serde(rename = "L2", default)]
+    l2: f64,
+    #[serde(rename = "S2", default)]
+    s2: f64,
+    #[serde(default)]
+    qbar: f64,
+    #[serde(rename = "Lqbar", default)]
+    lqbar: f64,
+    #[serde(rename = "L2qbar", default)]
+    l2qbar: f64,
+    #[serde(default)]
+    de: f64,
+    #[serde(rename = "Lde", default)]
+    lde: f64,
+    #[serde(default)]
+    de2: f64,
+}
+
+#[derive(Debug, Deserialize, Default)]
+struct RawRoll {
+    #[serde(default)]
+    beta: f64,
+    #[serde(default)]
+    pbar: f64,
+    #[serde(default)]
+    rbar: f64,
+    #[serde(rename = "Lrbar", default)]
+    lrbar: f64,
+    #[serde(default)]
+    da: f64,
+    #[serde(default)]
+    dr: f64,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawCm {
+    #[serde(rename = "0", default)]
+    zero: f64,
+    alpha: f64,
+    #[serde(default)]
+    alpha_hat: f64,
+    #[serde(default)]
+    qbar: f64,
+    #[serde(default)]
+    de: f64,
+}
+
+#[derive(Debug, Deserialize, Default)]
+struct RawCn {
+    #[serde(default)]
+    beta: f64,
+    #[serde(default)]
+    pbar: f64,
+    #[serde(rename = "Lpbar", default)]
+    lpbar: f64,
+    #[serde(default)]
+    rbar: f64,
+    #[serde(default)]
+    da: f64,
+    #[serde(rename = "Lda", default)]
+    lda: f64,
+    #[serde(default)]
+    dr: f64,
+}
+
+/// Read and validate a glider file.
+pub fn load(path: &Path) -> Result<Glider> {
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        file: path.to_path_buf(),
+        source,
+    })?;
+    parse(&text, path)
+}
+
+/// Parse and validate a glider from JSON text; `file` is used in error messages.
+pub fn parse(text: &str, file: &Path) -> Result<Glider> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let raw: RawFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        Error::Field {
+            file: file.to_path_buf(),
+            path,
+            reason: e.into_inner().to_string(),
+        }
+    })?;
+    Validator {
+        file: file.to_path_buf(),
+    }
+    .build(raw, text)
+}
+
+struct Validator {
+    file: PathBuf,
+}
+
+impl Validator {
+    fn err(&self, path: &str, reason: impl Into<String>) -> Error {
+        Error::Field {
+            file: self.file.clone(),
+            path: path.to_string(),
+            reason: reason.into(),
+        }
+    }
+
+    fn finite(&self, path: &str, v: f64) -> Result<f64> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.err(path, format!("must be a finite number, got {v}")))
+        }
+    }
+
+    fn positive(&self, path: &str, v: f64) -> Result<f64> {
+        let v = self.finite(path, v)?;
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(path, format!("must be positive, got {v}")))
+        }
+    }
+
+    fn build(&self, raw: RawFile, text: &str) -> Result<Glider> {
+        let a = &raw.aircraft;
+        let wing_area = self.positive("aircraft.wing_area[ft^2]", a.wing_area)?;
+        let wing_span = self.positive("aircraft.wing_span[ft]", a.wing_span)?;
+        let weight = self.positive("aircraft.weight[lbf]", a.weight)?;
+        let names = [
+            ("aircraft.Ixx[slug-ft^2]", a.ixx),
+            ("aircraft.Iyy[slug-ft^2]", a.iyy),
+            ("aircraft.Izz[slug-ft^2]", a.izz),
+            ("aircraft.Ixy[slug-ft^2]", a.ixy),
+            ("aircraft.Ixz[slug-ft^2]", a.ixz),
+            ("aircraft.Iyz[slug-ft^2]", a.iyz),
+            ("aircraft.hx[slug-ft^2/s]", a.hx),
+            ("aircraft.hy[slug-ft^2/s]", a.hy),
+            ("aircraft.hz[slug-ft^2/s]", a.hz),
+        ];
+        for (p, v) in names {
+            self.finite(p, v)?;
+        }
+        let mass = MassProperties {
+            weight,
+            ixx: a.ixx,
+            iyy: a.iyy,
+            izz: a.izz,
+            ixy: a.ixy,
+            ixz: a.ixz,
+            iyz: a.iyz,
+            h: [a.hx, a.hy, a.hz],
+        };
+        if let Err(reason) = mass.check_positive_definite() {
+            return Err(self.err("aircraft.Ixx/Iyy/Izz/Ixy/Ixz/Iyz[slug-ft^2]", reason));
+        }
+        let launch_energy = match a.launch_kinetic_energy {
+            Some(e) => Some(self.finite("aircraft.launch_kinetic_energy[ft-lbf]", e)?),
+            None => None,
+        };
+
+        let s = &raw.simulation;
+        let time_step = match s.time_step {
+            Some(dt) => Some(self.positive("simulation.time_step[sec]", dt)?),
+            None => None,
+        };
+        let total_time = match s.total_time {
+            Some(t) => Some(self.positive("simulation.total_time[sec]", t)?),
+            None => None,
+        };
+        let ground_altitude = match s.ground_altitude {
+            Some(h) => self.finite("simulation.ground_altitude[ft]", h)?,
+            None => 0.0,
+        };
+
+        let initial = match &raw.initial {
+            None => None,
+            Some(i) => {
+                let st = &i.state;
+                let checks = [
+                    ("initial.airspeed[ft/s]", i.airspeed),
+                    ("initial.altitude[ft]", i.altitude),
+                    ("initial.heading[deg]", i.heading),
+                    ("initial.state.elevation_angle[deg]", st.elevation_angle),
+                    ("initial.state.bank_angle[deg]", st.bank_angle),
+                    ("initial.state.alpha[deg]", st.alpha),
+                    ("initial.state.beta[deg]", st.beta),
+                    ("initial.state.p[deg/s]", st.p),
+                    ("initial.state.q[deg/s]", st.q),
+                    ("initial.state.r[deg/s]", st.r),
+                ];
+                for (p, v) in checks {
+                    self.finite(p, v)?;
+                }
+                self.positive("initial.airspeed[ft/s]", i.airspeed)?;
+                Some(InitialState {
+                    airspeed: i.airspeed,
+                    altitude: i.altitude,
+                    heading: i.heading.to_radians(),
+                    elevation: st.elevation_angle.to_radians(),
+                    bank: st.bank_angle.to_radians(),
+                    alpha: st.alpha.to_radians(),
+                    beta: st.beta.to_radians(),
+                    p: st.p.to_radians(),
+                    q: st.q.to_radians(),
+                    r: st.r.to_radians(),
+                })
+            }
+        };
+
+        let analysis_density = match raw.analysis.as_ref().and_then(|a| a.density) {
+            Some(rho) => Some(self.positive("analysis.density[slugs/ft^3]", rho)?),
+            None => None,
+        };
+
+        let aero = self.aero(&raw.aerodynamics)?;
+        let r = &raw.aerodynamics;
+        let control_derivatives: Vec<(String, f64)> = [
+            ("aerodynamics.CL.de", r.cl.de),
+            ("aerodynamics.CD.de", r.cd.de),
+            ("aerodynamics.CD.Lde", r.cd.lde),
+            ("aerodynamics.CD.de2", r.cd.de2),
+            ("aerodynamics.Cm.de", r.cm.de),
+            ("aerodynamics.CS.da", r.cs.da),
+            ("aerodynamics.CS.dr", r.cs.dr),
+            ("aerodynamics.Cl.da", r.roll.da),
+            ("aerodynamics.Cl.dr", r.roll.dr),
+            ("aerodynamics.Cn.da", r.cn.da),
+            ("aerodynamics.Cn.Lda", r.cn.lda),
+            ("aerodynamics.Cn.dr", r.cn.dr),
+        ]
+        .into_iter()
+        .map(|(p, v)| self.finite(p, v).map(|v| (p.to_string(), v)))
+        .collect::<Result<_>>()?;
+        Ok(Glider {
+            name: a.name.clone().unwrap_or_else(|| {
+                self.file
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| "glider".into())
+            }),
+            file: self.file.clone(),
+            source_text: text.to_string(),
+            wing_area,
+            wing_span,
+            mass,
+            aero,
+            simulation: SimulationSettings {
+                time_step,
+                total_time,
+                constant_density: s.constant_density,
+                ground_altitude,
+                ground_altitude_given: s.ground_altitude.is_some(),
+            },
+            initial,
+            analysis_density,
+            launch_energy,
+            control_derivatives,
+        })
+    }
+
+    fn aero(&self, r: &RawAerodynamics) -> Result<AeroModel> {
+        // Every coefficient must be finite; list them with their JSON paths.
+        let list: [(&str, f64); 31] = [
+            ("aerodynamics.gust_magnitude[ft/s]", r.gust_magnitude),
+            ("aerodynamics.CL.0", r.cl.zero),
+            ("aerodynamics.CL.alpha", r.cl.alpha),
+            ("aerodynamics.CL.alpha_hat", r.cl.alpha_hat),
+            ("aerodynamics.CL.qbar", r.cl.qbar),
+            ("aerodynamics.CS.beta", r.cs.beta),
+            ("aerodynamics.CS.pbar", r.cs.pbar),
+            ("aerodynamics.CS.Lpbar", r.cs.lpbar),
+            ("aerodynamics.CS.rbar", r.cs.rbar),
+            ("aerodynamics.CD.L0", r.cd.l0),
+            ("aerodynamics.CD.L", r.cd.l),
+            ("aerodynamics.CD.L2", r.cd.l2),
+            ("aerodynamics.CD.S2", r.cd.s2),
+            ("aerodynamics.CD.qbar", r.cd.qbar),
+            ("aerodynamics.CD.Lqbar", r.cd.lqbar),
+            ("aerodynamics.CD.L2qbar", r.cd.l2qbar),
+            ("aerodynamics.Cl.beta", r.roll.beta),
+            ("aerodynamics.Cl.pbar", r.roll.pbar),
+            ("aerodynamics.Cl.rbar", r.roll.rbar),
+            ("aerodynamics.Cl.Lrbar", r.roll.lrbar),
+            ("aerodynamics.Cm.0", r.cm.zero),
+            ("aerodynamics.Cm.alpha", r.cm.alpha),
+            ("aerodynamics.Cm.alpha_hat", r.cm.alpha_hat),
+            ("aerodynamics.Cm.qbar", r.cm.qbar),
+            ("aerodynamics.Cn.beta", r.cn.beta),
+            ("aerodynamics.Cn.pbar", r.cn.pbar),
+            ("aerodynamics.Cn.Lpbar", r.cn.lpbar),
+            ("aerodynamics.Cn.rbar", r.cn.rbar),
+            (
+                "aerodynamics.stall.alpha_blend[deg]",
+                r.stall.alpha_blend.unwrap_or(0.0),
+            ),
+            (
+                "aerodynamics.stall.blending_factor",
+                r.stall.blending_factor.unwrap_or(0.0),
+            ),
+            (
+                "aerodynamics.ground_effect.taper_ratio",
+                r.ground_effect.taper_ratio.unwrap_or(1.0),
+            ),
+        ];
+        for (p, v) in list {
+            self.finite(p, v)?;
+        }
+        if r.gust_magnitude < 0.0 {
+            return Err(self.err(
+                "aerodynamics.gust_magnitude[ft/s]",
+                format!("must not be negative, got {}", r.gust_magnitude),
+            ));
+        }
+        let stall = match (r.stall.alpha_blend, r.stall.blending_factor) {
+            (Some(ab), Some(m)) => {
+                self.positive("aerodynamics.stall.alpha_blend[deg]", ab)?;
+                self.positive("aerodynamics.stall.blending_factor", m)?;
+                Some(Stall {
+                    alpha_blend: ab.to_radians(),
+                    blending_factor: m,
+                })
+            }
+            (None, _) if r.stall.use_stall_model => {
+                return Err(self.err(
+                    "aerodynamics.stall.alpha_blend[deg]",
+                    "missing: required when use_stall_model is true",
+                ))
+            }
+            (_, None) if r.stall.use_stall_model => {
+                return Err(self.err(
+                    "aerodynamics.stall.blending_factor",
+                    "missing: required when use_stall_model is true",
+                ))
+            }
+            _ => None,
+        };
+        let ground_effect = if r.ground_effect.use_ground_effect {
+            let taper = r.ground_effect.taper_ratio.unwrap_or(1.0);
+            if taper < 0.0 {
+                return Err(self.err(
+                    "aerodynamics.ground_effect.taper_ratio",
+                    format!("must not be negative, got {taper}"),
+                ));
+            }
+            Some(GroundEffect { taper_ratio: taper })
+        } else {
+            None
+        };
+        Ok(AeroModel {
+            lift: LiftCoefficients {
+                cl0: r.cl.zero,
+                alpha: r.cl.alpha,
+                alpha_hat: r.cl.alpha_hat,
+                qbar: r.cl.qbar,
+            },
+            side: SideCoefficients {
+                beta: r.cs.beta,
+                pbar: r.cs.pbar,
+                lpbar: r.cs.lpbar,
+                rbar: r.cs.rbar,
+            },
+            drag: DragCoefficients {
+                l0: r.cd.l0,
+                l: r.cd.l,
+                l2: r.cd.l2,
+                s2: r.cd.s2,
+                qbar: r.cd.qbar,
+                lqbar: r.cd.lqbar,
+                l2qbar: r.cd.l2qbar,
+            },
+            roll: RollCoefficients {
+                beta: r.roll.beta,
+                pbar: r.roll.pbar,
+                rbar: r.roll.rbar,
+                lrbar: r.roll.lrbar,
+            },
+            pitch: PitchCoefficients {
+                cm0: r.cm.zero,
+                alpha: r.cm.alpha,
+                alpha_hat: r.cm.alpha_hat,
+                qbar: r.cm.qbar,
+            },
+            yaw: YawCoefficients {
+                beta: r.cn.beta,
+                pbar: r.cn.pbar,
+                lpbar: r.cn.lpbar,
+                rbar: r.cn.rbar,
+            },
+            stall,
+            use_stall: r.stall.use_stall_model,
+            ground_effect,
+            gust_magnitude: r.gust_magnitude,
+        })
+    }
+}

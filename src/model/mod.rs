@@ -1,0 +1,24 @@
+//! The glider and the air it flies in: the course JSON file, the aircraft it describes, the
+//! aerodynamic model of handout Eqs. 11-17, the atmosphere and wind fields. Depends on nothing
+//! but [`crate::error`].
+
+pub(crate) mod aerodynamics;
+pub(crate) mod aircraft;
+pub(crate) mod atmosphere;
+pub(crate) mod input;
+pub(crate) mod steady;
+pub(crate) mod wind;
+
+pub use aerodynamics::{
+    force_coefficients, AeroModel, AeroSwitches, Coefficients, DragCoefficients, Flow,
+    FlowDirection, GroundEffect, LiftCoefficients, Loads, PitchCoefficients, RollCoefficients,
+    SideCoefficients, Stall, YawCoefficients, GROUND_EFFECT_SOURCE,
+};
+pub use aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
+pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_DENSITY_5000FT};
+pub use input::{load, parse};
+pub use steady::steady_airspeed;
+pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};
+
+/// Standard gravity used by the course handout (Eq. 2) [ft/s^2].
+pub const G_STANDARD: f64 = 32.174;

@@ -1,0 +1,348 @@
+//! Flying a glider from a start state to ground contact, and scoring the flight.
+
+use serde::Serialize;
+
+use crate::error::{Error, Parameter, Result};
+use crate::model::aerodynamics::{AeroSwitches, GROUND_EFFECT_SOURCE};
+use crate::model::aircraft::{Glider, InitialState};
+use crate::model::atmosphere::{Atmosphere, HANDOUT_DENSITY_5000FT};
+use crate::sim::dynamics::{idx, initial_state, RigidBody, State};
+use crate::sim::integration::{integrate_with_breaks, Event, Method, Solution, Stats, Termination};
+use crate::sim::launch::{check_energy, launch_state, LaunchEnergy};
+
+/// Default rtol and atol of the adaptive integrators: on the baseline competition flight
+/// Dop853 at 1e-9 gives the range within 1e-8 ft of its 1e-12 solution.
+pub const DEFAULT_TOLERANCE: f64 = 1e-9;
+
+/// Default time limit when the file gives none [s].
+pub const DEFAULT_TIME_LIMIT: f64 = 600.0;
+
+/// Density model requested for a flight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DensityChoice {
+    /// Whatever the file's `simulation.constant_density` says.
+    FromFile,
+    /// The 1976 standard atmosphere.
+    Standard,
+    /// Constant: the file's analysis density, else the handout's 5,000 ft value.
+    Constant,
+    /// Constant at this density [slug/ft^3].
+    Given(f64),
+}
+
+/// Options of one flight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightOptions {
+    pub method: Method,
+    /// Gravity [ft/s^2].
+    pub gravity: f64,
+    pub density: DensityChoice,
+    /// Apply the stall model when the file asks for it.
+    pub stall: bool,
+    /// Apply ground effect when the file asks for it.
+    pub ground_effect: bool,
+    /// Time limit [s]; `None` uses the file's `total_time[sec]` or [`DEFAULT_TIME_LIMIT`].
+    pub time_limit: Option<f64>,
+}
+
+impl Default for FlightOptions {
+    fn default() -> Self {
+        FlightOptions {
+            method: Method::Dop853 {
+                rtol: DEFAULT_TOLERANCE,
+                atol: DEFAULT_TOLERANCE,
+            },
+            gravity: crate::model::G_STANDARD,
+            density: DensityChoice::FromFile,
+            stall: true,
+            ground_effect: true,
+            time_limit: None,
+        }
+    }
+}
+
+impl FlightOptions {
+    /// Refuse options no flight can use: gravity or a given density that is not positive
+    /// and finite, a time limit that is not positive.
+    pub fn validate(&self) -> Result<()> {
+        let positive = |x: f64| x.is_finite() && x > 0.0;
+        if !positive(self.gravity) {
+            return Err(Error::out_of_range(
+                Parameter::Gravity,
+                self.gravity,
+                "must be positive",
+            ));
+        }
+        if let DensityChoice::Given(rho) = self.density {
+            if !positive(rho) {
+                return Err(Error::out_of_range(
+                    Parameter::Density,
+                    rho,
+                    "must be positive",
+                ));
+            }
+        }
+        if let Some(t) = self.time_limit {
+            if !positive(t) {
+                return Err(Error::out_of_range(
+                    Parameter::TimeLimit,
+                    t,
+                    "must be positive",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The atmosphere a flight of `glider` uses under `choice`; constant density is the
+/// file's analysis density, else the handout's 5,000 ft value.
+pub fn atmosphere_for(glider: &Glider, choice: DensityChoice) -> Atmosphere {
+    let constant = match choice {
+        DensityChoice::FromFile => glider.simulation.constant_density,
+        DensityChoice::Standard => false,
+        DensityChoice::Constant => true,
+        DensityChoice::Given(rho) => return Atmosphere::Constant(rho),
+    };
+    if constant {
+        Atmosphere::Constant(glider.analysis_density.unwrap_or(HANDOUT_DENSITY_5000FT))
+    } else {
+        Atmosphere::Standard
+    }
+}
+
+/// Build the rigid-body model of a glider for these options.
+pub fn rigid_body(glider: &Glider, opts: &FlightOptions) -> RigidBody {
+    RigidBody::new(
+        glider,
+        opts.gravity,
+        atmosphere_for(glider, opts.density),
+        AeroSwitches {
+            stall: opts.stall,
+            ground_effect: opts.ground_effect,
+        },
+    )
+}
+
+/// Ground contact: the CG height above the ground, h = -z - ground altitude.
+pub struct GroundContact {
+    pub ground_altitude: f64,
+}
+
+impl Event for GroundContact {
+    fn value(&self, y: &State) -> f64 {
+        -y[idx::Z] - self.ground_altitude
+    }
+    fn rate(&self, _y: &State, dy: &State) -> f64 {
+        -dy[idx::Z]
+    }
+    fn tolerance(&self) -> f64 {
+        1e-10
+    }
+}
+
+/// A finished flight.
+#[derive(Debug, Clone)]
+pub struct Flight {
+    pub solution: Solution,
+    pub model: RigidBody,
+    pub start: InitialState,
+    /// The integrator that flew it.
+    pub method: Method,
+    /// Notes for the user about the models applied (ground effect source, gusts).
+    pub notes: Vec<String>,
+}
+
+/// Scored result of a flight (the `--json` output of `fly`).
+#[derive(Debug, Clone, Serialize)]
+pub struct FlightSummary {
+    pub name: String,
+    /// Horizontal distance from launch to ground contact [ft].
+    pub range_ft: f64,
+    pub downrange_ft: f64,
+    pub crossrange_ft: f64,
+    pub flight_time_s: f64,
+    pub launch_energy_ft_lbf: Option<f64>,
+    pub launch_energy_source: Option<crate::sim::launch::EnergySource>,
+    pub launch_airspeed_ft_s: f64,
+    pub max_height_agl_ft: f64,
+    pub min_airspeed_ft_s: f64,
+    pub max_alpha_deg: f64,
+    /// Whether |alpha| passed the stall blend angle at any integrator step.
+    pub stalled: bool,
+    pub touchdown_airspeed_ft_s: f64,
+    pub steps: u64,
+    pub rhs_evaluations: u64,
+    pub integrator: String,
+    pub density_model: String,
+    pub stall_model: bool,
+    pub ground_effect: Option<String>,
+    pub gust_magnitude_ft_s: f64,
+    pub gusts_applied: bool,
+    pub scored: bool,
+    pub notes: Vec<String>,
+}
+
+/// The time limit of a flight [s]: the options', else the file's `total_time[sec]`, else
+/// [`DEFAULT_TIME_LIMIT`].
+pub fn time_limit(glider: &Glider, opts: &FlightOptions) -> f64 {
+    opts.time_limit
+        .or(glider.simulation.total_time)
+        .unwrap_or(DEFAULT_TIME_LIMIT)
+}
+
+/// The scored competition flight at a launch energy: the rule check on the energy, the start
+/// of [`crate::sim::launch::launch_state`] (50 ft, 0 deg alpha and elevation, V from Eq. 2),
+/// the flight to ground contact in calm air, and its summary.
+pub fn competition_flight(
+    glider: &Glider,
+    energy: impl Into<LaunchEnergy>,
+    opts: &FlightOptions,
+) -> Result<(Flight, FlightSummary)> {
+    let energy = energy.into();
+    check_energy(energy.energy)
+        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy.energy, reason))?;
+    let start = launch_state(glider, energy.energy, opts.gravity);
+    let flight = fly(glider, &start, opts)?;
+    let summary = flight.summary(glider, Some(energy));
+    Ok((flight, summary))
+}
+
+/// Fly from `start` to ground contact in calm air.
+pub fn fly(glider: &Glider, start: &InitialState, opts: &FlightOptions) -> Result<Flight> {
+    fly_in_wind(glider, start, opts, None)
+}
+
+/// Fly from `start` to ground contact through a wind field (gusts), if one is given.
+pub fn fly_in_wind(
+    glider: &Glider,
+    start: &InitialState,
+    opts: &FlightOptions,
+    wind: Option<std::sync::Arc<dyn crate::model::wind::Wind>>,
+) -> Result<Flight> {
+    opts.validate()?;
+    let gusty = wind.is_some();
+    let model = rigid_body(glider, opts).with_wind(wind);
+    let limit = time_limit(glider, opts);
+    let event = GroundContact {
+        ground_altitude: glider.simulation.ground_altitude,
+    };
+    let y0 = initial_state(start);
+    if event.value(&y0) <= 0.0 {
+        return Err(Error::Invalid(format!(
+            "start altitude {} ft is not above the ground altitude {} ft",
+            start.altitude, glider.simulation.ground_altitude
+        )));
+    }
+    let f = |t: f64, y: &State| model.derivative(t, y);
+    let breaks = model
+        .wind
+        .as_ref()
+        .map(|w| w.breakpoints())
+        .unwrap_or_default();
+    let solution = integrate_with_breaks(&f, y0, 0.0, limit, opts.method, &event, &breaks)?;
+    if solution.termination == Termination::TimeLimit {
+        let (_, y) = solution.trajectory.last();
+        return Err(Error::TimeLimit {
+            limit,
+            height_agl: event.value(&y),
+        });
+    }
+    let mut notes = Vec::new();
+    if glider.aero.ground_effect.is_some() {
+        notes.push(if opts.ground_effect {
+            format!("ground effect: {GROUND_EFFECT_SOURCE}")
+        } else {
+            "ground effect: requested by the file, switched off for this run".into()
+        });
+    }
+    if glider.aero.gust_magnitude > 0.0 && !gusty {
+        notes.push(format!(
+            "gusts: the file's gust_magnitude of {} ft/s is not applied (calm air, so the scored flight is reproducible)",
+            glider.aero.gust_magnitude
+        ));
+    }
+    Ok(Flight {
+        solution,
+        model,
+        start: start.clone(),
+        method: opts.method,
+        notes,
+    })
+}
+
+impl Flight {
+    /// Summarize and score the flight.
+    pub fn summary(
+        &self,
+        glider: &Glider,
+        energy: Option<crate::sim::launch::LaunchEnergy>,
+    ) -> FlightSummary {
+        let traj = &self.solution.trajectory;
+        let ground = glider.simulation.ground_altitude;
+        let (t_end, y_end) = traj.last();
+        let (x0, y0) = (traj.states[0][idx::X], traj.states[0][idx::Y]);
+        let down = y_end[idx::X] - x0;
+        let cross = y_end[idx::Y] - y0;
+        // Airspeed and alpha from the model's own evaluation (air-relative in wind), the
+        // same numbers the log samples and events use.
+        let stall_angle = glider.aero.stall.map(|s| s.alpha_blend);
+        let mut max_h = f64::NEG_INFINITY;
+        let mut min_v = f64::INFINITY;
+        let mut max_alpha = f64::NEG_INFINITY;
+        let mut stalled = false;
+        let mut v_end = f64::NAN;
+        for (&t, s) in traj.times.iter().zip(&traj.states) {
+            let e = self.model.evaluate(t, s);
+            max_h = max_h.max(-s[idx::Z] - ground);
+            min_v = min_v.min(e.airspeed);
+            max_alpha = max_alpha.max(e.flow.alpha);
+            stalled |= stall_angle.is_some_and(|ab| e.flow.alpha.abs() > ab);
+            v_end = e.airspeed;
+        }
+        let Stats {
+            steps,
+            rhs_evaluations,
+            ..
+        } = self.solution.stats;
+        FlightSummary {
+            name: glider.name.clone(),
+            range_ft: down.hypot(cross),
+            downrange_ft: down,
+            crossrange_ft: cross,
+            flight_time_s: t_end,
+            launch_energy_ft_lbf: energy.map(|e| e.energy),
+            launch_energy_source: energy.map(|e| e.source),
+            launch_airspeed_ft_s: self.start.airspeed,
+            max_height_agl_ft: max_h,
+            min_airspeed_ft_s: min_v,
+            max_alpha_deg: max_alpha.to_degrees(),
+            stalled,
+            touchdown_airspeed_ft_s: v_end,
+            steps,
+            rhs_evaluations,
+            integrator: describe_method(&self.method),
+            density_model: match self.model.atmosphere {
+                Atmosphere::Standard => "1976 standard atmosphere".into(),
+                Atmosphere::Constant(rho) => format!("constant {rho} slug/ft^3"),
+            },
+            stall_model: self.model.switches.stall && glider.aero.use_stall,
+            ground_effect: (self.model.switches.ground_effect
+                && glider.aero.ground_effect.is_some())
+            .then(|| GROUND_EFFECT_SOURCE.to_string()),
+            gust_magnitude_ft_s: glider.aero.gust_magnitude,
+            gusts_applied: self.model.wind.is_some(),
+            scored: energy.is_some(),
+            notes: self.notes.clone(),
+        }
+    }
+}
+
+/// "dop853 (rtol 1e-10, atol 1e-10)" and the like.
+pub fn describe_method(m: &Method) -> String {
+    match m {
+        Method::Rk4 { dt } => format!("rk4 (dt {dt} s)"),
+        Method::Dopri5 { rtol, atol } => format!("dopri5 (rtol {rtol:e}, atol {atol:e})"),
+        Method::Dop853 { rtol, atol } => format!("dop853 (rtol {rtol:e}, atol {atol:e})"),
+    }
+}

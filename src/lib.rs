@@ -27,6 +27,7 @@
 //! # Ok::<(), glidersim::Error>(())
 //! ```
 
+pub mod design;
 pub mod error;
 pub mod io;
 pub mod linear;

@@ -10,7 +10,7 @@ pub(crate) mod steady;
 pub(crate) mod wind;
 
 pub use aerodynamics::{
-    force_coefficients, AeroModel, AeroSwitches, Coefficients, DragCoefficients, Flow,
+    flat_plate, force_coefficients, AeroModel, AeroSwitches, Coefficients, DragCoefficients, Flow,
     FlowDirection, GroundEffect, LiftCoefficients, Loads, PitchCoefficients, RollCoefficients,
     SideCoefficients, Stall, YawCoefficients, GROUND_EFFECT_SOURCE,
 };
@@ -19,6 +19,9 @@ pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_D
 pub use input::{load, parse};
 pub use steady::steady_airspeed;
 pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};
+
+/// Launch platform height above the ground [ft] (handout Section I.C).
+pub const PLATFORM_HEIGHT: f64 = 50.0;
 
 /// Standard gravity used by the course handout (Eq. 2) [ft/s^2].
 pub const G_STANDARD: f64 = 32.174;

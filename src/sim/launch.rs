@@ -3,8 +3,7 @@
 use crate::error::{Error, Parameter, Result};
 use crate::model::aircraft::{Glider, InitialState};
 
-/// Launch platform height above the ground [ft].
-pub const PLATFORM_HEIGHT: f64 = 50.0;
+pub use crate::model::PLATFORM_HEIGHT;
 /// Rule maximum of the launch kinetic energy [ft lbf].
 pub const MAX_LAUNCH_ENERGY: f64 = 20.0;
 

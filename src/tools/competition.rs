@@ -169,11 +169,40 @@ fn score_one(path: &Path, opts: &FlightOptions) -> Entry {
         launch_airspeed_ft_s: None,
         rules,
     };
-    let glider = match crate::model::input::load(path) {
-        Ok(g) => g,
-        Err(e) => return dq(stem, format!("unreadable file: {e}"), Vec::new()),
+    // A design file is converted in memory, and its geometry decides the rules a course file
+    // leaves unchecked.
+    let design = std::fs::read_to_string(path)
+        .ok()
+        .filter(|t| crate::design::is_design(t))
+        .map(|t| crate::design::parse_design(&t, path));
+    let (glider, design_rules) = match design {
+        Some(Ok(d)) => match crate::design::derive(&d).and_then(|r| {
+            let g = crate::model::parse(&r.course_json.to_string(), path)?;
+            Ok((g, r.rules))
+        }) {
+            Ok((g, rules)) => (g, Some(rules)),
+            Err(e) => return dq(stem, format!("unusable design: {e}"), Vec::new()),
+        },
+        Some(Err(e)) => return dq(stem, format!("unreadable file: {e}"), Vec::new()),
+        None => match crate::model::input::load(path) {
+            Ok(g) => (g, None),
+            Err(e) => return dq(stem, format!("unreadable file: {e}"), Vec::new()),
+        },
     };
-    let rules = rule_checks(&glider);
+    let mut rules = rule_checks(&glider);
+    if let Some(design_rules) = design_rules {
+        // The geometric rules replace what the course file could not check.
+        rules.retain(|r| r.status != Status::Unchecked && !r.rule.contains("9 ft^2"));
+        rules.extend(design_rules.into_iter().map(|r| RuleCheck {
+            rule: r.rule,
+            status: if r.passed {
+                Status::Passed
+            } else {
+                Status::Failed
+            },
+            reason: format!("{} (margin {:.4} {})", r.detail, r.margin, r.unit),
+        }));
+    }
     if let Some(failed) = rules.iter().find(|r| r.status == Status::Failed) {
         return dq(
             glider.name.clone(),

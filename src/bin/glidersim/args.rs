@@ -190,6 +190,21 @@ pub enum Command {
         #[arg(short, long)]
         json: bool,
     },
+    /// A glider from geometry and materials: mass properties, rule checks, derivatives, and
+    /// the course JSON that fly, modes and polar read.
+    Design {
+        /// Design file (surfaces, tube, ballast, design point; see README).
+        file: PathBuf,
+        /// Write the course JSON here.
+        #[arg(short = 'o', long)]
+        output: Option<PathBuf>,
+        /// Elements per semispan of every surface in the lifting line.
+        #[arg(long, default_value_t = 20)]
+        elements: usize,
+        /// Print JSON (the report, with the course JSON inside).
+        #[arg(short, long)]
+        json: bool,
+    },
     /// Print shell completions for glidersim.
     Completions {
         /// The shell.

@@ -106,6 +106,12 @@ fn run(cli: Cli) -> Result<(), Error> {
             hist,
             json,
         } => run_montecarlo(&file, runs, seed, energy, threads, rtol.0, hist, json),
+        Command::Design {
+            file,
+            output,
+            elements,
+            json,
+        } => run_design(&file, output, elements, json),
         Command::Completions { shell } => {
             clap_complete::generate(
                 shell,
@@ -160,7 +166,7 @@ fn density_choice(
 }
 
 fn run_fly(a: FlyArgs) -> Result<(), Error> {
-    let glider = glidersim::load(&a.file)?;
+    let glider = glidersim::design::load_any(&a.file)?;
     let name = stem(&a.file, &glider.name);
     let mut logs = if a.log {
         let dir = PathBuf::from("logs");
@@ -259,7 +265,7 @@ fn run_modes(
     };
     let mut all = Vec::new();
     for f in &files {
-        let g = glidersim::load(f)?;
+        let g = glidersim::design::load_any(f)?;
         all.push(linear::analyze(&g, &opts)?);
     }
     if json {
@@ -287,7 +293,7 @@ fn run_polar(a: PolarArgs) -> Result<(), Error> {
     let mut reports = Vec::new();
     let mut ranges = Vec::new();
     for f in &a.files {
-        let g = glidersim::load(f)?;
+        let g = glidersim::design::load_any(f)?;
         let density = linear::analysis_density(&g, a.density)?;
         let opts = tools::PolarOptions {
             alpha_deg: a.alpha,
@@ -347,7 +353,7 @@ fn run_crosscheck(
         gio::create_dir(dir)?;
         gio::check_writable(&dir.join("probe.svg"))?;
     }
-    let g = glidersim::load(file)?;
+    let g = glidersim::design::load_any(file)?;
     let opts = linear::CrosscheckOptions {
         trim: match trim {
             TrimArg::Glide => sim::TrimKind::Glide,
@@ -431,7 +437,7 @@ fn run_sweep(
     if let Some(p) = &plot {
         gio::check_writable(p)?;
     }
-    let g = glidersim::load(file)?;
+    let g = glidersim::design::load_any(file)?;
     let sw = tools::sweep(&g, energy, tol, &FlightOptions::default())?;
     if json {
         println!("{}", to_json(&sw));
@@ -458,7 +464,7 @@ fn run_montecarlo(
     if let Some(p) = &hist {
         gio::check_writable(p)?;
     }
-    let g = glidersim::load(file)?;
+    let g = glidersim::design::load_any(file)?;
     let e = sim::resolve_energy(energy, &g)?;
     let bar = indicatif::ProgressBar::new(runs as u64);
     if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} flights {eta}")
@@ -497,4 +503,49 @@ fn run_montecarlo(
         gio::write_atomic(p, svg.as_bytes())?;
     }
     Ok(())
+}
+
+fn run_design(
+    file: &Path,
+    output: Option<PathBuf>,
+    elements: usize,
+    json: bool,
+) -> Result<(), Error> {
+    if let Some(p) = &output {
+        gio::check_writable(p)?;
+    }
+    let d = glidersim::design::load_design(file)?;
+    let options = glidersim::design::LiftingLineOptions {
+        elements_per_semispan: elements,
+        ..Default::default()
+    };
+    let report = glidersim::design::derive_with(&d, options)?;
+    if let Some(p) = &output {
+        let text = serde_json::to_string_pretty(&report.course_json).expect("JSON serializes");
+        gio::write_atomic(p, format!("{text}\n").as_bytes())?;
+    }
+    if json {
+        println!("{}", to_json(&report));
+    } else {
+        render::design(&report);
+        if let Some(p) = &output {
+            println!("  course JSON written to {}", p.display());
+        }
+    }
+    let broken: Vec<&str> = report
+        .rules
+        .iter()
+        .filter(|r| !r.passed)
+        .map(|r| r.rule.as_str())
+        .collect();
+    if broken.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::Invalid(format!(
+            "{}: the design breaks {} rule(s): {}",
+            file.display(),
+            broken.len(),
+            broken.join("; ")
+        )))
+    }
 }

@@ -126,3 +126,71 @@ pub fn montecarlo(mc: &MonteCarlo, runs: usize, seed: u64) {
     }
     println!("  stalled in {:.1}% of the flights", 100.0 * mc.stall_share);
 }
+
+pub fn design(r: &glidersim::design::DesignReport) {
+    println!("glidersim design: {} ({})", r.name, r.file);
+    println!("  mass properties (about each part's CG; total about the aircraft CG; course sign of products)");
+    println!("    part                  weight [lbf]   CG x, y, z [ft]              Ixx        Iyy        Izz        Ixz [slug ft^2]");
+    for p in r.parts.iter().chain(std::iter::once(&r.total)) {
+        println!(
+            "    {:<20} {:>12.6}   ({:>8.4}, {:>7.4}, {:>7.4})   {:>10.6} {:>10.6} {:>10.6} {:>10.6}",
+            p.name, p.weight_lbf, p.cg_ft[0], p.cg_ft[1], p.cg_ft[2], p.ixx_slug_ft2, p.iyy_slug_ft2,
+            p.izz_slug_ft2, p.ixz_slug_ft2
+        );
+    }
+    println!("  rules");
+    for x in &r.rules {
+        println!(
+            "    {} {}: {} (margin {:.4} {})",
+            if x.passed { "pass" } else { "FAIL" },
+            x.rule,
+            x.detail,
+            x.margin,
+            x.unit
+        );
+    }
+    println!(
+        "  design state: alpha 0, V {:.4} ft/s, CL {:.5}, density {} slug/ft^3; reference S {} ft^2, b {} ft, c {:.4} ft",
+        r.design_airspeed_ft_s, r.design_cl, r.density_slug_ft3, r.reference_area_ft2, r.reference_span_ft, r.reference_chord_ft
+    );
+    println!(
+        "  lifting line: {} horseshoe elements (cosine-clustered), constrained wake",
+        r.elements
+    );
+    let d = &r.derivatives;
+    println!("  derivatives (per rad; rates per pbar, qbar, rbar)");
+    for (k, v) in [
+        ("CL0", d.cl0),
+        ("CL_alpha", d.cl_alpha),
+        ("CL_qbar", d.cl_qbar),
+        ("CL_alphahat", d.cl_alpha_hat),
+        ("CS_beta", d.cs_beta),
+        ("CS_pbar", d.cs_pbar),
+        ("CS_Lpbar", d.cs_lpbar),
+        ("CS_rbar", d.cs_rbar),
+        ("CD_L0 (with cylinders)", d.cd_l0),
+        ("CD_L", d.cd_l),
+        ("CD_L2", d.cd_l2),
+        ("CD_S2", d.cd_s2),
+        ("CD_qbar", d.cd_qbar),
+        ("CD_Lqbar", d.cd_lqbar),
+        ("CD_L2qbar", d.cd_l2qbar),
+        ("Cl_beta", d.croll_beta),
+        ("Cl_pbar", d.croll_pbar),
+        ("Cl_rbar", d.croll_rbar),
+        ("Cl_Lrbar", d.croll_lrbar),
+        ("Cm0", d.cm0),
+        ("Cm_alpha", d.cm_alpha),
+        ("Cm_qbar", d.cm_qbar),
+        ("Cm_alphahat", d.cm_alpha_hat),
+        ("Cn_beta", d.cn_beta),
+        ("Cn_pbar", d.cn_pbar),
+        ("Cn_Lpbar", d.cn_lpbar),
+        ("Cn_rbar", d.cn_rbar),
+        ("cylinder Delta CD0", d.cylinder_cd0),
+        ("stall blend angle [deg]", d.alpha_blend_deg),
+        ("static margin", d.static_margin),
+    ] {
+        println!("    {k:<24} {v:>12.6}");
+    }
+}

@@ -1,0 +1,37 @@
+//! Design: from geometry and materials to the course JSON. The design file, mass properties
+//! by the closed forms of Moulton & Hunsaker, the competition's geometric rules, and the
+//! aerodynamic derivatives by a numerical lifting line (Phillips & Snyder). Depends on
+//! [`crate::model`] only: what it produces is a [`crate::Glider`] like any read from a file.
+
+pub(crate) mod derive;
+pub(crate) mod file;
+pub mod geometry;
+pub mod lifting_line;
+pub mod mass;
+pub(crate) mod rules;
+
+pub use derive::{
+    cylinder_drag, derive, derive_with, mass_properties, to_glider, DerivativeSet, DesignReport,
+    PartReport,
+};
+pub use file::{is_design, load_design, parse_design, Design, DesignPoint};
+pub use geometry::{Airfoil, AirfoilData, Section, Side, Surface};
+pub use lifting_line::{
+    FlightCondition, Ground, LiftingLine, LiftingLineError, LiftingLineOptions, Reference,
+    WakeModel,
+};
+pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};
+pub use rules::{check_rules, planform_area, DesignRule, FOAM_SHEET_AREA, MAX_TUBE_LENGTH};
+
+/// Read a glider from a course file or a design file (converted in memory).
+pub fn load_any(path: &std::path::Path) -> crate::Result<crate::Glider> {
+    let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
+        file: path.to_path_buf(),
+        source,
+    })?;
+    if is_design(&text) {
+        to_glider(&parse_design(&text, path)?)
+    } else {
+        crate::model::parse(&text, path)
+    }
+}

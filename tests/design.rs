@@ -1,0 +1,236 @@
+//! `glidersim design`: the baseline as a design against the course file it should reproduce,
+//! and designs that break each rule.
+
+mod common;
+
+use std::path::Path;
+
+use glidersim::design::{derive, load_design, parse_design, to_glider};
+use glidersim::linear::{analyze, ModesOptions};
+use glidersim::sim::competition_flight;
+use glidersim::FlightOptions;
+use serde_json::Value;
+
+fn baseline_design() -> Value {
+    let text =
+        std::fs::read_to_string(common::repo().join("scenarios/baseline-design.json")).unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+#[test]
+fn baseline_design_mass_matches_the_course_file() {
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let r = derive(&d).unwrap();
+    // baseline.json (MachUp 6): weight 1.100913202 lbf, Ixx 0.0707756, Iyy 0.05264092,
+    // Izz 0.11945926, Ixz 0.00227187 slug ft^2.
+    let rel = |a: f64, b: f64| ((a - b) / b).abs();
+    assert!(
+        rel(r.total.weight_lbf, 1.100913202) < 1e-5,
+        "{}",
+        r.total.weight_lbf
+    );
+    assert!(rel(r.total.ixx_slug_ft2, 0.0707756) < 1e-4);
+    assert!(rel(r.total.iyy_slug_ft2, 0.05264092) < 1e-4);
+    assert!(rel(r.total.izz_slug_ft2, 0.11945926) < 1e-4);
+    assert!(rel(r.total.ixz_slug_ft2, 0.00227187) < 1e-4);
+    // Hand computation of each part (g = 32.174): foam wing m = rho b t c^2 u0 with
+    // u0 = 0.68508, tube and washer rho pi (ro^2 - ri^2) L.
+    let g = 32.174;
+    let pi = std::f64::consts::PI;
+    let wing = |b: f64, c: f64| 0.025 * b * 0.12 * c * c * 0.68508 * g;
+    let hand = [
+        ("main wing", wing(9.0, 0.75)),
+        ("horizontal tail", wing(2.0, 0.75)),
+        ("vertical tail", wing(1.0, 0.75)),
+        (
+            "tube",
+            0.75 * pi * ((0.375f64 / 12.0).powi(2) - (0.28125f64 / 12.0).powi(2)) * 6.0 * g,
+        ),
+        (
+            "ballast",
+            37.3 * pi * ((0.75f64 / 12.0).powi(2) - (0.375f64 / 12.0).powi(2)) * (0.5 / 12.0) * g,
+        ),
+    ];
+    for (name, w) in hand {
+        let p = r.parts.iter().find(|p| p.name == name).unwrap();
+        // u0 is given to 5 digits: 1e-5 relative.
+        assert!(
+            rel(p.weight_lbf, w) < 1e-5,
+            "{name}: {} vs {w}",
+            p.weight_lbf
+        );
+    }
+    // design.md section 3: CG (-0.0569, 0, -0.1387) ft.
+    assert!((r.total.cg_ft[0] + 0.0569).abs() < 5e-5 && (r.total.cg_ft[2] + 0.1387).abs() < 5e-5);
+    // Handout Eq. 9 figures of design.md section 4 at 15.948 ft/s: tube 0.001356 + ballast 0.002080.
+    assert!((r.derivatives.cylinder_cd0 - 0.003436).abs() < 2e-6);
+}
+
+#[test]
+fn derived_baseline_flies_like_the_course_file_and_has_the_same_modes() {
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let designed = to_glider(&d).unwrap();
+    let file = glidersim::load(&common::repo().join("scenarios/baseline.json")).unwrap();
+    let opts = FlightOptions::default();
+    let (_, a) = competition_flight(&designed, 8.0, &opts).unwrap();
+    let (_, b) = competition_flight(&file, 8.0, &opts).unwrap();
+    // Measured: 1348.8 ft against 1358.9 ft (0.74%), from the few-percent differences of the
+    // lifting line and MachUp 6 in CL_alpha and Cm_alpha. Bound: 1.5%.
+    assert!(
+        ((a.range_ft - b.range_ft) / b.range_ft).abs() < 0.015,
+        "{} vs {}",
+        a.range_ft,
+        b.range_ft
+    );
+    assert!(!a.stalled && !b.stalled);
+    // Names agree; the spiral's character does not: the lifting line's Cl_beta (-0.186) is 30%
+    // larger than MachUp 6's (-0.143), which makes the file's slowly divergent spiral
+    // convergent (see README).
+    let m = ModesOptions::default();
+    let (ma, mb) = (analyze(&designed, &m).unwrap(), analyze(&file, &m).unwrap());
+    for (ga, gb) in [
+        (&ma.longitudinal, &mb.longitudinal),
+        (&ma.lateral, &mb.lateral),
+    ] {
+        let names =
+            |g: &glidersim::linear::GroupReport| g.modes.iter().map(|m| m.name).collect::<Vec<_>>();
+        assert_eq!(names(ga), names(gb));
+    }
+}
+
+#[test]
+fn longitudinal_derivatives_are_near_machup() {
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let x = derive(&d).unwrap().derivatives;
+    // baseline.json (MachUp 6) values; design.md section 5 expects a few percent.
+    for (name, ours, machup, tol) in [
+        ("CL0", x.cl0, 0.632167282023632, 0.03),
+        ("CL_alpha", x.cl_alpha, 5.47271555777417, 0.05),
+        ("Cm_alpha", x.cm_alpha, -1.29421013907939, 0.08),
+        ("Cm_qbar", x.cm_qbar, -9.7225187285533, 0.03),
+        ("Cl_pbar", x.croll_pbar, -0.630845820666205, 0.03),
+        ("CD_L0", x.cd_l0, 0.01377287831078688, 0.03),
+        ("CD_L2", x.cd_l2, 0.03874104369226941, 0.05),
+    ] {
+        assert!(
+            ((ours - machup) / machup).abs() < tol,
+            "{name}: {ours} vs MachUp 6 {machup}"
+        );
+    }
+}
+
+/// Apply `edit` to the baseline design and return its rules (or the read error).
+fn with(edit: impl Fn(&mut Value)) -> Result<Vec<glidersim::design::DesignRule>, String> {
+    let mut v = baseline_design();
+    edit(&mut v);
+    let d = parse_design(&v.to_string(), Path::new("edited.json")).map_err(|e| e.to_string())?;
+    derive(&d).map(|r| r.rules).map_err(|e| e.to_string())
+}
+
+#[test]
+fn designs_that_break_a_rule_are_refused_with_the_rule_and_margin() {
+    let broken = |edit: &dyn Fn(&mut Value), rule: &str, margin: f64| {
+        let rules = with(edit).unwrap();
+        let r = rules
+            .iter()
+            .find(|r| r.rule.contains(rule))
+            .unwrap_or_else(|| panic!("no rule {rule}"));
+        assert!(!r.passed, "{rule} passed: {r:?}");
+        assert!(
+            (r.margin - margin).abs() < 1e-9,
+            "{rule}: margin {} expected {margin}",
+            r.margin
+        );
+        // Every other rule still passes: the edit breaks only this one.
+        let others: Vec<_> = rules
+            .iter()
+            .filter(|x| !x.passed && !x.rule.contains(rule))
+            .collect();
+        assert!(others.is_empty(), "{rule}: also broken {others:?}");
+    };
+    // Main-wing chord 0.8 ft: 7.2 + 1.5 + 0.75 = 9.45 ft^2, 0.45 over.
+    broken(
+        &|v| {
+            v["surfaces"][0]["sections"][0]["root_chord[ft]"] = 0.8.into();
+            v["surfaces"][0]["sections"][0]["tip_chord[ft]"] = 0.8.into();
+        },
+        "foam sheet",
+        -0.45,
+    );
+    // A 6.5 ft tube (aft end kept at the fin): 0.5 ft over.
+    broken(
+        &|v| v["tube"]["length[ft]"] = 6.5.into(),
+        "tube at most",
+        -0.5,
+    );
+    // Ballast aft face at 2.7 ft: its fore face 2.741667 passes the tube's 2.6519 end.
+    broken(
+        &|v| v["ballast"]["aft_face_x[ft]"] = 2.7.into(),
+        "ballast within",
+        2.6519 - (2.7 + 0.5 / 12.0),
+    );
+    // Horizontal tail 0.2 ft below the tube axis: it does not join the tube.
+    broken(
+        &|v| v["surfaces"][1]["root_quarter_chord[ft]"] = serde_json::json!([-1.9453, 0.0, 0.2]),
+        "horizontal tail joins",
+        1e-3 / 12.0 - 0.2,
+    );
+    // Eq. 1: a 20 ft span of 0.2 ft chord at 0.1 ft tail chords keeps the sheet but not the spar.
+    let rules = with(|v| {
+        v["surfaces"][0]["sections"][0]["span[ft]"] = 10.0.into();
+        v["surfaces"][0]["sections"][0]["root_chord[ft]"] = 0.2.into();
+        v["surfaces"][0]["sections"][0]["tip_chord[ft]"] = 0.2.into();
+        v["ballast"]["outer_diameter[ft]"] = 0.5.into();
+    })
+    .unwrap();
+    let eq1 = rules
+        .iter()
+        .find(|r| r.rule.contains("main wing: aspect-ratio"))
+        .unwrap();
+    // R_A = 20^2/4 = 100; the limit falls with the heavier ballast and the lighter wing.
+    assert!(!eq1.passed && eq1.detail.contains("R_A 100.000"), "{eq1:?}");
+}
+
+#[test]
+fn impossible_designs_name_the_field_and_the_reason() {
+    for (edit, field, reason) in [
+        (
+            Box::new(|v: &mut Value| {
+                v["surfaces"][0]["sections"][0]["airfoil"] = "NACA 4412".into()
+            }) as Box<dyn Fn(&mut Value)>,
+            "surfaces[0].sections[0].airfoil",
+            "NACA 2412 and NACA 0012 only",
+        ),
+        (
+            Box::new(|v: &mut Value| v["surfaces"][1]["sections"][0]["span[ft]"] = 0.0.into()),
+            "surfaces[1].sections[0].span[ft]",
+            "must be positive",
+        ),
+        (
+            Box::new(|v: &mut Value| v["tube"]["lenght[ft]"] = 6.0.into()),
+            "tube",
+            "unknown field",
+        ),
+        (
+            Box::new(|v: &mut Value| v["ballast"]["outer_diameter[ft]"] = (0.7 / 12.0).into()),
+            "ballast.outer_diameter[ft]",
+            "bore",
+        ),
+        (
+            Box::new(|v: &mut Value| v["surfaces"][0]["main"] = false.into()),
+            "surfaces",
+            "exactly one",
+        ),
+        (
+            Box::new(|v: &mut Value| v["design"]["CL"] = 0.6.into()),
+            "design",
+            "exactly one",
+        ),
+    ] {
+        let err = with(edit).unwrap_err();
+        assert!(
+            err.contains("edited.json") && err.contains(field) && err.contains(reason),
+            "{err}"
+        );
+    }
+}

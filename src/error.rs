@@ -45,6 +45,15 @@ pub enum Error {
     /// The integrator gave up.
     #[error("integrator failed: {0}")]
     Integrator(String),
+    /// A flight of a glider file failed: which file and which flight, then why.
+    #[error("{file}: {flight}: {source}")]
+    Flight {
+        file: PathBuf,
+        /// "competition flight at 8 ft-lbf", "free flight from the file's initial state", ...
+        flight: String,
+        #[source]
+        source: Box<Error>,
+    },
 }
 
 /// A run option of the library, by the physical quantity or setting it is.

@@ -265,7 +265,7 @@ fn killing_a_run_mid_write_leaves_no_file_under_the_final_name() {
         .arg(&path)
         .spawn()
         .unwrap();
-    let partial = dir.join(format!(".big.mcap.part{}", child.id()));
+    let partial = glidersim::io::temp_path(&path, child.id());
     let started = std::time::Instant::now();
     while !partial.exists() && started.elapsed().as_secs() < 60 {
         std::thread::sleep(std::time::Duration::from_millis(5));

@@ -9,6 +9,7 @@ pub mod geometry;
 pub mod lifting_line;
 pub mod mass;
 pub(crate) mod rules;
+pub(crate) mod steps;
 
 pub use derive::{
     cylinder_drag, derive, derive_with, mass_properties, to_glider, DerivativeSet, DesignReport,
@@ -22,6 +23,9 @@ pub use lifting_line::{
 };
 pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};
 pub use rules::{check_rules, planform_area, DesignRule, FOAM_SHEET_AREA, MAX_TUBE_LENGTH};
+pub use steps::{
+    bracketed_root, design_json, design_steps, tail_indices, StepResult, StepTargets, StepsReport,
+};
 
 /// Read a glider from a course file or a design file (converted in memory).
 pub fn load_any(path: &std::path::Path) -> crate::Result<crate::Glider> {

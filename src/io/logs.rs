@@ -1,5 +1,5 @@
-//! Logging sinks: MCAP (Foxglove) and rerun `.rrd`, both written through
-//! [`crate::io::output::write_via_temp`].
+//! Logging sinks: MCAP (Foxglove) and rerun `.rrd`, written together through an
+//! [`crate::io::output::OutputBatch`] (both or neither).
 
 use std::path::{Path, PathBuf};
 
@@ -42,8 +42,18 @@ impl LogRequest {
         }
     }
 
-    /// Refuse what cannot be done before anything is flown: an `.rrd` without rerun, an
-    /// output folder that does not exist or cannot be written.
+    /// The requested log files.
+    pub fn paths(&self) -> Vec<&Path> {
+        self.mcap
+            .iter()
+            .chain(&self.rrd)
+            .map(|p| p.as_path())
+            .collect()
+    }
+
+    /// Refuse what cannot be done before anything is flown: an `.rrd` without rerun, a
+    /// sample rate that is not positive, and outputs [`crate::io::check_outputs`] refuses
+    /// (folders, devices, links, the same file twice, a folder that cannot be written).
     pub fn check(&self) -> Result<()> {
         if self.rrd.is_some() && !RERUN_AVAILABLE {
             return Err(Error::out_of_range(
@@ -59,15 +69,27 @@ impl LogRequest {
                 "must be positive",
             ));
         }
-        for p in self.mcap.iter().chain(&self.rrd) {
-            crate::io::output::check_writable(p)?;
-        }
-        Ok(())
+        crate::io::output::check_outputs(&[], &self.paths())
     }
 }
 
-/// Sample a finished flight and write the requested logs; returns the paths written.
+/// Sample a finished flight and write the requested logs, all or none; returns the paths
+/// written.
 pub fn write_flight_logs(
+    req: &LogRequest,
+    glider: &crate::model::aircraft::Glider,
+    flight: &crate::sim::flight::Flight,
+    summary: &crate::sim::flight::FlightSummary,
+) -> Result<Vec<PathBuf>> {
+    let mut batch = crate::io::output::OutputBatch::new();
+    stage_flight_logs(&mut batch, req, glider, flight, summary)?;
+    batch.commit()
+}
+
+/// Sample a finished flight and write the requested logs into `batch` (renamed to their
+/// names when the batch is committed); returns the paths staged.
+pub fn stage_flight_logs(
+    batch: &mut crate::io::output::OutputBatch,
     req: &LogRequest,
     glider: &crate::model::aircraft::Glider,
     flight: &crate::sim::flight::Flight,
@@ -81,15 +103,15 @@ pub fn write_flight_logs(
         stall,
         summary.range_ft,
     );
-    let mut written = Vec::new();
+    let mut staged = Vec::new();
     if let Some(p) = &req.mcap {
-        super::mcap_sink::write(p, glider, &samples, &events, summary)?;
-        written.push(p.clone());
+        super::mcap_sink::write(batch, p, glider, &samples, &events, summary)?;
+        staged.push(p.clone());
     }
     #[cfg(feature = "rerun")]
     if let Some(p) = &req.rrd {
-        super::rrd_sink::write(p, glider, &samples, &events, summary)?;
-        written.push(p.clone());
+        super::rrd_sink::write(batch, p, glider, &samples, &events, summary)?;
+        staged.push(p.clone());
     }
-    Ok(written)
+    Ok(staged)
 }

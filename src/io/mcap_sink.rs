@@ -186,15 +186,16 @@ fn mcap_err(path: &Path) -> impl Fn(mcap::McapError) -> Error + '_ {
     }
 }
 
-/// Write the MCAP file of a flight.
+/// Write the MCAP file of a flight into `batch`.
 pub fn write(
+    batch: &mut crate::io::output::OutputBatch,
     path: &Path,
     glider: &Glider,
     samples: &[Sample],
     events: &[FlightEvent],
     summary: &FlightSummary,
 ) -> Result<()> {
-    crate::io::output::write_via_temp(path, |tmp| {
+    batch.write(path, |tmp| {
         let file = File::create(tmp).map_err(|source| Error::Write {
             file: path.to_path_buf(),
             reason: source.to_string(),

@@ -431,3 +431,60 @@ pub fn response_plot_svg(
     }
     Ok(svg)
 }
+
+/// An optimizer's history: the best objective and the median feasible objective (NaN points
+/// left out) against generation; `series` holds (generation, best, median).
+pub fn history_plot_svg(title: &str, series: &[(f64, f64, f64)]) -> Result<String> {
+    let finite = |v: f64| v.is_finite();
+    let ys: Vec<f64> = series
+        .iter()
+        .flat_map(|p| [p.1, p.2])
+        .filter(|v| finite(*v))
+        .collect();
+    let (y0, y1) = ys
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| (a.min(y), b.max(y)));
+    let (y0, y1) = if y0.is_finite() { (y0, y1) } else { (0.0, 1.0) };
+    let pad = 0.05 * (y1 - y0).max(1e-6);
+    let x1 = series.last().map(|p| p.0).unwrap_or(1.0).max(1.0);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 500)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..x1, (y0 - pad)..(y1 + pad))
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_desc("generation")
+            .y_desc("objective [ft]")
+            .draw()
+            .map_err(plot_err)?;
+        for (k, label) in [(0usize, "best"), (1, "median feasible")] {
+            let color = COLORS[k];
+            chart
+                .draw_series(LineSeries::new(
+                    series
+                        .iter()
+                        .map(|p| (p.0, if k == 0 { p.1 } else { p.2 }))
+                        .filter(|p| finite(p.1)),
+                    color.stroke_width(2),
+                ))
+                .map_err(plot_err)?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}

@@ -20,15 +20,16 @@ fn rr_err(path: &Path) -> impl Fn(String) -> Error + '_ {
     }
 }
 
-/// Write the `.rrd` file of a flight.
+/// Write the `.rrd` file of a flight into `batch`.
 pub fn write(
+    batch: &mut crate::io::output::OutputBatch,
     path: &Path,
     glider: &Glider,
     samples: &[Sample],
     events: &[FlightEvent],
     summary: &FlightSummary,
 ) -> Result<()> {
-    crate::io::output::write_via_temp(path, |tmp| {
+    batch.write(path, |tmp| {
         write_to(tmp, path, glider, samples, events, summary)
     })
 }

@@ -304,9 +304,35 @@ pub struct Eigenpair {
     pub vector: [Complex64; 6],
 }
 
+/// Largest entry magnitude of [A] and [B] accepted: a glider made of the course's materials has
+/// entries of order 1 to 1e3 (the baseline's largest is R_yy = 72); entries beyond this come
+/// from absurd input (a wing area of 1e-300) and make the eigensolvers iterate without end.
+pub const MAX_MATRIX_ENTRY: f64 = 1e8;
+
+fn check_magnitudes(a: &Matrix6<f64>, b: &Matrix6<f64>, what: &str) -> Result<()> {
+    for (name, m) in [("A", a), ("B", b)] {
+        for i in 0..6 {
+            for j in 0..6 {
+                let x = m[(i, j)];
+                if !(x.is_finite() && x.abs() <= MAX_MATRIX_ENTRY) {
+                    return Err(Error::Invalid(format!(
+                        "{what}: [{name}] entry ({}, {}) is {x:e}, not finite or beyond {MAX_MATRIX_ENTRY:e}: \
+                         check wing_area[ft^2], wing_span[ft], weight[lbf] and the inertias, which set it through \
+                         R_rho = 4(W/g)/(rho S l) and R_ii = 8 I/(rho S l^3)",
+                        i + 1,
+                        j + 1
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Solve A x = lambda B x with faer's QZ-based generalized eigensolver.
 /// A singular (or numerically singular) B is an error: it would give infinite eigenvalues.
 pub fn generalized_eigen(a: &Matrix6<f64>, b: &Matrix6<f64>, what: &str) -> Result<Vec<Eigenpair>> {
+    check_magnitudes(a, b, what)?;
     let sv = b.singular_values();
     let (smax, smin) = (sv.max(), sv.min());
     if !(smin > 1e-12 * smax) {

@@ -142,6 +142,10 @@ pub struct Glider {
     pub launch_energy: Option<f64>,
     /// Control derivatives (JSON path, value): not flown (no controls), checked by the rules.
     pub control_derivatives: Vec<(String, f64)>,
+    /// Things in the file that do not stop it being flown but may not be what its author
+    /// meant (an unknown key in a known block, with the closest known key). Each names the
+    /// file; the CLI prints them to stderr. They never change a result.
+    pub warnings: Vec<String>,
 }
 
 impl Glider {

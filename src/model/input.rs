@@ -3,7 +3,11 @@
 //! The raw structs mirror the file key for key (units in brackets); they are parsed
 //! once with `serde_path_to_error` so that every error names the JSON path of the
 //! offending field, then validated and converted to radians and typed values.
-//! Unknown keys are allowed; missing optional keys default to zero.
+//! A file holds exactly one JSON object (a UTF-8 byte-order mark is skipped). Missing
+//! optional keys default to zero, so a misspelt one would silently be zero: unknown keys
+//! inside the known blocks are reported as [`Glider::warnings`] with the closest known key.
+//! Unknown top-level blocks (MachUp's `tag`) and the keys the course files carry but the
+//! model does not use (control deflections of `initial.state`) are accepted silently.
 
 use std::path::{Path, PathBuf};
 
@@ -15,6 +19,16 @@ use crate::model::aerodynamics::{
     RollCoefficients, SideCoefficients, Stall, YawCoefficients,
 };
 use crate::model::aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
+use crate::model::PLATFORM_HEIGHT;
+
+/// Lowest altitude of the 1976 standard atmosphere's tables, -5 km [ft].
+const ATMOSPHERE_BOTTOM: f64 = -5_000.0 / 0.3048;
+/// Top of its seven layers, 86 km geometric [ft] (`atmosphere.rs` extends the last layer
+/// above, where it reaches 0 K a few hundred thousand ft higher).
+const ATMOSPHERE_TOP: f64 = 86_000.0 / 0.3048;
+/// Height a launch may climb above its start [ft]: a 20 ft-lbf launch turned wholly into
+/// height lifts a glider of W lbf by 20/W ft, so 950 ft covers any glider above 0.021 lbf.
+const CLIMB_ALLOWANCE: f64 = 950.0;
 
 #[derive(Debug, Deserialize)]
 struct RawFile {
@@ -259,19 +273,279 @@ pub fn load(path: &Path) -> Result<Glider> {
 
 /// Parse and validate a glider from JSON text; `file` is used in error messages.
 pub fn parse(text: &str, file: &Path) -> Result<Glider> {
-    let mut de = serde_json::Deserializer::from_str(text);
-    let raw: RawFile = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let path = e.path().to_string();
-        Error::Field {
-            file: file.to_path_buf(),
-            path,
-            reason: e.into_inner().to_string(),
+    // Editors on Windows write a byte-order mark; it is not part of the JSON.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let field = |path: &str, reason: String| Error::Field {
+        file: file.to_path_buf(),
+        path: path.to_string(),
+        reason,
+    };
+    // The first value alone, to refuse a non-object before the struct parse would accept an
+    // array by position. A syntax error is left to the struct parse, which names its path.
+    let first = serde_json::Deserializer::from_str(text)
+        .into_iter::<serde_json::Value>()
+        .next();
+    let tree = match first {
+        Some(Ok(serde_json::Value::Object(map))) => Some(map),
+        Some(Ok(other)) => {
+            return Err(field(
+                ".",
+                format!(
+                    "the file must hold one JSON object (the course layout), got {}",
+                    json_kind(&other)
+                ),
+            ))
         }
+        _ => None,
+    };
+    let mut de = serde_json::Deserializer::from_str(text);
+    let raw: RawFile = serde_path_to_error::deserialize(&mut de)
+        .map_err(|e| field(&e.path().to_string(), e.into_inner().to_string()))?;
+    de.end().map_err(|e| {
+        field(
+            ".",
+            format!("data after the end of the top-level JSON object ({e}): a file holds exactly one object"),
+        )
     })?;
-    Validator {
+    let mut glider = Validator {
         file: file.to_path_buf(),
     }
-    .build(raw, text)
+    .build(raw, text)?;
+    if let Some(tree) = tree {
+        glider.warnings = unknown_keys(&tree)
+            .into_iter()
+            .map(|w| format!("{}: {w}", file.display()))
+            .collect();
+    }
+    Ok(glider)
+}
+
+/// "an array", "a number", ...: what a JSON value is, for messages.
+fn json_kind(v: &serde_json::Value) -> &'static str {
+    use serde_json::Value;
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+/// The keys glidersim reads or knowingly ignores, by block (the dotted JSON path). A key
+/// outside its block's list is reported; the first spelling of a key is the one suggested.
+/// Control derivatives (`de`, `da`, `dr`, ...) are read for the rule checks; `initial.type`
+/// and the control deflections of `initial.state` are MachUp fields the model has no use for.
+const KNOWN_KEYS: &[(&str, &[&str])] = &[
+    (
+        "simulation",
+        &[
+            "time_step[sec]",
+            "total_time[sec]",
+            "constant_density",
+            "ground_altitude[ft]",
+        ],
+    ),
+    (
+        "aircraft",
+        &[
+            "name",
+            "wing_area[ft^2]",
+            "wing_span[ft]",
+            "weight[lbf]",
+            "Ixx[slug-ft^2]",
+            "Iyy[slug-ft^2]",
+            "Izz[slug-ft^2]",
+            "Ixy[slug-ft^2]",
+            "Ixz[slug-ft^2]",
+            "Iyz[slug-ft^2]",
+            "hx[slug-ft^2/s]",
+            "hy[slug-ft^2/s]",
+            "hz[slug-ft^2/s]",
+            "Ixx[slugs*ft^2]",
+            "Iyy[slugs*ft^2]",
+            "Izz[slugs*ft^2]",
+            "Ixy[slugs*ft^2]",
+            "Ixz[slugs*ft^2]",
+            "Iyz[slugs*ft^2]",
+            "hx[slugs*ft^2/s]",
+            "hy[slugs*ft^2/s]",
+            "hz[slugs*ft^2/s]",
+            "launch_kinetic_energy[ft-lbf]",
+        ],
+    ),
+    (
+        "initial",
+        &[
+            "airspeed[ft/s]",
+            "altitude[ft]",
+            "heading[deg]",
+            "type",
+            "state",
+        ],
+    ),
+    (
+        "initial.state",
+        &[
+            "elevation_angle[deg]",
+            "bank_angle[deg]",
+            "alpha[deg]",
+            "beta[deg]",
+            "p[deg/s]",
+            "q[deg/s]",
+            "r[deg/s]",
+            "aileron[deg]",
+            "elevator[deg]",
+            "rudder[deg]",
+            "throttle",
+        ],
+    ),
+    ("analysis", &["density[slugs/ft^3]"]),
+    (
+        "aerodynamics",
+        &[
+            "ground_effect",
+            "gust_magnitude[ft/s]",
+            "stall",
+            "CL",
+            "CS",
+            "CD",
+            "Cl",
+            "Cm",
+            "Cn",
+            "CY",
+        ],
+    ),
+    (
+        "aerodynamics.ground_effect",
+        &["use_ground_effect", "taper_ratio"],
+    ),
+    (
+        "aerodynamics.stall",
+        &["use_stall_model", "alpha_blend[deg]", "blending_factor"],
+    ),
+    (
+        "aerodynamics.CL",
+        &["0", "alpha", "alpha_hat", "qbar", "de"],
+    ),
+    (
+        "aerodynamics.CS",
+        &["beta", "pbar", "Lpbar", "rbar", "da", "dr"],
+    ),
+    (
+        "aerodynamics.CY",
+        &["beta", "pbar", "Lpbar", "rbar", "da", "dr"],
+    ),
+    (
+        "aerodynamics.CD",
+        &[
+            "L0", "L", "L2", "S2", "qbar", "Lqbar", "L2qbar", "de", "Lde", "de2",
+        ],
+    ),
+    (
+        "aerodynamics.Cl",
+        &["beta", "pbar", "rbar", "Lrbar", "da", "dr"],
+    ),
+    (
+        "aerodynamics.Cm",
+        &["0", "alpha", "alpha_hat", "qbar", "de"],
+    ),
+    (
+        "aerodynamics.Cn",
+        &["beta", "pbar", "Lpbar", "rbar", "da", "Lda", "dr"],
+    ),
+];
+
+/// The top-level blocks glidersim reads.
+const KNOWN_BLOCKS: [&str; 5] = [
+    "simulation",
+    "aircraft",
+    "initial",
+    "analysis",
+    "aerodynamics",
+];
+
+/// Warnings for the keys of the known blocks that glidersim does not know, each naming the
+/// full path and the closest known key. Other top-level blocks are the file's own business,
+/// except one spelt within 2 edits of a known block that is absent (`simulaton`: the whole
+/// block would silently default).
+fn unknown_keys(tree: &serde_json::Map<String, serde_json::Value>) -> Vec<String> {
+    let mut out = Vec::new();
+    for key in tree.keys() {
+        if KNOWN_BLOCKS.contains(&key.as_str()) {
+            continue;
+        }
+        let lower = key.to_lowercase();
+        if let Some(block) = KNOWN_BLOCKS
+            .iter()
+            .filter(|b| !tree.contains_key(**b))
+            .find(|b| edit_distance(&lower, b) <= 2)
+        {
+            out.push(format!(
+                "top-level block `{key}` is not one glidersim reads and is ignored; did you mean `{block}`?"
+            ));
+        }
+    }
+    for (block, known) in KNOWN_KEYS {
+        let mut map = Some(tree);
+        for part in block.split('.') {
+            map = map.and_then(|m| m.get(part)).and_then(|v| v.as_object());
+        }
+        let Some(map) = map else { continue };
+        for key in map.keys() {
+            if known.contains(&key.as_str()) {
+                continue;
+            }
+            // Closest first by truncation (`gust` is `gust_magnitude`, not `CS`), then by
+            // edit distance ignoring case (`lqbar` is `Lqbar`, not `qbar`), then with case.
+            let bare = strip_units(key);
+            let lower = bare.to_lowercase();
+            let (best, contained, d, _) = known
+                .iter()
+                .map(|k| {
+                    let k_bare = strip_units(k);
+                    let k_lower = k_bare.to_lowercase();
+                    let contained = lower.chars().count() >= 2 && k_lower.contains(&lower);
+                    let d = edit_distance(&lower, &k_lower);
+                    (*k, contained, d, edit_distance(bare, k_bare))
+                })
+                .min_by_key(|&(_, contained, d, dc)| (!contained, d, dc))
+                .expect("every block knows some keys");
+            let hint = if contained || d <= (bare.chars().count() / 3).max(2) {
+                format!("did you mean `{best}`?")
+            } else {
+                format!("the closest known key is `{best}`")
+            };
+            out.push(format!(
+                "key `{block}.{key}` is not one glidersim reads and is ignored; {hint}"
+            ));
+        }
+    }
+    out
+}
+
+/// A key without its bracketed units: `ground_altitude[ft]` -> `ground_altitude`.
+fn strip_units(key: &str) -> &str {
+    key.split('[').next().unwrap_or(key).trim_end()
+}
+
+/// Levenshtein distance (insertions, deletions, substitutions) between two strings, by chars.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let next = (diag + usize::from(ca != cb))
+                .min(row[j] + 1)
+                .min(row[j + 1] + 1);
+            diag = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
 }
 
 struct Validator {
@@ -301,6 +575,26 @@ impl Validator {
             Ok(v)
         } else {
             Err(self.err(path, format!("must be positive, got {v}")))
+        }
+    }
+
+    /// An altitude [ft] from which a flight climbing `headroom` ft stays inside the altitudes
+    /// the 1976 standard atmosphere defines (above them its last layer reaches 0 K, and the
+    /// density becomes NaN).
+    fn within_atmosphere(&self, path: &str, h: f64, headroom: f64, what: &str) -> Result<f64> {
+        let h = self.finite(path, h)?;
+        let top = ATMOSPHERE_TOP - headroom;
+        if (ATMOSPHERE_BOTTOM..=top).contains(&h) {
+            Ok(h)
+        } else {
+            Err(self.err(
+                path,
+                format!(
+                    "must be within [{ATMOSPHERE_BOTTOM:.1}, {top:.1}] ft, got {h}: the 1976 standard \
+                     atmosphere covers -5 km to 86 km ({ATMOSPHERE_BOTTOM:.1} to {ATMOSPHERE_TOP:.1} ft) \
+                     and {what} must stay inside it"
+                ),
+            ))
         }
     }
 
@@ -351,7 +645,15 @@ impl Validator {
             None => None,
         };
         let ground_altitude = match s.ground_altitude {
-            Some(h) => self.finite("simulation.ground_altitude[ft]", h)?,
+            Some(h) => self.within_atmosphere(
+                "simulation.ground_altitude[ft]",
+                h,
+                PLATFORM_HEIGHT + CLIMB_ALLOWANCE,
+                &format!(
+                    "the launch {PLATFORM_HEIGHT} ft above the ground and a climb of up to \
+                     {CLIMB_ALLOWANCE} ft"
+                ),
+            )?,
             None => 0.0,
         };
 
@@ -375,6 +677,12 @@ impl Validator {
                     self.finite(p, v)?;
                 }
                 self.positive("initial.airspeed[ft/s]", i.airspeed)?;
+                self.within_atmosphere(
+                    "initial.altitude[ft]",
+                    i.altitude,
+                    CLIMB_ALLOWANCE,
+                    &format!("a climb of up to {CLIMB_ALLOWANCE} ft"),
+                )?;
                 Some(InitialState {
                     airspeed: i.airspeed,
                     altitude: i.altitude,
@@ -438,6 +746,7 @@ impl Validator {
             analysis_density,
             launch_energy,
             control_derivatives,
+            warnings: Vec::new(),
         })
     }
 
@@ -494,15 +803,29 @@ impl Validator {
                 format!("must not be negative, got {}", r.gust_magnitude),
             ));
         }
-        let stall = match (r.stall.alpha_blend, r.stall.blending_factor) {
-            (Some(ab), Some(m)) => {
-                self.positive("aerodynamics.stall.alpha_blend[deg]", ab)?;
-                self.positive("aerodynamics.stall.blending_factor", m)?;
-                Some(Stall {
-                    alpha_blend: ab.to_radians(),
-                    blending_factor: m,
-                })
+        // Checked whenever given: `--no-stall` aside, polar reads CLmax at the blend angle.
+        // In floating point the open bound at 0 is the resolution of an angle of attack
+        // near 1 rad: alpha +- alpha_blend with a smaller alpha_blend is alpha itself.
+        let min_blend = f64::EPSILON.to_degrees();
+        if let Some(ab) = r.stall.alpha_blend {
+            if !(min_blend..=90.0).contains(&ab) {
+                return Err(self.err(
+                    "aerodynamics.stall.alpha_blend[deg]",
+                    format!(
+                        "must be in (0, 90] deg (at least {min_blend:.1e} deg, the double-precision \
+                         resolution of an angle near 1 rad), got {ab}"
+                    ),
+                ));
             }
+        }
+        if let Some(m) = r.stall.blending_factor {
+            self.positive("aerodynamics.stall.blending_factor", m)?;
+        }
+        let stall = match (r.stall.alpha_blend, r.stall.blending_factor) {
+            (Some(ab), Some(m)) => Some(Stall {
+                alpha_blend: ab.to_radians(),
+                blending_factor: m,
+            }),
             (None, _) if r.stall.use_stall_model => {
                 return Err(self.err(
                     "aerodynamics.stall.alpha_blend[deg]",

@@ -14,8 +14,13 @@ use crate::sim::launch::{check_energy, launch_state, LaunchEnergy};
 /// Dop853 at 1e-9 gives the range within 1e-8 ft of its 1e-12 solution.
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
 
-/// Default time limit when the file gives none [s].
+/// Default time limit of a free flight when the file gives none [s].
 pub const DEFAULT_TIME_LIMIT: f64 = 600.0;
+
+/// Safety cap of a scored flight [s]: the competition scores range at ground contact, so a
+/// scored flight runs to touchdown, and only a glider that never lands (a thermal, a
+/// divergence) is stopped here.
+pub const SCORED_TIME_CAP: f64 = 3600.0;
 
 /// Density model requested for a flight.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,7 +46,8 @@ pub struct FlightOptions {
     pub stall: bool,
     /// Apply ground effect when the file asks for it.
     pub ground_effect: bool,
-    /// Time limit [s]; `None` uses the file's `total_time[sec]` or [`DEFAULT_TIME_LIMIT`].
+    /// Time limit [s]; `None` uses the file's `total_time[sec]` or [`DEFAULT_TIME_LIMIT`]
+    /// for a free flight, [`SCORED_TIME_CAP`] for a scored one ([`FlightOptions::scored`]).
     pub time_limit: Option<f64>,
 }
 
@@ -62,6 +68,15 @@ impl Default for FlightOptions {
 }
 
 impl FlightOptions {
+    /// The options of a scored flight: the given time limit, else [`SCORED_TIME_CAP`]; the
+    /// file's `total_time[sec]` does not apply.
+    pub fn scored(&self) -> FlightOptions {
+        FlightOptions {
+            time_limit: Some(self.time_limit.unwrap_or(SCORED_TIME_CAP)),
+            ..*self
+        }
+    }
+
     /// Refuse options no flight can use: gravity or a given density that is not positive
     /// and finite, a time limit that is not positive.
     pub fn validate(&self) -> Result<()> {
@@ -167,6 +182,7 @@ pub struct FlightSummary {
     pub launch_airspeed_ft_s: f64,
     pub max_height_agl_ft: f64,
     pub min_airspeed_ft_s: f64,
+    /// Largest |alpha| over the integrator's steps [deg].
     pub max_alpha_deg: f64,
     /// Whether |alpha| passed the stall blend angle at any integrator step.
     pub stalled: bool,
@@ -180,6 +196,8 @@ pub struct FlightSummary {
     pub gust_magnitude_ft_s: f64,
     pub gusts_applied: bool,
     pub scored: bool,
+    /// Whether the touchdown point is behind the launch point (negative downrange).
+    pub landed_behind_launch: bool,
     pub notes: Vec<String>,
 }
 
@@ -200,10 +218,24 @@ pub fn competition_flight(
     opts: &FlightOptions,
 ) -> Result<(Flight, FlightSummary)> {
     let energy = energy.into();
+    let opts = &opts.scored();
     check_energy(energy.energy)
         .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy.energy, reason))?;
     let start = launch_state(glider, energy.energy, opts.gravity);
-    let flight = fly(glider, &start, opts)?;
+    let mut flight = fly(glider, &start, opts).map_err(|e| match e {
+        Error::Flight { file, source, .. } => Error::Flight {
+            file,
+            flight: format!("competition flight at {} ft-lbf", energy.energy),
+            source,
+        },
+        e => e,
+    })?;
+    if let Some(t) = glider.simulation.total_time {
+        flight.notes.push(format!(
+            "time: the file's total_time[sec] of {t} s is not applied to a scored flight, which runs to touchdown (safety cap {} s)",
+            opts.time_limit.unwrap_or(SCORED_TIME_CAP)
+        ));
+    }
     let summary = flight.summary(glider, Some(energy));
     Ok((flight, summary))
 }
@@ -215,6 +247,29 @@ pub fn fly(glider: &Glider, start: &InitialState, opts: &FlightOptions) -> Resul
 
 /// Fly from `start` to ground contact through a wind field (gusts), if one is given.
 pub fn fly_in_wind(
+    glider: &Glider,
+    start: &InitialState,
+    opts: &FlightOptions,
+    wind: Option<std::sync::Arc<dyn crate::model::wind::Wind>>,
+) -> Result<Flight> {
+    let gusty = wind.is_some();
+    fly_unnamed(glider, start, opts, wind).map_err(|e| match e {
+        // Bad options name their parameter, not a flight.
+        Error::OutOfRange { .. } => e,
+        _ => Error::Flight {
+            file: glider.file.clone(),
+            flight: if gusty {
+                "flight through gusts"
+            } else {
+                "flight"
+            }
+            .into(),
+            source: Box::new(e),
+        },
+    })
+}
+
+fn fly_unnamed(
     glider: &Glider,
     start: &InitialState,
     opts: &FlightOptions,
@@ -248,6 +303,9 @@ pub fn fly_in_wind(
             height_agl: event.value(&y),
         });
     }
+    if !gusty && model.thrust == 0.0 {
+        check_energy_budget(&model, &solution, glider.simulation.ground_altitude, opts)?;
+    }
     let mut notes = Vec::new();
     if glider.aero.ground_effect.is_some() {
         notes.push(if opts.ground_effect {
@@ -269,6 +327,51 @@ pub fn fly_in_wind(
         method: opts.method,
         notes,
     })
+}
+
+/// Largest relative growth of total energy a flight in calm air may show: the integration
+/// error of the methods at their accepted settings is far below it (Dop853 at 1e-9 keeps the
+/// energy of a drag-free flight to 1e-9), while a step too large for the dynamics shows as
+/// growth of order one.
+pub const ENERGY_GROWTH_TOLERANCE: f64 = 1e-3;
+
+/// Total mechanical energy [ft lbf]: (1/2) m |v|^2 + (1/2) w^T I w + W h, with h the CG height
+/// above the ground.
+pub fn total_energy(body: &RigidBody, y: &State, ground_altitude: f64) -> f64 {
+    let m = body.weight / body.gravity;
+    let v2 = y[idx::U] * y[idx::U] + y[idx::V] * y[idx::V] + y[idx::W] * y[idx::W];
+    let w = nalgebra::Vector3::new(y[idx::P], y[idx::Q], y[idx::R]);
+    0.5 * m * v2 + 0.5 * w.dot(&(body.inertia * w)) + body.weight * (-y[idx::Z] - ground_altitude)
+}
+
+/// A glider without thrust in calm air cannot gain energy (aerodynamic drag only takes it):
+/// refuse a flight whose energy grew past [`ENERGY_GROWTH_TOLERANCE`], with the time and the
+/// likely cause.
+fn check_energy_budget(
+    body: &RigidBody,
+    solution: &Solution,
+    ground_altitude: f64,
+    opts: &FlightOptions,
+) -> Result<()> {
+    let traj = &solution.trajectory;
+    let e0 = total_energy(body, &traj.states[0], ground_altitude);
+    let allowed = e0.abs() * (1.0 + ENERGY_GROWTH_TOLERANCE) + 1e-9;
+    for (&t, y) in traj.times.iter().zip(&traj.states) {
+        let e = total_energy(body, y, ground_altitude);
+        if e > allowed {
+            let hint = match opts.method {
+                Method::Rk4 { dt } => format!("the RK4 step of {dt} s is too large for this glider; try a smaller one or an adaptive integrator"),
+                Method::Dopri5 { rtol, .. } | Method::Dop853 { rtol, .. } => format!("the tolerance {rtol:e} is too loose; try a tighter one"),
+            };
+            return Err(Error::Diverged {
+                time: t,
+                what: format!(
+                    "the total energy grew from {e0:.4} to {e:.4} ft-lbf, which a glider without thrust cannot do in calm air: {hint}"
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 impl Flight {
@@ -296,7 +399,7 @@ impl Flight {
             let e = self.model.evaluate(t, s);
             max_h = max_h.max(-s[idx::Z] - ground);
             min_v = min_v.min(e.airspeed);
-            max_alpha = max_alpha.max(e.flow.alpha);
+            max_alpha = max_alpha.max(e.flow.alpha.abs());
             stalled |= stall_angle.is_some_and(|ab| e.flow.alpha.abs() > ab);
             v_end = e.airspeed;
         }
@@ -305,6 +408,13 @@ impl Flight {
             rhs_evaluations,
             ..
         } = self.solution.stats;
+        let mut notes = self.notes.clone();
+        if down < 0.0 {
+            notes.push(format!(
+                "landed {:.3} ft behind the launch point (downrange {down:.3} ft): the glider flew backwards",
+                -down
+            ));
+        }
         FlightSummary {
             name: glider.name.clone(),
             range_ft: down.hypot(cross),
@@ -333,7 +443,8 @@ impl Flight {
             gust_magnitude_ft_s: glider.aero.gust_magnitude,
             gusts_applied: self.model.wind.is_some(),
             scored: energy.is_some(),
-            notes: self.notes.clone(),
+            landed_behind_launch: down < 0.0,
+            notes,
         }
     }
 }

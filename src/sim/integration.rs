@@ -18,6 +18,14 @@ use crate::sim::dynamics::{normalize_quaternion, State};
 /// Default fixed step of RK4 when neither the caller nor the file gives one [s].
 pub const DEFAULT_RK4_STEP: f64 = 0.01;
 
+/// Most steps of one integration (RK4, and each adaptive run): the trajectory is kept in
+/// memory, about 110 bytes a step, so this bounds a flight at about 110 MB.
+pub const MAX_STEPS: u64 = 1_000_000;
+
+/// Loosest relative or absolute tolerance accepted: beyond it the adaptive methods take steps
+/// so large that the solution is not the model's (a backwards 26 ft flight at rtol 1).
+pub const MAX_TOLERANCE: f64 = 1e-3;
+
 /// Integration method and its accuracy settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Method {
@@ -192,6 +200,12 @@ where
                     next_stop += 1;
                 }
                 let h = dt.min(stops[next_stop] - t);
+                if stats.steps >= MAX_STEPS || t + h <= t {
+                    return Err(Error::Integrator(format!(
+                        "RK4 took {} steps of {dt:e} s and reached only t = {t:.6} s without ground contact: the time step is too small for this flight (or the flight does not come down)",
+                        stats.steps
+                    )));
+                }
                 let mut next = rk4_step(&counted, t, &y, h);
                 normalize_quaternion(&mut next);
                 stats.steps += 1;
@@ -215,21 +229,44 @@ where
                 traj: &mut traj,
                 crossed: false,
                 diverged: None,
+                window: (f64::NEG_INFINITY, f64::INFINITY),
             };
             let mut start = (t0, y0);
+            // Warm start after a break: the last step the controller chose freely (the final
+            // step of a segment is cut to the break), instead of a fresh initial-step estimate
+            // and the rejections that follow it. Zero asks for the estimate (first segment).
+            let mut h_guess = 0.0;
+            let mut segment_start = t0;
             for &stop in &stops {
-                let res = run_adaptive(method, &mut rec, start.0, stop, start.1, rtol, atol);
+                let first = rec.traj.times.len();
+                let (lo, hi) = (segment_start.next_up(), stop.next_down());
+                // Breaks an ulp apart leave no open interval: clamp to the closed one.
+                rec.window = if lo <= hi {
+                    (lo, hi)
+                } else {
+                    (segment_start, stop)
+                };
+                segment_start = stop;
+                let res = run_adaptive(
+                    method, &mut rec, start.0, stop, start.1, rtol, atol, h_guess,
+                );
                 if let Some(t) = rec.diverged {
                     return Err(Error::Diverged {
                         time: t,
                         what: "state became non-finite".into(),
                     });
                 }
-                let s = res.map_err(|e| Error::Integrator(e.to_string()))?;
+                let s = res.map_err(|e| {
+                    Error::Integrator(explain_adaptive(&e.to_string(), rec.traj.last().0, rtol))
+                })?;
                 stats.steps += s.accepted_steps as u64;
                 stats.rejected_steps += s.rejected_steps as u64;
                 if rec.crossed {
                     break;
+                }
+                let times = &rec.traj.times;
+                if times.len() >= first + 2 {
+                    h_guess = times[times.len() - 2] - times[times.len() - 3];
                 }
                 start = rec.traj.last();
             }
@@ -277,8 +314,9 @@ pub fn advance<F: Fn(f64, &State) -> State>(
                 traj: &mut sub,
                 crossed: false,
                 diverged: None,
+                window: (f64::NEG_INFINITY, f64::INFINITY),
             };
-            run_adaptive(method, &mut rec, ta, ta + h, *ya, rtol, atol)
+            run_adaptive(method, &mut rec, ta, ta + h, *ya, rtol, atol, 0.0)
                 .map_err(|e| Error::Integrator(e.to_string()))?;
             if let Some(t) = rec.diverged {
                 return Err(Error::Diverged {
@@ -329,22 +367,38 @@ fn check_finite(t: f64, y: &State) -> Result<()> {
 }
 
 fn check_tolerances(rtol: f64, atol: f64) -> Result<()> {
-    let ok = |x: f64| x > 0.0 && x.is_finite();
+    let ok = |x: f64| x > 0.0 && x <= MAX_TOLERANCE;
+    let allowed = format!("must be in (0, {MAX_TOLERANCE:e}]");
     if !ok(rtol) {
         return Err(Error::out_of_range(
             Parameter::RelativeTolerance,
             rtol,
-            "must be positive",
+            allowed,
         ));
     }
     if !ok(atol) {
         return Err(Error::out_of_range(
             Parameter::AbsoluteTolerance,
             atol,
-            "must be positive",
+            allowed,
         ));
     }
     Ok(())
+}
+
+/// The adaptive integrator's own message ("Stopped at x = 0. Step size underflow", "Need more
+/// than 1000000 steps") with the time reached and the likely cause.
+fn explain_adaptive(message: &str, time: f64, rtol: f64) -> String {
+    let cause = if message.contains("underflow") {
+        "the step size fell below what the time resolves: the model is singular or non-finite here (an atmosphere outside its range, a state the aerodynamics cannot evaluate)"
+    } else if message.contains("steps") {
+        "more than a million steps: the flight does not come down within the time limit, or the model is stiff at this tolerance"
+    } else if message.contains("stiff") {
+        "the problem became stiff: try --integrator rk4 with a small step, or check the inertias"
+    } else {
+        "see the integrator's message"
+    };
+    format!("{message} (at t = {time:.6} s, rtol {rtol:e}): {cause}")
 }
 
 /// Safeguarded Newton iteration for g(y(ta + h)) = 0 on 0 < h <= step, with g(ya) > 0 >= g(yb).
@@ -397,9 +451,6 @@ where
     Ok((best.0, best.1))
 }
 
-/// Step limit of one adaptive run.
-const MAX_STEPS: u32 = 1_000_000;
-
 /// An event that never fires: integrate to the time limit.
 pub struct Never;
 
@@ -423,6 +474,11 @@ struct Recorder<'a, F, E> {
     traj: &'a mut Trajectory,
     crossed: bool,
     diverged: Option<f64>,
+    /// Times handed to f are clamped into this window, the open interval between two breaks,
+    /// so f is evaluated on the segment's own side of each break: a stage at the break itself
+    /// (or an ulp past it) sees the limit from inside, not the field after the jump, which
+    /// would wreck the error estimate of the steps next to it.
+    window: (f64, f64),
 }
 
 /// The state handed to `ode_solvers`: ours plus time as a 14th component with t' = 1.
@@ -448,7 +504,7 @@ where
 {
     fn system(&self, _x: f64, y: &Augmented, dy: &mut Augmented) {
         let (state, t) = split_time(y);
-        let d = (self.f)(t, &state);
+        let d = (self.f)(t.clamp(self.window.0, self.window.1), &state);
         dy.fixed_rows_mut::<13>(0).copy_from(&d);
         dy[13] = 1.0;
     }
@@ -469,6 +525,7 @@ where
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn run_adaptive<F, E>(
     method: Method,
     rec: &mut Recorder<'_, F, E>,
@@ -477,6 +534,7 @@ fn run_adaptive<F, E>(
     y0: State,
     rtol: f64,
     atol: f64,
+    h0: f64,
 ) -> std::result::Result<ode_solvers::dop_shared::Stats, ode_solvers::dop_shared::IntegrationError>
 where
     F: Fn(f64, &State) -> State,
@@ -501,8 +559,8 @@ where
                 0.2,
                 10.0,
                 h_max,
-                0.0,
-                MAX_STEPS,
+                h0.min(h_max),
+                MAX_STEPS as u32,
                 u32::MAX,
                 OutputType::Sparse,
             );
@@ -522,8 +580,8 @@ where
                 0.333,
                 6.0,
                 h_max,
-                0.0,
-                MAX_STEPS,
+                h0.min(h_max),
+                MAX_STEPS as u32,
                 u32::MAX,
                 OutputType::Sparse,
             );

@@ -7,6 +7,10 @@ use crate::sim::dynamics::{idx, quaternion_to_euler, unit_quaternion, Evaluation
 use crate::sim::flight::Flight;
 use crate::sim::integration::state_at;
 
+/// Most samples of one log: each holds the state and its evaluation (a few hundred bytes)
+/// and the sinks hold their encoded messages too, so this keeps a log within about 2 GB.
+pub const MAX_SAMPLES: usize = 2_000_000;
+
 /// Default log rate [Hz].
 pub const DEFAULT_LOG_RATE: f64 = 100.0;
 
@@ -60,11 +64,14 @@ pub fn sample(flight: &Flight, rate: f64) -> Result<Vec<Sample>> {
     }
     let traj = &flight.solution.trajectory;
     let (t_end, _) = traj.last();
-    if t_end * rate > 5e7 {
+    if t_end * rate > MAX_SAMPLES as f64 {
         return Err(Error::out_of_range(
             Parameter::LogRate,
             rate,
-            format!("over a {t_end:.1} s flight gives more than 50 million samples"),
+            format!(
+                "over a {t_end:.1} s flight gives more than {MAX_SAMPLES} samples (about {} MB in memory); lower the rate",
+                MAX_SAMPLES * std::mem::size_of::<Sample>() / 1_000_000
+            ),
         ));
     }
     let f = |t: f64, y: &State| flight.model.derivative(t, y);

@@ -486,6 +486,8 @@ pub fn montecarlo(
     check_energy(energy)
         .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
     let start = launch_state(glider, energy, opts.gravity);
+    // Scored flights run to touchdown under the safety cap, not the file's total time.
+    let opts = &opts.scored();
     let duration = crate::sim::flight::time_limit(glider, opts);
     let g = glider.aero.gust_magnitude;
     let results: Vec<Run> = (0..runs)

@@ -263,6 +263,20 @@ pub fn polar(glider: &Glider, opts: &PolarOptions) -> Result<PolarReport> {
             ground_effect: false,
         },
     };
+    if let Some(c) = opts.cl_max {
+        if !(c.is_finite() && c > 0.0) {
+            return Err(Error::out_of_range(Parameter::ClMax, c, "must be positive"));
+        }
+    }
+    if let Some((lo, hi)) = opts.fit_cl {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return Err(Error::out_of_range(
+                Parameter::FitClRange,
+                format!("{lo}:{hi}"),
+                "needs finite MIN < MAX",
+            ));
+        }
+    }
     let alphas = grid(opts.alpha_deg.0, opts.alpha_deg.1, opts.alpha_deg.2)?;
     let points: Vec<PolarPoint> = alphas.iter().map(|a| sf.point(a.to_radians())).collect();
     let attached = |alpha_deg: f64| match (opts.stall && glider.aero.use_stall, glider.aero.stall) {
@@ -287,6 +301,21 @@ pub fn polar(glider: &Glider, opts: &PolarOptions) -> Result<PolarReport> {
             "attached-flow points (flat-plate blend weight below 1%)".into(),
         ),
     };
+    if let Some((lo, hi)) = opts.fit_cl {
+        // Three points determine the quadratic; fewer leave the polar undefined.
+        if fit_points.len() < 3 {
+            return Err(Error::out_of_range(
+                Parameter::FitClRange,
+                format!("{lo}:{hi}"),
+                format!(
+                    "holds {} point(s) of the table (CL from {:.4} to {:.4}); the quadratic polar needs 3",
+                    fit_points.len(),
+                    points.iter().map(|p| p.cl).fold(f64::INFINITY, f64::min),
+                    points.iter().map(|p| p.cl).fold(f64::NEG_INFINITY, f64::max)
+                ),
+            ));
+        }
+    }
     let drag_polar =
         fit_drag_polar(&fit_points, glider.aspect_ratio()).map(|d| DragPolar { fitted, ..d });
     let (min_drag, min_power) = match drag_polar.as_ref().and_then(characteristic_cl) {

@@ -204,7 +204,14 @@ pub enum Command {
         /// Print JSON (the report, with the course JSON inside).
         #[arg(short, long)]
         json: bool,
+        #[command(flatten)]
+        steps: StepsArgs,
+        #[command(flatten)]
+        steps_output: StepsOutput,
     },
+    /// Maximize the simulated competition range of a design over its geometry, ballast and
+    /// launch energy, under every rule and the stability constraints.
+    Optimize(OptimizeArgs),
     /// Print shell completions for glidersim.
     Completions {
         /// The shell.
@@ -249,7 +256,8 @@ pub struct FlyArgs {
     /// Gravity [ft/s^2].
     #[arg(long, default_value_t = G_STANDARD)]
     pub gravity: f64,
-    /// Time limit [s] [default: the file's total_time, else 600].
+    /// Time limit [s] [default: a scored flight runs to touchdown (safety cap 3600 s); a free
+    /// flight stops at the file's total_time, else 600].
     #[arg(long)]
     pub time_limit: Option<f64>,
     /// Fly the file's own `initial` block (a free simulation, not a scored flight).
@@ -305,6 +313,102 @@ pub struct PolarArgs {
     /// Skip the simulated competition flight shown beside the steady-glide distance.
     #[arg(long)]
     pub no_flight: bool,
+}
+
+/// `design --steps`: the handout's design steps A4-A13 on the file's surfaces.
+#[derive(Args, Clone, Copy)]
+pub struct StepsArgs {
+    /// Place and trim the file's surfaces by the handout's design steps A4-A13 first
+    /// (positions, mountings and dihedral of the file are starting points only).
+    #[arg(long)]
+    pub steps: bool,
+    /// Static margin target of step A8.
+    #[arg(long, default_value_t = 0.20, requires = "steps")]
+    pub target_margin: f64,
+    /// Cn_beta target of step A9 [1/rad].
+    #[arg(long, default_value_t = 0.10, requires = "steps")]
+    pub target_cn_beta: f64,
+    /// Cl_beta target of step A10 [1/rad].
+    #[arg(long, default_value_t = -0.15, requires = "steps", allow_hyphen_values = true)]
+    pub target_cl_beta: f64,
+}
+
+/// Where `design --steps` writes the placed design file.
+#[derive(Args, Clone)]
+pub struct StepsOutput {
+    /// Write the design the steps produce as a design file here.
+    #[arg(long, requires = "steps")]
+    pub design_output: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum ObjectiveArg {
+    /// Calm-air range at the launch energy, itself a design variable.
+    Range,
+    /// Range at the best energy below the stall cliff, backed off by --backoff.
+    Backoff,
+    /// A low percentile (--percentile) of the range through --gust-runs seeded gust fields.
+    Gusts,
+}
+
+#[derive(Args)]
+pub struct OptimizeArgs {
+    /// Design file: the template (and baseline) of the search.
+    pub file: PathBuf,
+    /// What to maximize.
+    #[arg(long, value_enum, ignore_case = true, default_value = "range")]
+    pub objective: ObjectiveArg,
+    /// Energy back-off from the stall cliff of `--objective backoff` [ft-lbf].
+    #[arg(long, default_value_t = 1.0)]
+    pub backoff: f64,
+    /// Gust flights per candidate of `--objective gusts`.
+    #[arg(long, default_value_t = 16)]
+    pub gust_runs: usize,
+    /// Percentile of the gust ranges of `--objective gusts`.
+    #[arg(long, default_value_t = 10.0)]
+    pub percentile: f64,
+    /// Candidates per generation.
+    #[arg(short = 'p', long, default_value_t = 40)]
+    pub population: usize,
+    /// Generations.
+    #[arg(short = 'g', long, default_value_t = 80)]
+    pub generations: usize,
+    /// Seed (same seed, same result on any thread count).
+    #[arg(short, long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads [default: all cores].
+    #[arg(short, long)]
+    pub threads: Option<usize>,
+    /// Smallest static margin allowed.
+    #[arg(long, default_value_t = 0.05)]
+    pub margin_min: f64,
+    /// Largest static margin allowed.
+    #[arg(long, default_value_t = 0.40)]
+    pub margin_max: f64,
+    /// Shortest spiral doubling time allowed [s].
+    #[arg(long, default_value_t = 10.0)]
+    pub spiral_doubling: f64,
+    /// Allow divergent short period, phugoid, Dutch roll or roll modes.
+    #[arg(long)]
+    pub allow_divergent: bool,
+    /// Lifting-line elements per semispan during the search (the result uses 20).
+    #[arg(long, default_value_t = 10)]
+    pub elements: usize,
+    /// Write the optimum as a design file here.
+    #[arg(short = 'o', long)]
+    pub output: Option<PathBuf>,
+    /// Write the optimum's course JSON here.
+    #[arg(long)]
+    pub course: Option<PathBuf>,
+    /// Write the history (objective per generation) as CSV here.
+    #[arg(long)]
+    pub history: Option<PathBuf>,
+    /// Write the history as SVG here.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print JSON.
+    #[arg(short, long)]
+    pub json: bool,
 }
 
 /// Parse MIN:MAX:STEP.

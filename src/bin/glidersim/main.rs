@@ -49,12 +49,57 @@ fn flag(p: Parameter) -> &'static str {
     }
 }
 
+/// An error of one of several input files, naming the file when the error does not.
+fn in_file(file: &Path, e: &Error) -> String {
+    let text = describe(e);
+    let name = file.display().to_string();
+    if text.contains(&name) {
+        text
+    } else {
+        format!("{name}: {text}")
+    }
+}
+
+/// After a command over several files: report the files that failed (the others' results are
+/// already out) and fail the command if any did.
+fn some_failed(failed: &[String], total: usize) -> Result<(), Error> {
+    if failed.is_empty() {
+        return Ok(());
+    }
+    for f in failed {
+        eprintln!("error: {f}");
+    }
+    Err(Error::Invalid(format!(
+        "{} of {total} file(s) failed (their errors are above)",
+        failed.len()
+    )))
+}
+
 /// The error as the user reads it: a parameter error names its flag.
 fn describe(e: &Error) -> String {
     match e {
         Error::OutOfRange { parameter, .. } => format!("{}: {e}", flag(*parameter)),
         _ => e.to_string(),
     }
+}
+
+/// [`gio::check_outputs`] before any work, an error naming the output's flag.
+fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), Error> {
+    let paths: Vec<&Path> = outputs.iter().map(|(_, p)| *p).collect();
+    gio::check_outputs(inputs, &paths).map_err(|e| {
+        let Error::Write { file, .. } = &e else {
+            return e;
+        };
+        // The output itself, else the output in a folder that failed.
+        let flag = outputs
+            .iter()
+            .find(|(_, p)| *p == file.as_path())
+            .or_else(|| outputs.iter().find(|(_, p)| p.starts_with(file)));
+        match flag {
+            Some((flag, _)) => Error::Invalid(format!("{flag}: {e}")),
+            None => e,
+        }
+    })
 }
 
 fn run(cli: Cli) -> Result<(), Error> {
@@ -111,7 +156,17 @@ fn run(cli: Cli) -> Result<(), Error> {
             output,
             elements,
             json,
-        } => run_design(&file, output, elements, json),
+            steps,
+            steps_output,
+        } => run_design(
+            &file,
+            output,
+            elements,
+            json,
+            steps,
+            steps_output.design_output,
+        ),
+        Command::Optimize(a) => run_optimize(a),
         Command::Completions { shell } => {
             clap_complete::generate(
                 shell,
@@ -128,7 +183,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 .map_err(|e| Error::Invalid(format!("cannot render the man page: {e}")))?;
             match output {
                 Some(p) => {
-                    gio::check_writable(&p)?;
+                    check_outputs(&[], &[("--output", &p)])?;
                     gio::write_atomic(&p, &page)
                 }
                 None => {
@@ -140,6 +195,15 @@ fn run(cli: Cli) -> Result<(), Error> {
             }
         }
     }
+}
+
+/// Read a course or design file, printing its warnings (unknown keys) to stderr once.
+fn load(path: &Path) -> Result<glidersim::Glider, Error> {
+    let g = glidersim::design::load_any(path)?;
+    for w in &g.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(g)
 }
 
 /// The file's stem, for default log names.
@@ -166,7 +230,7 @@ fn density_choice(
 }
 
 fn run_fly(a: FlyArgs) -> Result<(), Error> {
-    let glider = glidersim::design::load_any(&a.file)?;
+    let glider = load(&a.file)?;
     let name = stem(&a.file, &glider.name);
     let mut logs = if a.log {
         let dir = PathBuf::from("logs");
@@ -179,6 +243,8 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
             rate: a.log_rate,
         }
     };
+    let mcap_flag = if a.mcap.is_some() { "--mcap" } else { "--log" };
+    let rrd_flag = if a.rrd.is_some() { "--rrd" } else { "--log" };
     if a.mcap.is_some() {
         logs.mcap = a.mcap;
     }
@@ -187,6 +253,10 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
     }
     let logging = logs.mcap.is_some() || logs.rrd.is_some();
     if logging {
+        let mut outputs = Vec::new();
+        outputs.extend(logs.mcap.as_deref().map(|p| (mcap_flag, p)));
+        outputs.extend(logs.rrd.as_deref().map(|p| (rrd_flag, p)));
+        check_outputs(&[&a.file], &outputs)?;
         logs.check()?;
     }
     let method = match a.integrator {
@@ -253,7 +323,8 @@ fn run_modes(
     json: bool,
 ) -> Result<(), Error> {
     if let Some(p) = &plot {
-        gio::check_writable(p)?;
+        let inputs: Vec<&Path> = files.iter().map(|f| f.as_path()).collect();
+        check_outputs(&inputs, &[("--plot", p)])?;
     }
     let opts = ModesOptions {
         gravity,
@@ -264,9 +335,12 @@ fn run_modes(
         },
     };
     let mut all = Vec::new();
+    let mut failed = Vec::new();
     for f in &files {
-        let g = glidersim::design::load_any(f)?;
-        all.push(linear::analyze(&g, &opts)?);
+        match load(f).and_then(|g| linear::analyze(&g, &opts)) {
+            Ok(a) => all.push(a),
+            Err(e) => failed.push(in_file(f, &e)),
+        }
     }
     if json {
         println!("{}", to_json(&all));
@@ -282,32 +356,50 @@ fn run_modes(
             println!("eigenvalue plot written to {}", p.display());
         }
     }
-    Ok(())
+    some_failed(&failed, files.len())
 }
 
 fn run_polar(a: PolarArgs) -> Result<(), Error> {
+    let plot_file = |dir: &Path, q: &gio::PolarQuantity| dir.join(format!("polar_{}.svg", q.key));
     if let Some(dir) = &a.plot_dir {
         gio::create_dir(dir)?;
-        gio::check_writable(&dir.join("probe.svg"))?;
+        let plots: Vec<PathBuf> = gio::polar_quantities()
+            .iter()
+            .map(|q| plot_file(dir, q))
+            .collect();
+        let inputs: Vec<&Path> = a.files.iter().map(|f| f.as_path()).collect();
+        let outputs: Vec<(&str, &Path)> =
+            plots.iter().map(|p| ("--plot-dir", p.as_path())).collect();
+        check_outputs(&inputs, &outputs)?;
     }
     let mut reports = Vec::new();
     let mut ranges = Vec::new();
+    let mut failed = Vec::new();
     for f in &a.files {
-        let g = glidersim::design::load_any(f)?;
-        let density = linear::analysis_density(&g, a.density)?;
-        let opts = tools::PolarOptions {
-            alpha_deg: a.alpha,
-            density: density.density,
-            stall: !a.no_stall,
-            cl_max: a.cl_max,
-            fit_cl: a.fit_cl,
-        };
-        reports.push(tools::polar(&g, &opts)?);
-        ranges.push(if a.no_flight {
-            None
-        } else {
-            Some(tools::simulated_range(&g))
+        let report = load(f).and_then(|g| {
+            let density = linear::analysis_density(&g, a.density)?;
+            let opts = tools::PolarOptions {
+                alpha_deg: a.alpha,
+                density: density.density,
+                stall: !a.no_stall,
+                cl_max: a.cl_max,
+                fit_cl: a.fit_cl,
+            };
+            Ok((tools::polar(&g, &opts)?, g))
         });
+        match report {
+            Ok((r, g)) => {
+                reports.push(r);
+                ranges.push(if a.no_flight {
+                    None
+                } else {
+                    Some(tools::simulated_range(&g))
+                });
+            }
+            // A bad option fails every file alike: say it once.
+            Err(e @ Error::OutOfRange { .. }) => return Err(e),
+            Err(e) => failed.push(in_file(f, &e)),
+        }
     }
     if a.csv {
         print!("{}", tools::to_csv(&reports));
@@ -327,15 +419,17 @@ fn run_polar(a: PolarArgs) -> Result<(), Error> {
         }
     }
     if let Some(dir) = &a.plot_dir {
+        let mut batch = gio::OutputBatch::new();
         for q in gio::polar_quantities() {
             let svg = gio::polar_plot_svg(&reports, &q)?;
-            gio::write_atomic(&dir.join(format!("polar_{}.svg", q.key)), svg.as_bytes())?;
+            batch.write_bytes(&plot_file(dir, &q), svg.as_bytes())?;
         }
+        batch.commit()?;
         if !a.json && !a.csv {
             println!("plots written to {}", dir.display());
         }
     }
-    Ok(())
+    some_failed(&failed, a.files.len())
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -353,7 +447,7 @@ fn run_crosscheck(
         gio::create_dir(dir)?;
         gio::check_writable(&dir.join("probe.svg"))?;
     }
-    let g = glidersim::design::load_any(file)?;
+    let g = load(file)?;
     let opts = linear::CrosscheckOptions {
         trim: match trim {
             TrimArg::Glide => sim::TrimKind::Glide,
@@ -368,22 +462,25 @@ fn run_crosscheck(
         ..Default::default()
     };
     let name = stem(file, &g.name);
-    let (cc, flights) = linear::crosscheck(&g, &opts)?;
+    let (cc, flights) = linear::crosscheck(&g, &opts).map_err(|e| match e {
+        Error::OutOfRange { .. } => e,
+        e => Error::Invalid(in_file(file, &e)),
+    })?;
     if json {
         println!("{}", to_json(&cc));
     } else {
         print!("{}", linear::render_text(&cc));
     }
+    let mut svgs = Vec::new();
     if let Some(dir) = &plot_dir {
         for (label, p) in &flights {
             let svg = gio::response_plot_svg(label, p)?;
             let file_name = label.replace([' ', '(', ')'], "_").replace("__", "_");
-            gio::write_atomic(
-                &dir.join(format!("crosscheck_{}.svg", file_name.trim_matches('_'))),
-                svg.as_bytes(),
-            )?;
+            let path = dir.join(format!("crosscheck_{}.svg", file_name.trim_matches('_')));
+            svgs.push((path, svg));
         }
     }
+    let mut reqs = Vec::new();
     if log {
         let dir = PathBuf::from("logs");
         gio::create_dir(&dir)?;
@@ -395,13 +492,32 @@ fn run_crosscheck(
                     .replace("--", "-")
                     .trim_matches('-')
             );
-            let req = LogRequest::default_paths(&dir, &log_name, sim::DEFAULT_LOG_RATE);
-            req.check()?;
-            let f = linear::as_flight(p);
-            let summary = f.summary(&g, None);
-            gio::write_flight_logs(&req, &g, &f, &summary)?;
+            reqs.push((
+                LogRequest::default_paths(&dir, &log_name, sim::DEFAULT_LOG_RATE),
+                p,
+            ));
         }
     }
+    // Every plot and log, or none of them.
+    let mut outputs: Vec<(&str, &Path)> = svgs
+        .iter()
+        .map(|(p, _)| ("--plot-dir", p.as_path()))
+        .collect();
+    for (req, _) in &reqs {
+        outputs.extend(req.paths().into_iter().map(|p| ("--log", p)));
+    }
+    check_outputs(&[file], &outputs)?;
+    let mut batch = gio::OutputBatch::new();
+    for (path, svg) in &svgs {
+        batch.write_bytes(path, svg.as_bytes())?;
+    }
+    for (req, p) in &reqs {
+        req.check()?;
+        let f = linear::as_flight(p);
+        let summary = f.summary(&g, None);
+        gio::stage_flight_logs(&mut batch, req, &g, &f, &summary)?;
+    }
+    batch.commit()?;
     if !cc.pass {
         return Err(Error::Invalid(format!(
             "cross-check failed: a comparison is outside the tolerances ({})",
@@ -435,9 +551,9 @@ fn run_sweep(
     json: bool,
 ) -> Result<(), Error> {
     if let Some(p) = &plot {
-        gio::check_writable(p)?;
+        check_outputs(&[file], &[("--plot", p)])?;
     }
-    let g = glidersim::design::load_any(file)?;
+    let g = load(file)?;
     let sw = tools::sweep(&g, energy, tol, &FlightOptions::default())?;
     if json {
         println!("{}", to_json(&sw));
@@ -462,9 +578,9 @@ fn run_montecarlo(
     json: bool,
 ) -> Result<(), Error> {
     if let Some(p) = &hist {
-        gio::check_writable(p)?;
+        check_outputs(&[file], &[("--hist", p)])?;
     }
-    let g = glidersim::design::load_any(file)?;
+    let g = load(file)?;
     let e = sim::resolve_energy(energy, &g)?;
     let bar = indicatif::ProgressBar::new(runs as u64);
     if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} flights {eta}")
@@ -510,15 +626,20 @@ fn run_design(
     output: Option<PathBuf>,
     elements: usize,
     json: bool,
+    steps: args::StepsArgs,
+    design_output: Option<PathBuf>,
 ) -> Result<(), Error> {
     if let Some(p) = &output {
-        gio::check_writable(p)?;
+        check_outputs(&[file], &[("--output", p)])?;
     }
-    let d = glidersim::design::load_design(file)?;
+    let mut d = glidersim::design::load_design(file)?;
     let options = glidersim::design::LiftingLineOptions {
         elements_per_semispan: elements,
         ..Default::default()
     };
+    if steps.steps {
+        d = run_steps(&d, &options, steps, json, design_output.as_deref())?;
+    }
     let report = glidersim::design::derive_with(&d, options)?;
     if let Some(p) = &output {
         let text = serde_json::to_string_pretty(&report.course_json).expect("JSON serializes");
@@ -548,4 +669,140 @@ fn run_design(
             broken.join("; ")
         )))
     }
+}
+
+/// `design --steps`: the handout's steps A4-A13 on the file's surfaces, printed (not with
+/// `--json`); the placed design continues through `design`.
+fn run_steps(
+    d: &glidersim::design::Design,
+    options: &glidersim::design::LiftingLineOptions,
+    steps: args::StepsArgs,
+    json: bool,
+    design_output: Option<&Path>,
+) -> Result<glidersim::design::Design, Error> {
+    if let Some(p) = design_output {
+        check_outputs(&[d.file.as_path()], &[("--design-output", p)])?;
+    }
+    let targets = glidersim::design::StepTargets {
+        static_margin: steps.target_margin,
+        cn_beta: steps.target_cn_beta,
+        cl_beta: steps.target_cl_beta,
+        ..Default::default()
+    };
+    let r = glidersim::design::design_steps(d, &targets, options)?;
+    if let Some(p) = design_output {
+        let text = serde_json::to_string_pretty(&glidersim::design::design_json(&r.design))
+            .expect("JSON serializes");
+        gio::write_atomic(p, format!("{text}\n").as_bytes())?;
+    }
+    if !json {
+        render::design_steps(&r);
+        if let Some(p) = design_output {
+            println!("  placed design written to {}", p.display());
+        }
+        println!();
+    }
+    Ok(r.design)
+}
+
+fn run_optimize(a: args::OptimizeArgs) -> Result<(), Error> {
+    let outputs: Vec<(&str, &Path)> = [
+        ("--output", a.output.as_deref()),
+        ("--course", a.course.as_deref()),
+        ("--history", a.history.as_deref()),
+        ("--plot", a.plot.as_deref()),
+    ]
+    .into_iter()
+    .filter_map(|(f, p)| p.map(|p| (f, p)))
+    .collect();
+    check_outputs(&[a.file.as_path()], &outputs)?;
+    let d = glidersim::design::load_design(&a.file)?;
+    let options = tools::OptimizeOptions {
+        objective: match a.objective {
+            args::ObjectiveArg::Range => tools::Objective::Range,
+            args::ObjectiveArg::Backoff => tools::Objective::Backoff {
+                backoff_ft_lbf: a.backoff,
+            },
+            args::ObjectiveArg::Gusts => tools::Objective::Gusts {
+                runs: a.gust_runs,
+                percentile: a.percentile,
+                seed: a.seed,
+            },
+        },
+        stability: tools::Stability {
+            static_margin_min: a.margin_min,
+            static_margin_max: a.margin_max,
+            spiral_doubling_min_s: a.spiral_doubling,
+            convergent_modes: !a.allow_divergent,
+        },
+        de: tools::DeOptions {
+            population: a.population,
+            generations: a.generations,
+            seed: a.seed,
+            ..Default::default()
+        },
+        elements: a.elements,
+        ..Default::default()
+    };
+    let total = (a.population * (a.generations + 1)) as u64;
+    let bar = indicatif::ProgressBar::new(total);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} candidates {eta}")
+    {
+        bar.set_style(style);
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(a.threads.unwrap_or(0))
+        .build()
+        .map_err(|err| {
+            Error::out_of_range(Parameter::Threads, a.threads.unwrap_or(0), err.to_string())
+        })?;
+    let tick = || bar.inc(1);
+    let r = pool.install(|| tools::optimize(&d, &options, &tick))?;
+    bar.finish_and_clear();
+    let pretty = |v: &serde_json::Value| {
+        format!(
+            "{}\n",
+            serde_json::to_string_pretty(v).expect("JSON serializes")
+        )
+    };
+    if let Some(p) = &a.output {
+        gio::write_atomic(p, pretty(&r.design_json).as_bytes())?;
+    }
+    if let Some(p) = &a.course {
+        gio::write_atomic(p, pretty(&r.course_json).as_bytes())?;
+    }
+    if let Some(p) = &a.history {
+        gio::write_atomic(p, tools::history_csv(&r.history).as_bytes())?;
+    }
+    if let Some(p) = &a.plot {
+        let series: Vec<(f64, f64, f64)> = r
+            .history
+            .iter()
+            .map(|h| {
+                (
+                    h.generation as f64,
+                    h.best_objective,
+                    h.median_feasible_objective,
+                )
+            })
+            .collect();
+        let svg = gio::history_plot_svg(
+            &format!(
+                "{}: objective per generation (seed {})",
+                r.optimum.name, a.seed
+            ),
+            &series,
+        )?;
+        gio::write_atomic(p, svg.as_bytes())?;
+    }
+    if a.json {
+        println!("{}", to_json(&r));
+    } else {
+        render::optimize(&r);
+        for (f, p) in &outputs {
+            println!("  {f} written to {}", p.display());
+        }
+    }
+    Ok(())
 }

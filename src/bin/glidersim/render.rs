@@ -51,20 +51,24 @@ pub fn flight_summary(s: &FlightSummary) {
 
 pub fn score_table(entries: &[Entry]) {
     println!("glidersim score: {} entries (launch 50 ft, 0 deg alpha and elevation, energy <= 20 ft-lbf)", entries.len());
-    println!("  rank  name                      range [ft]  time [s]  energy [ft-lbf]  V [ft/s]");
+    println!(
+        "  rank  name                      range [ft]  time [s]  energy [ft-lbf]  V [ft/s]  file"
+    );
     for e in entries {
         match (e.rank, e.range_ft) {
             (Some(r), Some(x)) => println!(
-                "  {r:>4}  {:<24} {x:>11.3} {:>9.3} {:>16.3} {:>9.3}",
+                "  {r:>4}  {:<24} {x:>11.3} {:>9.3} {:>16.3} {:>9.3}  {}",
                 e.name,
                 e.flight_time_s.unwrap_or(f64::NAN),
                 e.launch_energy_ft_lbf.unwrap_or(f64::NAN),
-                e.launch_airspeed_ft_s.unwrap_or(f64::NAN)
+                e.launch_airspeed_ft_s.unwrap_or(f64::NAN),
+                e.file
             ),
             _ => println!(
-                "    DQ  {:<24} {}",
+                "    DQ  {:<24} {} ({})",
                 e.name,
-                e.reason.as_deref().unwrap_or("")
+                e.reason.as_deref().unwrap_or(""),
+                e.file
             ),
         }
     }
@@ -78,8 +82,9 @@ pub fn score_table(entries: &[Entry]) {
             .map(|r| r.rule.as_str())
             .collect();
         println!(
-            "    {}: {} passed, {} failed, unchecked (data not in the file): {}",
+            "    {} ({}): {} passed, {} failed, unchecked (data not in the file): {}",
             e.name,
+            e.file,
             count(Status::Passed),
             count(Status::Failed),
             if unchecked.is_empty() {
@@ -192,5 +197,118 @@ pub fn design(r: &glidersim::design::DesignReport) {
         ("static margin", d.static_margin),
     ] {
         println!("    {k:<24} {v:>12.6}");
+    }
+}
+
+pub fn design_steps(r: &glidersim::design::StepsReport) {
+    let t = &r.targets;
+    println!(
+        "glidersim design --steps: handout II.A A4-A13 (targets: static margin {}, Cn_beta {}, Cl_beta {}; tolerance {:e} on each)",
+        t.static_margin, t.cn_beta, t.cl_beta, t.tolerance
+    );
+    for s in &r.steps {
+        println!(
+            "  {:<4} {:<32} {:>12.6} {:<4}  {} {:.6} (target {:.6}, {} evaluations) [{}]",
+            s.step,
+            s.variable,
+            s.value,
+            s.unit,
+            s.quantity,
+            s.achieved,
+            s.target,
+            s.evaluations,
+            s.configuration
+        );
+    }
+}
+
+pub fn optimize(r: &glidersim::tools::OptimizeReport) {
+    let o = &r.options;
+    println!(
+        "glidersim optimize: {} candidates ({} x {} generations + initial), seed {}, objective {:?}",
+        r.evaluations, o.de.population, o.de.generations, o.de.seed, o.objective
+    );
+    println!("  variables (* at a bound)");
+    for (v, x) in r.variables.iter().zip(&r.best_x) {
+        let at = (x - v.lower).abs() < 1e-6 * (v.upper - v.lower)
+            || (v.upper - x).abs() < 1e-6 * (v.upper - v.lower);
+        println!(
+            "   {} {:<48} {:>10.4} {:<6} [{}, {}]",
+            if at { "*" } else { " " },
+            v.name,
+            x,
+            v.unit,
+            v.lower,
+            v.upper
+        );
+    }
+    for e in [&r.baseline, &r.optimum] {
+        println!(
+            "  {}: weight {:.4} lbf, static margin {:.4}, feasible {}",
+            e.name,
+            e.weight_lbf,
+            e.static_margin,
+            if e.feasible { "yes" } else { "no" }
+        );
+        println!("    objective (search model) {:.3}", e.objective);
+        if let Some(b) = e.best_energy {
+            println!(
+                "    best energy below the cliff: {:.3} ft at {:.4} ft-lbf (cliff {:.4} ft-lbf, {} flights)",
+                b.range_ft, b.energy_ft_lbf, b.cliff_ft_lbf, b.flights
+            );
+        }
+        if let Some(err) = &e.error {
+            println!("    error: {err}");
+        }
+    }
+    if let Some(ee) = r.design.launch_energy {
+        println!("  written launch energy {ee:.4} ft-lbf");
+    }
+    println!(
+        "  rules and constraints of the optimum (margin: positive inside; * active, within 2%)"
+    );
+    for x in &r.optimum.rules {
+        let active = x.margin.abs() <= 0.02 * x.margin.abs().max(1.0) && !x.unit.is_empty();
+        println!(
+            "   {}{} {}: {} (margin {:.4} {})",
+            if active { "*" } else { " " },
+            if x.passed { "pass" } else { "FAIL" },
+            x.rule,
+            x.detail,
+            x.margin,
+            x.unit
+        );
+    }
+    for c in &r.optimum.constraints {
+        let active = c.margin.abs() <= 0.02 * c.limit.abs().max(0.05);
+        println!(
+            "   {}{} {}: {:.4} against {:.4} (margin {:.4})",
+            if active { "*" } else { " " },
+            if c.margin >= 0.0 { "pass" } else { "FAIL" },
+            c.constraint,
+            c.value,
+            c.limit,
+            c.margin
+        );
+    }
+    println!("  modes of the optimum");
+    for m in &r.optimum.modes {
+        let t = match (m.time_to_99_percent_s, m.doubling_time_s) {
+            (Some(t), _) => format!("99% damping {t:.3} s"),
+            (_, Some(t)) => format!("doubling {t:.3} s"),
+            _ => "neutral".into(),
+        };
+        println!(
+            "    {:<14} sigma {:>9.4} 1/s  {t:<22} period {:<10} zeta {:<8} level {}",
+            m.mode,
+            m.damping_rate_per_s,
+            m.period_s
+                .map(|p| format!("{p:.3} s"))
+                .unwrap_or("-".into()),
+            m.damping_ratio
+                .map(|z| format!("{z:.4}"))
+                .unwrap_or("-".into()),
+            m.level.map(|l| l.to_string()).unwrap_or("-".into())
+        );
     }
 }

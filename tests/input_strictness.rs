@@ -271,7 +271,8 @@ fn unknown_keys_in_known_blocks_warn_with_the_closest_key() {
             obj.insert(to.to_string(), x);
         }
     };
-    let cases: Vec<(&str, Box<dyn Fn(&mut Value)>, &str, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut Value)>;
+    let cases: Vec<(&str, Edit, &str, &str)> = vec![
         // (case, edit, key path reported, key suggested)
         (
             "q_bar",

@@ -885,17 +885,39 @@ impl LiftingLine {
             self.rhs[i] = 0.5 * vn * vn * e.area * cla * (a_inf - e.airfoil.alpha_l0);
         }
         assemble(&mut self.jac, v, &kvec, &diag);
-        let lu = self.jac.clone().lu();
+        let mut lu = self.jac.clone().lu();
         self.gamma.copy_from(&self.rhs);
         if !lu.solve_mut(&mut self.gamma) || self.gamma.iter().any(|g| !g.is_finite()) {
             return Err(LiftingLineError::Singular("linearized system".into()));
         }
 
-        // Newton.
+        // Newton, reusing the factored Jacobian while it contracts the residual fast (the
+        // nonlinearity is mild: the linearized system's matrix is close to the Jacobian), and
+        // refactoring only when it does not: most solves then need one factorization.
         self.residual(idx);
         let mut rel = self.rhs.amax() / scale;
         let mut iterations = 0;
+        let mut fresh = false;
         while rel > self.options.tolerance {
+            if iterations < self.options.max_iterations && !fresh {
+                iterations += 1;
+                self.rhs.neg_mut();
+                if lu.solve_mut(&mut self.rhs) && self.rhs.iter().all(|g| g.is_finite()) {
+                    self.step.copy_from(&self.rhs);
+                    self.gamma.axpy(1.0, &self.step, 1.0);
+                    self.residual(idx);
+                    let new_rel = self.rhs.amax() / scale;
+                    if new_rel <= 0.1 * rel {
+                        rel = new_rel;
+                        continue;
+                    }
+                    // Too slow (or growing): undo, and take full Newton steps from here.
+                    self.gamma.axpy(-1.0, &self.step, 1.0);
+                    self.residual(idx);
+                }
+                fresh = true;
+                continue;
+            }
             if iterations >= self.options.max_iterations {
                 return Err(LiftingLineError::NotConverged {
                     iterations,
@@ -926,7 +948,7 @@ impl LiftingLine {
             }
             let v = &self.cache[idx].v;
             assemble(&mut self.jac, v, &kvec, &diag);
-            let lu = self.jac.clone().lu();
+            lu = self.jac.clone().lu();
             // rhs holds R; the step solves J d = -R.
             self.rhs.neg_mut();
             if !lu.solve_mut(&mut self.rhs) || self.rhs.iter().any(|g| !g.is_finite()) {

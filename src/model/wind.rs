@@ -5,6 +5,8 @@
 //! of the wind along the path, so any field supplies its velocity and its total time rate.
 
 use std::fmt::Debug;
+use std::cell::Cell;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 
 /// A wind field: velocity of the air relative to the earth, in earth axes [ft/s].
 pub trait Wind: Send + Sync + Debug {
@@ -116,17 +118,93 @@ impl GustEvent {
 /// sequence of decaying-sine events, amplitude uniform in [-G, G], period uniform in 1-5 s,
 /// decay rate ln 2/U(0.05, 0.5) s, each lasting ln(100)/decay, the next starting 1-3 s after
 /// the previous one ends, the first at 1-10 s. Seeded and reproducible.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Each axis draws from its own SplitMix64 stream (seeded from the field's seed), so the
+/// events of an axis do not depend on how far the others were drawn: a field drawn to a longer
+/// duration starts with exactly the events of a shorter one ([`GustField::extended`]), and a
+/// flight can draw its gusts as far as it flies instead of for the whole time limit.
+#[derive(Debug)]
 pub struct GustField {
+    magnitude: f64,
+    seed: u64,
+    /// Events are drawn while their start is before this time [s].
+    horizon: f64,
     /// Events per axis (north, east, down), in time order, not overlapping.
-    pub axes: [Vec<GustEvent>; 3],
+    axes: [Vec<GustEvent>; 3],
+    /// The same events with their end and angular frequency computed once (the hot path).
+    compiled: [Vec<Compiled>; 3],
+    /// Index of the event found last on each axis: a hint that saves the search when the
+    /// integrator asks for nearby times, as it does; any value gives the same answer.
+    hint: [AtomicUsize; 3],
+    /// Identity of this field's (immutable) events, for the per-thread cache of the rate.
+    id: u64,
+}
+
+/// Source of [`GustField`] identities: a field's events never change, so (id, t) names a value.
+static NEXT_FIELD_ID: AtomicU64 = AtomicU64::new(1);
+
+thread_local! {
+    /// The rate computed beside the last velocity on this thread: (field id, t bits, rate).
+    /// The equations of motion ask for the velocity and then the rate at the same time, and
+    /// both need the same exponential and sine, so the second call is a lookup.
+    static LAST_RATE: Cell<(u64, u64, [f64; 3])> = const { Cell::new((0, 0, [0.0; 3])) };
+}
+
+/// A gust event ready for evaluation: w = A e^(-d s) sin(omega s), s = t - start, active on
+/// [start, end].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Compiled {
+    start: f64,
+    end: f64,
+    amplitude: f64,
+    omega: f64,
+    decay: f64,
+}
+
+impl Compiled {
+    fn of(e: &GustEvent) -> Self {
+        Compiled {
+            start: e.start,
+            end: e.end(),
+            amplitude: e.amplitude,
+            omega: 2.0 * std::f64::consts::PI / e.period,
+            decay: e.decay,
+        }
+    }
+}
+
+impl Clone for GustField {
+    fn clone(&self) -> Self {
+        GustField {
+            magnitude: self.magnitude,
+            seed: self.seed,
+            horizon: self.horizon,
+            axes: self.axes.clone(),
+            compiled: self.compiled.clone(),
+            hint: Default::default(),
+            id: self.id,
+        }
+    }
+}
+
+impl PartialEq for GustField {
+    fn eq(&self, other: &Self) -> bool {
+        self.axes == other.axes
+    }
+}
+
+/// The seed of each axis' stream: three SplitMix64 outputs of the field's seed.
+fn axis_streams(seed: u64) -> [SplitMix64; 3] {
+    let mut root = SplitMix64::new(seed);
+    std::array::from_fn(|_| SplitMix64::new(root.next_u64()))
 }
 
 impl GustField {
-    /// Draw the events up to `duration` [s] for magnitude G [ft/s] from `seed`.
+    /// Draw the events that start before `duration` [s] for magnitude G [ft/s] from `seed`.
     pub fn generate(magnitude: f64, duration: f64, seed: u64) -> Self {
-        let mut rng = SplitMix64::new(seed);
-        let axes = std::array::from_fn(|_| {
+        let mut streams = axis_streams(seed);
+        let axes: [Vec<GustEvent>; 3] = std::array::from_fn(|k| {
+            let rng = &mut streams[k];
             let mut events = Vec::new();
             let mut t = rng.range(1.0, 10.0);
             while t < duration {
@@ -141,37 +219,104 @@ impl GustField {
             }
             events
         });
-        GustField { axes }
+        let compiled = std::array::from_fn(|k| axes[k].iter().map(Compiled::of).collect());
+        GustField {
+            magnitude,
+            seed,
+            horizon: duration,
+            axes,
+            compiled,
+            hint: Default::default(),
+            id: NEXT_FIELD_ID.fetch_add(1, Ordering::Relaxed),
+        }
     }
 
-    fn axis(&self, k: usize, t: f64) -> (f64, f64) {
-        let ev = &self.axes[k];
-        // The event that started last at or before t.
-        let i = ev.partition_point(|e| e.start <= t);
-        if i == 0 {
-            (0.0, 0.0)
+    /// The same field drawn to `duration` [s]: its events up to the old horizon are the same.
+    pub fn extended(&self, duration: f64) -> Self {
+        GustField::generate(self.magnitude, duration.max(self.horizon), self.seed)
+    }
+
+    /// Events are drawn for starts before this time [s]; the field is calm after the last
+    /// event drawn ends, which is at or after it.
+    pub fn horizon(&self) -> f64 {
+        self.horizon
+    }
+
+    /// The seed the field was drawn from.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The gust magnitude G [ft/s].
+    pub fn magnitude(&self) -> f64 {
+        self.magnitude
+    }
+
+    /// The events of axis k (0 north, 1 east, 2 down), in time order.
+    pub fn events(&self, k: usize) -> &[GustEvent] {
+        &self.axes[k]
+    }
+
+    /// The event of axis k active at t, if any: the one that started last at or before t.
+    #[inline]
+    fn active(&self, k: usize, t: f64) -> Option<&Compiled> {
+        let ev = &self.compiled[k];
+        let h = self.hint[k].load(Ordering::Relaxed);
+        let hinted = h < ev.len() && ev[h].start <= t && ev.get(h + 1).is_none_or(|n| t < n.start);
+        let i = if hinted {
+            h
         } else {
-            ev[i - 1].at(t)
+            let i = ev.partition_point(|e| e.start <= t).checked_sub(1)?;
+            self.hint[k].store(i, Ordering::Relaxed);
+            i
+        };
+        let e = &ev[i];
+        (t <= e.end).then_some(e)
+    }
+}
+
+impl GustField {
+    /// Velocity and rate of the field at t: w = env sin(omega s) and
+    /// w' = env (omega cos(omega s) - d sin(omega s)), env = A e^(-d s).
+    #[inline]
+    fn velocity_and_rate(&self, t: f64) -> ([f64; 3], [f64; 3]) {
+        let mut w = [0.0; 3];
+        let mut r = [0.0; 3];
+        for k in 0..3 {
+            if let Some(e) = self.active(k, t) {
+                let s = t - e.start;
+                let env = e.amplitude * (-e.decay * s).exp();
+                let (sn, cs) = (e.omega * s).sin_cos();
+                w[k] = env * sn;
+                r[k] = env * (e.omega * cs - e.decay * sn);
+            }
         }
+        (w, r)
     }
 }
 
 impl Wind for GustField {
     fn velocity(&self, t: f64, _p: [f64; 3]) -> [f64; 3] {
-        [self.axis(0, t).0, self.axis(1, t).0, self.axis(2, t).0]
+        let (w, r) = self.velocity_and_rate(t);
+        LAST_RATE.set((self.id, t.to_bits(), r));
+        w
     }
     fn rate(&self, t: f64, _p: [f64; 3], _v: [f64; 3]) -> [f64; 3] {
-        [self.axis(0, t).1, self.axis(1, t).1, self.axis(2, t).1]
+        let (id, bits, r) = LAST_RATE.get();
+        if id == self.id && bits == t.to_bits() {
+            return r;
+        }
+        self.velocity_and_rate(t).1
     }
     /// Every event start (the rate jumps from 0 to A 2 pi/T) and end; an event of zero
     /// amplitude has no jump.
     fn breakpoints(&self) -> Vec<f64> {
         let mut b: Vec<f64> = self
-            .axes
+            .compiled
             .iter()
             .flatten()
             .filter(|e| e.amplitude != 0.0)
-            .flat_map(|e| [e.start, e.end()])
+            .flat_map(|e| [e.start, e.end])
             .collect();
         b.sort_by(f64::total_cmp);
         b
@@ -193,7 +338,7 @@ mod tests {
             for i in 0..3 {
                 let fd = (w1[i] - w0[i]) / (2.0 * h);
                 // Skip the instants where an event starts or ends (a kink).
-                if g.axes[i]
+                if g.events(i)
                     .iter()
                     .any(|e| (t - e.start).abs() < 2.0 * h || (t - e.end()).abs() < 2.0 * h)
                 {
@@ -211,7 +356,7 @@ mod tests {
     #[test]
     fn gust_events_obey_the_model_ranges() {
         let g = GustField::generate(3.0, 500.0, 42);
-        for axis in &g.axes {
+        for axis in (0..3).map(|k| g.events(k)) {
             assert!(axis[0].start >= 1.0 && axis[0].start < 10.0);
             for w in axis.windows(2) {
                 let gap = w[1].start - w[0].end();

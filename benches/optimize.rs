@@ -1,0 +1,160 @@
+//! Throughput of the optimizer's candidate evaluation (rules, derivatives, modes, energy
+//! choice, competition flight) on 2 threads, and the split between the lifting line and the
+//! flights. Run with `cargo bench --bench optimize`.
+
+use std::path::Path;
+
+use glidersim::design::{derive_with, load_design, LiftingLineOptions};
+use glidersim::sim::{competition_flight, FlightOptions, Method};
+use glidersim::tools::{
+    differential_evolution, energy_search, DeOptions, GliderProblem, Objective, OptimizeOptions,
+    Problem,
+};
+
+fn main() {
+    divan::main();
+}
+
+fn problem(objective: Objective) -> (GliderProblem, Vec<Vec<f64>>) {
+    let d =
+        load_design(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline-design.json"))
+            .unwrap();
+    let p = GliderProblem::new(
+        d.clone(),
+        OptimizeOptions {
+            objective,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    // 64 candidates around the baseline (a generation of a run that has found the feasible
+    // region): the baseline plus DE-style perturbations, all in the bounds.
+    let x0 = p.encode(&d).unwrap();
+    let bounds = p.bounds();
+    let mut rng = glidersim::model::SplitMix64::new(5);
+    let xs = (0..CANDIDATES)
+        .map(|_| {
+            x0.iter()
+                .zip(&bounds)
+                .map(|(x, (a, b))| (x + 0.05 * (b - a) * (rng.uniform() - 0.5)).clamp(*a, *b))
+                .collect()
+        })
+        .collect();
+    (p, xs)
+}
+
+const CANDIDATES: usize = 64;
+
+/// 64 candidates near the baseline, energy a design variable (one flight each), 2 threads.
+#[divan::bench(args = ["range", "best-energy"], sample_count = 5)]
+fn candidates(b: divan::Bencher, objective: &str) {
+    let obj = match objective {
+        "range" => Objective::Range,
+        _ => Objective::Backoff {
+            backoff_ft_lbf: 0.0,
+        },
+    };
+    let (p, xs) = problem(obj);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    b.counter(divan::counter::ItemsCount::new(CANDIDATES))
+        .bench(|| {
+            pool.install(|| {
+                use rayon::prelude::*;
+                xs.par_iter().map(|x| p.evaluate(x).objective).sum::<f64>()
+            })
+        });
+}
+
+/// The lifting-line part of one candidate: the derivatives at the search's 10 elements.
+#[divan::bench(sample_count = 20)]
+fn derivatives_10_elements(b: divan::Bencher) {
+    let (p, _) = problem(Objective::Range);
+    let d = p.design(&p.encode(&p.template).unwrap());
+    b.bench(|| {
+        derive_with(
+            &d,
+            LiftingLineOptions {
+                elements_per_semispan: 10,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .derivatives
+        .cl0
+    });
+}
+
+fn search_glider() -> glidersim::Glider {
+    let (p, _) = problem(Objective::Range);
+    let d = p.design(&p.encode(&p.template).unwrap());
+    let r = derive_with(
+        &d,
+        LiftingLineOptions {
+            elements_per_semispan: 10,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    glidersim::model::parse(&r.course_json.to_string(), Path::new("b.json")).unwrap()
+}
+
+fn search_flight() -> FlightOptions {
+    FlightOptions {
+        method: Method::Dop853 {
+            rtol: 1e-6,
+            atol: 1e-6,
+        },
+        ..Default::default()
+    }
+}
+
+/// The flight part of a `range` candidate: one competition flight (Dop853 rtol 1e-6).
+#[divan::bench(sample_count = 20)]
+fn one_flight(b: divan::Bencher) {
+    let g = search_glider();
+    b.bench(|| {
+        competition_flight(&g, 8.0, &search_flight())
+            .unwrap()
+            .1
+            .range_ft
+    });
+}
+
+/// The flight part of a `best-energy` candidate: the cliff bisection and golden search.
+#[divan::bench(sample_count = 10)]
+fn energy_choice(b: divan::Bencher) {
+    let g = search_glider();
+    b.bench(|| {
+        energy_search(&g, 0.0, 0.05, &search_flight())
+            .unwrap()
+            .range_ft
+    });
+}
+
+/// A whole small run: 16 x 8 generations (144 candidates), 2 threads.
+#[divan::bench(sample_count = 3)]
+fn small_run(b: divan::Bencher) {
+    let (p, _) = problem(Objective::Range);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let opts = DeOptions {
+        population: 16,
+        generations: 8,
+        initial: vec![p.encode(&p.template).unwrap()],
+        ..Default::default()
+    };
+    b.counter(divan::counter::ItemsCount::new(144usize))
+        .bench(|| {
+            pool.install(|| {
+                differential_evolution(&p, &opts, &|| {})
+                    .unwrap()
+                    .best
+                    .objective
+            })
+        });
+}

@@ -1,0 +1,264 @@
+//! `glidersim optimize`: the differential evolution on problems with known optima, its
+//! reproducibility across thread counts, and a short glider run whose result is checked
+//! against every rule by the rule code and by a recomputation here.
+
+mod common;
+
+use glidersim::design::{check_rules, derive, load_design, mass_properties, parse_design};
+use glidersim::tools::{
+    differential_evolution, optimize, DeOptions, Objective, OptimizeOptions, Problem, Scored,
+};
+
+struct Rosenbrock {
+    shift: [f64; 4],
+}
+
+impl Problem for Rosenbrock {
+    type Detail = ();
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(-5.0, 5.0); 4]
+    }
+    fn evaluate(&self, x: &[f64]) -> Scored<()> {
+        // Maximize minus the shifted Rosenbrock function; optimum at x = shift + 1, value 0.
+        let y: Vec<f64> = x.iter().zip(&self.shift).map(|(a, s)| a - s).collect();
+        let f: f64 = (0..3)
+            .map(|i| 100.0 * (y[i + 1] - y[i] * y[i]).powi(2) + (1.0 - y[i]).powi(2))
+            .sum();
+        Scored {
+            objective: -f,
+            violation: 0.0,
+            detail: (),
+        }
+    }
+}
+
+#[test]
+fn finds_the_shifted_rosenbrock_optimum() {
+    let p = Rosenbrock {
+        shift: [0.5, -1.25, 2.0, -0.75],
+    };
+    let opts = DeOptions {
+        population: 40,
+        generations: 600,
+        seed: 7,
+        ..Default::default()
+    };
+    let r = differential_evolution(&p, &opts, &|| {}).unwrap();
+    for (x, s) in r.best_x.iter().zip(&p.shift) {
+        // Rosenbrock's valley is flat along its floor: 1e-4 in x is about 1e-8 in f.
+        assert!((x - (s + 1.0)).abs() < 1e-4, "{:?}", r.best_x);
+    }
+    assert!(r.best.objective > -1e-8);
+    // Elitist selection: the best never gets worse.
+    assert!(r
+        .history
+        .windows(2)
+        .all(|w| w[1].best_objective >= w[0].best_objective));
+}
+
+/// Rises to a cliff at x0 = 0.7317 and drops to -10 beyond it (like range against energy).
+struct Cliff;
+
+impl Problem for Cliff {
+    type Detail = ();
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(0.0, 1.0), (-1.0, 1.0)]
+    }
+    fn evaluate(&self, x: &[f64]) -> Scored<()> {
+        let f = if x[0] <= 0.7317 { x[0] } else { -10.0 };
+        Scored {
+            objective: f - (x[1] - 0.3).powi(2),
+            violation: 0.0,
+            detail: (),
+        }
+    }
+}
+
+#[test]
+fn converges_on_a_cliff_edge_from_the_side_that_flies() {
+    let r = differential_evolution(
+        &Cliff,
+        &DeOptions {
+            population: 20,
+            generations: 200,
+            seed: 3,
+            ..Default::default()
+        },
+        &|| {},
+    )
+    .unwrap();
+    assert!(
+        r.best_x[0] <= 0.7317 && r.best_x[0] > 0.7317 - 1e-6,
+        "{:?}",
+        r.best_x
+    );
+    assert!((r.best_x[1] - 0.3).abs() < 1e-3);
+}
+
+/// Maximize x + y inside the unit circle: optimum (1, 1)/sqrt(2) on the constraint.
+struct Disc;
+
+impl Problem for Disc {
+    type Detail = ();
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(-2.0, 2.0); 2]
+    }
+    fn evaluate(&self, x: &[f64]) -> Scored<()> {
+        Scored {
+            objective: x[0] + x[1],
+            violation: (x[0] * x[0] + x[1] * x[1] - 1.0).max(0.0),
+            detail: (),
+        }
+    }
+}
+
+#[test]
+fn meets_an_active_constraint() {
+    let r = differential_evolution(
+        &Disc,
+        &DeOptions {
+            population: 20,
+            generations: 300,
+            seed: 5,
+            ..Default::default()
+        },
+        &|| {},
+    )
+    .unwrap();
+    let s = 0.5f64.sqrt();
+    assert_eq!(r.best.violation, 0.0);
+    assert!(
+        (r.best_x[0] - s).abs() < 1e-3 && (r.best_x[1] - s).abs() < 1e-3,
+        "{:?}",
+        r.best_x
+    );
+}
+
+fn small_run(threads: usize, seed: u64) -> glidersim::tools::OptimizeReport {
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let opts = OptimizeOptions {
+        objective: Objective::Range,
+        de: DeOptions {
+            population: 10,
+            generations: 4,
+            seed,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| optimize(&d, &opts, &|| {})).unwrap()
+}
+
+#[test]
+fn same_seed_same_result_on_one_and_two_threads() {
+    let (a, b) = (small_run(1, 11), small_run(2, 11));
+    assert_eq!(a.best_x, b.best_x);
+    let objectives = |r: &glidersim::tools::OptimizeReport| -> Vec<(f64, f64, f64)> {
+        r.history
+            .iter()
+            .map(|h| (h.best_objective, h.best_violation, h.feasible_share))
+            .collect()
+    };
+    assert_eq!(objectives(&a), objectives(&b));
+    assert_eq!(a.design_json, b.design_json);
+    let p = Rosenbrock { shift: [0.0; 4] };
+    let opts = DeOptions {
+        population: 12,
+        generations: 30,
+        seed: 9,
+        ..Default::default()
+    };
+    let run = |t: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .unwrap();
+        pool.install(|| differential_evolution(&p, &opts, &|| {}).unwrap().best_x)
+    };
+    assert_eq!(run(1), run(2));
+}
+
+#[test]
+fn the_optimum_satisfies_every_rule_and_beats_its_start() {
+    let r = small_run(2, 4);
+    // Read the written design file back: the rule code on it.
+    let d = parse_design(&r.design_json.to_string(), "optimized.json".as_ref()).unwrap();
+    let mass = mass_properties(&d).unwrap();
+    for rule in check_rules(&d, &mass) {
+        assert!(rule.passed, "{}: {}", rule.rule, rule.detail);
+    }
+    // Independently: foam area, tube, ballast on the tube, joins, Eq. 1 from the part weights.
+    let area: f64 = d
+        .surfaces
+        .iter()
+        .map(|s| {
+            let half: f64 = s
+                .sections
+                .iter()
+                .map(|x| x.span * (x.root_chord + x.tip_chord) / 2.0)
+                .sum();
+            if s.side == glidersim::design::Side::Both {
+                2.0 * half
+            } else {
+                half
+            }
+        })
+        .sum();
+    assert!(area <= 9.0, "foam {area}");
+    assert!(d.tube.length <= 6.0);
+    let (aft, fore) = (d.tube.aft_end_x, d.tube.aft_end_x + d.tube.length);
+    assert!(d.ballast.aft_face_x >= aft && d.ballast.aft_face_x + d.ballast.thickness <= fore);
+    for s in &d.surfaces {
+        let x = s.root_quarter_chord[0];
+        assert!(x >= aft - 1e-12 && x <= fore + 1e-12 && s.root_quarter_chord[1] == 0.0);
+    }
+    let report = derive(&d).unwrap();
+    let weight = |n: &str| {
+        report
+            .parts
+            .iter()
+            .find(|p| p.name == n)
+            .unwrap()
+            .weight_lbf
+    };
+    let w_f = weight("tube") + weight("ballast");
+    for (k, s) in d.surfaces.iter().enumerate().take(2) {
+        let b = 2.0 * s.sections.iter().map(|x| x.span).sum::<f64>();
+        let sa: f64 = 2.0
+            * s.sections
+                .iter()
+                .map(|x| x.span * (x.root_chord + x.tip_chord) / 2.0)
+                .sum::<f64>();
+        let limit = 16.0 * 0.12 * 7200.0 * report.parts[k].weight_lbf / (21.0 * w_f * b * 0.804);
+        assert!(
+            b * b / sa <= limit,
+            "{}: R_A {} > {limit}",
+            s.name,
+            b * b / sa
+        );
+    }
+    assert!(r.optimum.feasible);
+    // The baseline is in the initial population (flown at 8 ft-lbf: 1,348 ft) and selection is
+    // elitist, so the optimum is at least that.
+    assert!(
+        r.history[0].best_objective >= 1340.0,
+        "{}",
+        r.history[0].best_objective
+    );
+    assert!(r
+        .history
+        .windows(2)
+        .all(|w| w[1].best_objective >= w[0].best_objective));
+    // The written course JSON flies at its launch energy (default integrator) and the range
+    // reported for the optimum's best energy is not below it.
+    let g = glidersim::model::parse(&r.course_json.to_string(), "c.json".as_ref()).unwrap();
+    let e = g.launch_energy.unwrap();
+    let (_, s) = glidersim::competition_flight(&g, e, &Default::default()).unwrap();
+    assert!(!s.stalled);
+    let best = r.optimum.best_energy.unwrap();
+    assert!(best.range_ft >= s.range_ft - 1e-6 || best.energy_ft_lbf != e);
+}

@@ -89,6 +89,10 @@ pub enum Parameter {
     Runs,
     /// Worker threads.
     Threads,
+    /// Margin of a robust launch energy below the cliff [ft-lbf or percent].
+    EnergyMargin,
+    /// Percentile of the gusty range a sweep maximizes.
+    Percentile,
     /// Perturbation amplitude of the cross-check (rad or relative speed).
     Amplitude,
     /// The `.rrd` log, which needs the `rerun` feature.
@@ -113,6 +117,8 @@ impl std::fmt::Display for Parameter {
             Parameter::FitClRange => "CL range of the polar fit",
             Parameter::Runs => "number of flights",
             Parameter::Threads => "threads",
+            Parameter::EnergyMargin => "energy margin below the cliff",
+            Parameter::Percentile => "percentile of the gusty range",
             Parameter::Amplitude => "perturbation amplitude",
             Parameter::RrdLog => "rerun log",
         })

@@ -3,8 +3,10 @@
 //! The crate is layered, each layer importing only from those above it in this list:
 //!
 //! - [`error`], [`numeric`]: errors that name the file, field and reason; generic numerics.
+//! - [`aero`]: surface geometry and the numerical lifting line (with a ground-plane image).
 //! - [`model`]: the course JSON file ([`load`]), the [`Glider`] it describes, the aerodynamic
 //!   model (handout Eqs. 11-17), atmosphere and wind.
+//! - [`design`]: a glider from geometry and materials: mass properties, rules, derivatives.
 //! - [`sim`]: equations of motion, integrators with exact ground contact, the competition
 //!   launch and flight ([`competition_flight`], [`fly`]), trims, fixed-rate samples.
 //! - [`linear`]: the linearized model, eigenmodes, handling qualities, and the cross-check of
@@ -27,6 +29,7 @@
 //! # Ok::<(), glidersim::Error>(())
 //! ```
 
+pub mod aero;
 pub mod design;
 pub mod error;
 pub mod io;

@@ -192,9 +192,17 @@ fn gust_velocity_averages_to_zero_within_its_statistical_bound() {
         let n = integrals.len() as f64;
         let mean_i = integrals.iter().sum::<f64>() / n;
         let s_i = (integrals.iter().map(|x| (x - mean_i).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
-        // Check the closed form against sampling the field itself (1 ms steps over 2,000 s).
-        let t_check = 2000.0;
-        let sampled: f64 = (0..2_000_000)
+        // Check the closed form against sampling the field itself (1 ms steps over about
+        // 2,000 s, ending in a gap between events: gaps last at least 1 s).
+        let t_check = g
+            .events(axis)
+            .iter()
+            .map(|e| e.end())
+            .filter(|&t| t < 2000.0)
+            .fold(0.0, f64::max)
+            + 0.5;
+        let samples = (t_check * 1e3) as usize;
+        let sampled: f64 = (0..samples)
             .map(|k| g.velocity(k as f64 * 1e-3, [0.0; 3])[axis] * 1e-3)
             .sum();
         let exact: f64 = g.events(axis)

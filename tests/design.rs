@@ -234,3 +234,40 @@ fn impossible_designs_name_the_field_and_the_reason() {
         );
     }
 }
+
+/// The derivatives converge as the element count doubles (10, 20, 40, 80 per semispan), and
+/// the shipped 20 elements per semispan are within 0.2% of 80.
+#[test]
+fn derivatives_converge_with_the_element_count() {
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let at = |n: usize| {
+        let o = glidersim::design::LiftingLineOptions {
+            elements_per_semispan: n,
+            ..Default::default()
+        };
+        let x = glidersim::design::derive_with(&d, o).unwrap().derivatives;
+        [
+            x.cl_alpha,
+            x.cm_alpha,
+            x.croll_beta,
+            x.cn_beta,
+            x.croll_pbar,
+            x.cm_qbar,
+        ]
+    };
+    let runs: Vec<[f64; 6]> = [10, 20, 40, 80].iter().map(|&n| at(n)).collect();
+    for k in 0..6 {
+        let d1 = (runs[1][k] - runs[0][k]).abs();
+        let d2 = (runs[2][k] - runs[1][k]).abs();
+        let d3 = (runs[3][k] - runs[2][k]).abs();
+        // Each difference smaller than the last, unless already below 0.05% (where the
+        // cosine clustering's element placement, not the count, sets the last digits).
+        let floor = 5e-4 * runs[3][k].abs();
+        assert!(
+            (d2 < d1 || d2 < floor) && (d3 < d2 || d3 < floor),
+            "derivative {k}: differences {d1:e} {d2:e} {d3:e}"
+        );
+        let rel = ((runs[1][k] - runs[3][k]) / runs[3][k]).abs();
+        assert!(rel < 2e-3, "derivative {k}: 20 vs 80 elements {rel:e}");
+    }
+}

@@ -60,6 +60,7 @@ fn best_glide_is_where_the_slope_of_lift_to_drag_changes_sign() {
         switches: glidersim::model::AeroSwitches {
             stall: true,
             ground_effect: false,
+            ground_model: glidersim::model::GroundEffectModel::LiftingLine,
         },
     };
     let ld = |a_deg: f64| {

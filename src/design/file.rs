@@ -159,8 +159,11 @@ pub fn load_design(path: &Path) -> Result<Design> {
 /// Whether a JSON text is a design file (it has a top-level `surfaces` list) rather than a
 /// course file.
 pub fn is_design(text: &str) -> bool {
-    serde_json::from_str::<serde_json::Value>(text.trim_start_matches('\u{feff}'))
-        .ok()
+    // The first JSON value decides, so that trailing data is reported by the design reader.
+    serde_json::Deserializer::from_str(text.trim_start_matches('\u{feff}'))
+        .into_iter::<serde_json::Value>()
+        .next()
+        .and_then(|v| v.ok())
         .is_some_and(|v| v.get("surfaces").is_some_and(|s| s.is_array()))
 }
 

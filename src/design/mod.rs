@@ -1,12 +1,12 @@
 //! Design: from geometry and materials to the course JSON. The design file, mass properties
 //! by the closed forms of Moulton & Hunsaker, the competition's geometric rules, and the
-//! aerodynamic derivatives by a numerical lifting line (Phillips & Snyder). Depends on
-//! [`crate::model`] only: what it produces is a [`crate::Glider`] like any read from a file.
+//! aerodynamic derivatives by the numerical lifting line of [`crate::aero`]. Depends on
+//! [`crate::aero`] and [`crate::model`] only: what it produces is a [`crate::Glider`] like any read from a file.
 
 pub(crate) mod derive;
 pub(crate) mod file;
-pub mod geometry;
-pub mod lifting_line;
+pub use crate::aero::geometry;
+pub use crate::aero::lifting_line;
 pub mod mass;
 pub(crate) mod rules;
 pub(crate) mod steps;

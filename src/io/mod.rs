@@ -14,6 +14,5 @@ pub use output::{
 };
 pub use plot::{
     eigenvalue_plot_svg, histogram_svg, history_plot_svg, polar_plot_svg, polar_quantities,
-    response_plot_svg,
-    sweep_plot_svg, PolarQuantity,
+    response_plot_svg, sweep_plot_svg, PolarQuantity,
 };

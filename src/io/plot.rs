@@ -443,7 +443,9 @@ pub fn history_plot_svg(title: &str, series: &[(f64, f64, f64)]) -> Result<Strin
         .collect();
     let (y0, y1) = ys
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| (a.min(y), b.max(y)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| {
+            (a.min(y), b.max(y))
+        });
     let (y0, y1) = if y0.is_finite() { (y0, y1) } else { (0.0, 1.0) };
     let pad = 0.05 * (y1 - y0).max(1e-6);
     let x1 = series.last().map(|p| p.0).unwrap_or(1.0).max(1.0);

@@ -13,6 +13,9 @@ use crate::sim::dynamics::{idx, unit_quaternion};
 use crate::sim::flight::FlightSummary;
 use crate::sim::sampling::{FlightEvent, Sample};
 
+/// A plotted quantity: its entity path and its value at a sample.
+type Series = (&'static str, Box<dyn Fn(&Sample) -> f64>);
+
 fn rr_err(path: &Path) -> impl Fn(String) -> Error + '_ {
     move |e| Error::Write {
         file: path.to_path_buf(),
@@ -153,7 +156,7 @@ fn write_to(
     }
 
     let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
-    let series: Vec<(&str, Box<dyn Fn(&Sample) -> f64>)> = vec![
+    let series: Vec<Series> = vec![
         ("plots/airspeed_ft_s", Box::new(|s| s.eval.airspeed)),
         (
             "plots/alpha_deg",

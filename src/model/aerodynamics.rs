@@ -113,17 +113,43 @@ pub fn flat_plate(alpha: f64) -> (f64, f64, f64) {
 }
 
 /// Ground-effect parameters from the file.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct GroundEffect {
-    /// Wing taper ratio (read, but not used by the McCormick factor, see [`ground_effect_factor`]).
+    /// Wing taper ratio (tip over root chord).
     pub taper_ratio: f64,
+    /// The lifting-line ratios of the file's wing (span, area, taper), tabulated on reading.
+    pub table: std::sync::Arc<crate::model::ground_effect::GroundEffectTable>,
 }
 
-/// Source of the ground-effect model, printed with every flight that uses it.
+/// Which ground-effect model a flight uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GroundEffectModel {
+    /// glidersim's lifting line with a ground-plane image: lift and induced drag.
+    LiftingLine,
+    /// McCormick's induced-drag factor only.
+    McCormick,
+}
+
+impl GroundEffectModel {
+    /// The model and its source, printed with every flight that uses it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            GroundEffectModel::LiftingLine => LIFTING_LINE_GROUND_EFFECT_SOURCE,
+            GroundEffectModel::McCormick => GROUND_EFFECT_SOURCE,
+        }
+    }
+}
+
+/// Source of the lifting-line ground-effect model.
+pub const LIFTING_LINE_GROUND_EFFECT_SOURCE: &str = "lifting line with a ground-plane image \
+(Phillips-Snyder, the file's span, area and taper ratio, straight wing, h = CG height): \
+CL1 = CL0 + CL_alpha alpha scaled by CL(h)/CL(inf), and the CD_L2 CL^2 term by \
+CDi(h)/CDi(inf) at that CL";
+
+/// Source of McCormick's ground-effect model.
 pub const GROUND_EFFECT_SOURCE: &str = "McCormick induced-drag factor phi = (16h/b)^2/(1+(16h/b)^2) \
 (B. W. McCormick, Aerodynamics, Aeronautics, and Flight Mechanics, Wiley, 1979), applied to the CD_L2 CL1^2 \
-term; lift is not changed and the taper ratio is not used (the Phillips-Hunsaker AIAA 2013-2917 \
-correlation named in the reference could not be obtained)";
+term; lift is not changed and the taper ratio is not used";
 
 /// McCormick's ground-effect factor on induced drag, phi = (16 h/b)^2 / (1 + (16 h/b)^2),
 /// with h the wing height above ground (taken at the CG) and b the span.
@@ -212,28 +238,37 @@ impl CoefficientsWithAlphaHat {
 pub struct AeroSwitches {
     pub stall: bool,
     pub ground_effect: bool,
+    pub ground_model: GroundEffectModel,
 }
 
 impl AeroModel {
     /// Evaluate Eqs. 11-17 at alpha_hat = 0 and return the alpha_hat sensitivities.
     ///
     /// Stall (when on): C = (1 - sigma) C_model + sigma C_plate for CL, CD and Cm.
-    /// Ground effect (when on): the CD_L2 CL1^2 term is scaled by [`ground_effect_factor`].
+    /// Ground effect (when on), at h/b of the flow: with the lifting-line model,
+    /// CL = r_L CL1 + CL_qbar qbar and the induced term r_D CD_L2 (r_L CL1)^2, the ratios r_L,
+    /// r_D of [`crate::model::GroundEffectTable`]; with McCormick's, the CD_L2 CL1^2 term times
+    /// [`ground_effect_factor`]. CD_L2 CL^2 is taken as the induced drag: it is the part of the
+    /// polar that grows with the square of lift (the CD_L CL term and CD_L0 are profile drag).
     #[inline]
     pub fn coefficients(&self, f: &Flow, switches: AeroSwitches) -> CoefficientsWithAlphaHat {
         let l = &self.lift;
         let cl1 = l.cl0 + l.alpha * f.alpha;
-        let cl = cl1 + l.qbar * f.qbar;
+        let (r_lift, r_drag) = match (switches.ground_effect, &self.ground_effect) {
+            (true, Some(g)) => match switches.ground_model {
+                GroundEffectModel::LiftingLine => g.table.ratios(f.height_over_span, f.alpha),
+                GroundEffectModel::McCormick => (1.0, ground_effect_factor(f.height_over_span)),
+            },
+            _ => (1.0, 1.0),
+        };
+        let cl_wing = r_lift * cl1;
+        let cl = cl_wing + l.qbar * f.qbar;
         let s = &self.side;
         let cs = s.beta * f.beta + (s.lpbar * cl1 + s.pbar) * f.pbar + s.rbar * f.rbar;
         let d = &self.drag;
-        let ge = match (switches.ground_effect, self.ground_effect) {
-            (true, Some(_)) => ground_effect_factor(f.height_over_span),
-            _ => 1.0,
-        };
         let cd = d.l0
             + d.l * cl1
-            + ge * d.l2 * cl1 * cl1
+            + r_drag * d.l2 * cl_wing * cl_wing
             + d.s2 * cs * cs
             + (d.l2qbar * cl1 * cl1 + d.lqbar * cl1 + d.qbar) * f.qbar;
         let r = &self.roll;

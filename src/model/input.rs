@@ -602,6 +602,17 @@ impl Validator {
         let a = &raw.aircraft;
         let wing_area = self.positive("aircraft.wing_area[ft^2]", a.wing_area)?;
         let wing_span = self.positive("aircraft.wing_span[ft]", a.wing_span)?;
+        // Aspect ratios of real wings lie between about 0.5 and 50; far outside, the
+        // reference lengths make every dimensionless quantity absurd.
+        let aspect = wing_span * wing_span / wing_area;
+        if !(1e-2..=1e4).contains(&aspect) {
+            return Err(self.err(
+                "aircraft.wing_area[ft^2]",
+                format!(
+                    "with wing_span[ft] {wing_span:e} it gives an aspect ratio b^2/S of {aspect:e}, outside 1e-2..1e4"
+                ),
+            ));
+        }
         let weight = self.positive("aircraft.weight[lbf]", a.weight)?;
         let names = [
             ("aircraft.Ixx[slug-ft^2]", a.ixx),
@@ -703,7 +714,7 @@ impl Validator {
             None => None,
         };
 
-        let aero = self.aero(&raw.aerodynamics)?;
+        let aero = self.aero(&raw.aerodynamics, wing_span, wing_area)?;
         let r = &raw.aerodynamics;
         let control_derivatives: Vec<(String, f64)> = [
             ("aerodynamics.CL.de", r.cl.de),
@@ -750,7 +761,7 @@ impl Validator {
         })
     }
 
-    fn aero(&self, r: &RawAerodynamics) -> Result<AeroModel> {
+    fn aero(&self, r: &RawAerodynamics, span: f64, area: f64) -> Result<AeroModel> {
         // Every coefficient must be finite; list them with their JSON paths.
         let list: [(&str, f64); 31] = [
             ("aerodynamics.gust_magnitude[ft/s]", r.gust_magnitude),
@@ -848,7 +859,20 @@ impl Validator {
                     format!("must not be negative, got {taper}"),
                 ));
             }
-            Some(GroundEffect { taper_ratio: taper })
+            // Tabulated once here (a few ms) and interpolated in flight.
+            let table = crate::model::ground_effect::GroundEffectTable::new(span, area, taper)
+                .map_err(|e| {
+                    self.err(
+                        "aerodynamics.ground_effect",
+                        format!(
+                            "{e} (wing span {span:e} ft, area {area:e} ft^2, taper ratio {taper})"
+                        ),
+                    )
+                })?;
+            Some(GroundEffect {
+                taper_ratio: taper,
+                table: std::sync::Arc::new(table),
+            })
         } else {
             None
         };

@@ -5,16 +5,18 @@
 pub(crate) mod aerodynamics;
 pub(crate) mod aircraft;
 pub(crate) mod atmosphere;
+pub(crate) mod ground_effect;
 pub(crate) mod input;
 pub(crate) mod steady;
 pub(crate) mod wind;
 
 pub use aerodynamics::{
     flat_plate, force_coefficients, AeroModel, AeroSwitches, Coefficients, DragCoefficients, Flow,
-    FlowDirection, GroundEffect, LiftCoefficients, Loads, PitchCoefficients, RollCoefficients,
+    FlowDirection, GroundEffect, GroundEffectModel, LIFTING_LINE_GROUND_EFFECT_SOURCE, LiftCoefficients, Loads, PitchCoefficients, RollCoefficients,
     SideCoefficients, Stall, YawCoefficients, GROUND_EFFECT_SOURCE,
 };
 pub use aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
+pub use ground_effect::{GroundEffectTable, MAX_HEIGHT_OVER_SPAN, MIN_HEIGHT_OVER_SPAN};
 pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_DENSITY_5000FT};
 pub use input::{load, parse};
 pub use steady::steady_airspeed;

@@ -4,8 +4,8 @@
 //! see the air-relative velocity (u, v, w) - R^T W, and alpha_hat includes the rate of change
 //! of the wind along the path, so any field supplies its velocity and its total time rate.
 
-use std::fmt::Debug;
 use std::cell::Cell;
+use std::fmt::Debug;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 
 /// A wind field: velocity of the air relative to the earth, in earth axes [ft/s].

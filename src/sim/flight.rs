@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::error::{Error, Parameter, Result};
-use crate::model::aerodynamics::{AeroSwitches, GROUND_EFFECT_SOURCE};
+use crate::model::aerodynamics::{AeroSwitches, GroundEffectModel};
 use crate::model::aircraft::{Glider, InitialState};
 use crate::model::atmosphere::{Atmosphere, HANDOUT_DENSITY_5000FT};
 use crate::sim::dynamics::{idx, initial_state, RigidBody, State};
@@ -46,6 +46,8 @@ pub struct FlightOptions {
     pub stall: bool,
     /// Apply ground effect when the file asks for it.
     pub ground_effect: bool,
+    /// The ground-effect model (default: the lifting line).
+    pub ground_model: GroundEffectModel,
     /// Time limit [s]; `None` uses the file's `total_time[sec]` or [`DEFAULT_TIME_LIMIT`]
     /// for a free flight, [`SCORED_TIME_CAP`] for a scored one ([`FlightOptions::scored`]).
     pub time_limit: Option<f64>,
@@ -62,6 +64,7 @@ impl Default for FlightOptions {
             density: DensityChoice::FromFile,
             stall: true,
             ground_effect: true,
+            ground_model: GroundEffectModel::LiftingLine,
             time_limit: None,
         }
     }
@@ -135,6 +138,7 @@ pub fn rigid_body(glider: &Glider, opts: &FlightOptions) -> RigidBody {
         AeroSwitches {
             stall: opts.stall,
             ground_effect: opts.ground_effect,
+            ground_model: opts.ground_model,
         },
     )
 }
@@ -309,7 +313,7 @@ fn fly_unnamed(
     let mut notes = Vec::new();
     if glider.aero.ground_effect.is_some() {
         notes.push(if opts.ground_effect {
-            format!("ground effect: {GROUND_EFFECT_SOURCE}")
+            format!("ground effect: {}", opts.ground_model.describe())
         } else {
             "ground effect: requested by the file, switched off for this run".into()
         });
@@ -439,7 +443,7 @@ impl Flight {
             stall_model: self.model.switches.stall && glider.aero.use_stall,
             ground_effect: (self.model.switches.ground_effect
                 && glider.aero.ground_effect.is_some())
-            .then(|| GROUND_EFFECT_SOURCE.to_string()),
+            .then(|| self.model.switches.ground_model.describe().to_string()),
             gust_magnitude_ft_s: glider.aero.gust_magnitude,
             gusts_applied: self.model.wind.is_some(),
             scored: energy.is_some(),

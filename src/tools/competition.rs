@@ -10,7 +10,11 @@ use serde::Serialize;
 use crate::error::{Error, Parameter, Result};
 use crate::model::aircraft::Glider;
 use crate::model::wind::{GustField, Wind};
-use crate::sim::flight::{competition_flight, fly_in_wind, FlightOptions, FlightSummary};
+use crate::sim::dynamics::{body_to_earth, idx, quaternion_to_euler, unit_quaternion};
+use crate::sim::flight::{
+    competition_flight, fly_in_wind, time_limit, Flight, FlightOptions, FlightSummary,
+};
+use crate::sim::integration::Method;
 use crate::sim::launch::{check_energy, launch_state, resolve_energy, MAX_LAUNCH_ENERGY};
 
 /// Outcome of one rule check.
@@ -299,6 +303,127 @@ pub struct SweepPoint {
     pub range_ft: f64,
     pub flight_time_s: f64,
     pub stalled: bool,
+    /// Whether the glider flew backwards at some step (a loop over the top, or a stall that
+    /// fell back): negative downrange velocity.
+    pub looped: bool,
+}
+
+impl SweepPoint {
+    /// A flight that neither stalls nor loops.
+    pub fn clean(&self) -> bool {
+        !self.stalled && !self.looped
+    }
+}
+
+/// A flight of a sweep or a Monte Carlo run that failed, and why.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepFailure {
+    pub energy_ft_lbf: f64,
+    pub error: String,
+}
+
+/// Smallest refinement tolerance of a sweep [ft-lbf]. Below it the search only resolves the
+/// integration error: the range is computed to about 1e-8 ft, and near the cliff the range
+/// changes by hundreds of feet per ft-lbf, so 1e-6 ft-lbf already locates the edge to well
+/// under a foot of range, in about 20 golden-section steps from a 0.5 ft-lbf bracket (each
+/// step shrinks the bracket by 0.618). A tolerance at rounding level (1e-300) never closes.
+pub const MIN_SWEEP_TOLERANCE: f64 = 1e-6;
+
+/// Most energies a sweep grid may hold: 10,000 flights (about 10 s on two cores; the grid
+/// and its results are a few MB).
+pub const MAX_SWEEP_POINTS: usize = 10_000;
+
+/// The margin a robust launch energy keeps below the cliff.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Margin {
+    /// In ft-lbf.
+    FtLbf(f64),
+    /// In percent of the cliff energy.
+    Percent(f64),
+}
+
+impl Margin {
+    /// The margin in ft-lbf below a cliff at `cliff` ft-lbf.
+    pub fn ft_lbf(&self, cliff: f64) -> f64 {
+        match *self {
+            Margin::FtLbf(m) => m,
+            Margin::Percent(p) => p / 100.0 * cliff,
+        }
+    }
+}
+
+impl Default for Margin {
+    /// 5% of the cliff energy (0.5 ft-lbf at the baseline's 9.93 ft-lbf): in 2 ft/s gusts the
+    /// baseline stalls in 5% of its flights at 9.9 ft-lbf, none at 9.4.
+    fn default() -> Self {
+        Margin::Percent(5.0)
+    }
+}
+
+/// The optional gusty criterion of a sweep: the energy that maximizes a low percentile of the
+/// Monte Carlo range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GustCriterion {
+    /// The percentile (0-100) to maximize, e.g. 10.
+    pub percentile: f64,
+    /// Monte Carlo flights at each energy tried (the same seeds at every energy, so the
+    /// comparison between energies is not blurred by different gusts).
+    pub runs: usize,
+    pub seed: u64,
+    /// Integrator of the gusty flights.
+    pub method: Method,
+}
+
+/// Options of [`sweep_with`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepOptions {
+    /// MIN:MAX:STEP [ft-lbf].
+    pub grid: (f64, f64, f64),
+    /// Refinement tolerance of the best energy and of the cliff [ft-lbf].
+    pub tol: f64,
+    pub margin: Margin,
+    pub gust: Option<GustCriterion>,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions {
+            grid: (0.5, 20.0, 0.5),
+            tol: 1e-4,
+            margin: Margin::default(),
+            gust: None,
+        }
+    }
+}
+
+/// Where the flight starts to stall or loop, bracketed to the sweep tolerance.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Cliff {
+    /// The lowest energy found that stalls or loops [ft-lbf].
+    pub energy_ft_lbf: f64,
+    /// The highest clean energy below it [ft-lbf] (within the tolerance).
+    pub last_clean_ft_lbf: f64,
+    /// Range at the last clean energy and at the cliff [ft].
+    pub range_before_ft: f64,
+    pub range_after_ft: f64,
+}
+
+/// The energy that maximizes a low percentile of the gusty range.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GustyBest {
+    pub percentile: f64,
+    pub runs: usize,
+    pub seed: u64,
+    pub energy_ft_lbf: f64,
+    /// The percentile of the range at that energy [ft].
+    pub range_percentile_ft: f64,
+    pub mean_range_ft: f64,
+    pub stall_share: f64,
+    /// Flights that failed at that energy.
+    pub failed: usize,
+    /// Energies tried and their percentile [ft-lbf, ft].
+    pub tried: Vec<(f64, f64)>,
 }
 
 /// Result of [`sweep`].
@@ -308,8 +433,25 @@ pub struct Sweep {
     pub points: Vec<SweepPoint>,
     /// The longest range, refined by a golden-section search around the best grid point.
     pub best: SweepPoint,
+    /// Where the flight starts to stall or loop (none when no grid energy does).
+    pub cliff: Option<Cliff>,
+    /// The margin asked for, and its value in ft-lbf below the cliff.
+    pub margin: Margin,
+    pub margin_ft_lbf: Option<f64>,
+    /// The longest range at or below the cliff minus the margin (the best point itself when
+    /// there is no cliff).
+    pub robust: SweepPoint,
+    /// The energy maximizing a low percentile of the gusty range, when asked for.
+    pub gusty: Option<GustyBest>,
+    /// Set when the best energy lies within the margin of the cliff (or on a flight that
+    /// stalls or loops).
+    pub warning: Option<String>,
+    /// Flights that failed; the sweep goes on without them.
+    pub failures: Vec<SweepFailure>,
     /// Flights flown, refinement included.
     pub flights: usize,
+    /// Refinement tolerance [ft-lbf].
+    pub tol: f64,
 }
 
 /// Fly the competition launch at one energy.
@@ -317,73 +459,382 @@ pub fn flight_at(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<F
     Ok(competition_flight(glider, energy, opts)?.1)
 }
 
-fn point(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<SweepPoint> {
-    let s = flight_at(glider, energy, opts)?;
+/// The calm competition flight at one energy as a sweep point.
+pub fn point(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<SweepPoint> {
+    let (f, s) = competition_flight(glider, energy, opts)?;
     Ok(SweepPoint {
         energy_ft_lbf: energy,
         range_ft: s.range_ft,
         flight_time_s: s.flight_time_s,
         stalled: s.stalled,
+        looped: flew_backwards(&f),
     })
+}
+
+/// Whether the earth-axis north (downrange) velocity is negative at some step.
+fn flew_backwards(f: &Flight) -> bool {
+    f.solution.trajectory.states.iter().any(|y| {
+        let rot = body_to_earth(unit_quaternion(y));
+        (rot * nalgebra::Vector3::new(y[idx::U], y[idx::V], y[idx::W])).x < 0.0
+    })
+}
+
+/// Check a sweep's grid and tolerance: 0 < MIN <= MAX <= 20, STEP > 0, at most
+/// [`MAX_SWEEP_POINTS`] energies; the tolerance finite and at least [`MIN_SWEEP_TOLERANCE`].
+pub fn check_sweep(grid: (f64, f64, f64), tol: f64) -> Result<Vec<f64>> {
+    let (lo, hi, step) = grid;
+    let text = format!("{lo}:{hi}:{step}");
+    if !(lo > 0.0 && hi >= lo && step > 0.0 && hi.is_finite() && step.is_finite()) {
+        return Err(Error::out_of_range(
+            Parameter::EnergyGrid,
+            text,
+            "needs 0 < MIN <= MAX and STEP > 0, all finite",
+        ));
+    }
+    if hi > MAX_LAUNCH_ENERGY {
+        return Err(Error::out_of_range(
+            Parameter::EnergyGrid,
+            text,
+            format!("MAX exceeds the rule limit of {MAX_LAUNCH_ENERGY} ft-lbf"),
+        ));
+    }
+    let count = ((hi - lo) / step + 1e-9).floor() + 1.0;
+    if count > MAX_SWEEP_POINTS as f64 {
+        return Err(Error::out_of_range(
+            Parameter::EnergyGrid,
+            text,
+            format!(
+                "would fly {count:.0} energies; at most {MAX_SWEEP_POINTS} (use a larger STEP, and --tol for precision)"
+            ),
+        ));
+    }
+    if !(tol.is_finite() && tol >= MIN_SWEEP_TOLERANCE) {
+        return Err(Error::out_of_range(
+            Parameter::SweepTolerance,
+            format!("{tol:e}"),
+            format!(
+                "must be a finite number of at least {MIN_SWEEP_TOLERANCE:e} ft-lbf (finer only resolves the integration error, and a bracket at rounding level never closes)"
+            ),
+        ));
+    }
+    let n = count as usize;
+    Ok((0..n).map(|k| (lo + k as f64 * step).min(hi)).collect())
 }
 
 /// Range against launch energy on the grid MIN:MAX:STEP (within the 20 ft-lbf rule), then a
 /// golden-section search on the two grid intervals around the best point, to `tol` ft-lbf.
 /// Range can fall off a cliff where a faster launch makes the glider loop and stall: the
-/// search then converges on the edge of the cliff from the side that flies.
+/// search then converges on the edge of the cliff from the side that flies. See
+/// [`sweep_with`] for the cliff, the robust energy and the gusty criterion.
 pub fn sweep(
     glider: &Glider,
     grid: (f64, f64, f64),
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<Sweep> {
-    let (lo, hi, step) = grid;
-    if !(lo > 0.0 && hi >= lo && step > 0.0 && hi.is_finite()) {
-        return Err(Error::out_of_range(
-            Parameter::EnergyGrid,
-            format!("{lo}:{hi}:{step}"),
-            "needs 0 < MIN <= MAX and STEP > 0",
-        ));
-    }
-    if hi > MAX_LAUNCH_ENERGY {
-        return Err(Error::out_of_range(
-            Parameter::EnergyGrid,
-            format!("{lo}:{hi}:{step}"),
-            format!("MAX exceeds the rule limit of {MAX_LAUNCH_ENERGY} ft-lbf"),
-        ));
-    }
-    let n = ((hi - lo) / step + 1e-9).floor() as usize;
-    let energies: Vec<f64> = (0..=n).map(|k| (lo + k as f64 * step).min(hi)).collect();
-    let points: Vec<SweepPoint> = energies
-        .par_iter()
-        .map(|&e| point(glider, e, opts))
-        .collect::<Result<_>>()?;
-    let (k, _) = points
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.range_ft.total_cmp(&b.1.range_ft))
-        .expect("at least one energy");
-    let mut best = points[k];
-    let mut flights = points.len();
-    // Refine on the grid intervals either side of the best point, keeping the best flight.
-    crate::numeric::golden_section_max(
-        |e| {
-            let p = point(glider, e, opts)?;
-            flights += 1;
-            if p.range_ft > best.range_ft {
-                best = p;
-            }
-            Ok::<f64, Error>(p.range_ft)
+    sweep_with(
+        glider,
+        &SweepOptions {
+            grid,
+            tol,
+            ..Default::default()
         },
+        opts,
+    )
+}
+
+/// The sweep of [`sweep`], and beside the best calm energy:
+/// - the cliff: scanning the grid up from the best point (down when the best flight itself
+///   stalls or loops) to the first change between clean and not, bisected to `tol`;
+/// - the robust energy: the longest range at or below cliff - margin (golden-section refined
+///   on the grid interval under that limit), with a warning when the best energy lies within
+///   the margin of the cliff;
+/// - optionally the energy maximizing a low percentile of the gusty Monte Carlo range.
+///
+/// A flight that fails is reported in `failures` with its energy and error, and left out.
+pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> Result<Sweep> {
+    let energies = check_sweep(so.grid, so.tol)?;
+    {
+        let (Margin::FtLbf(m) | Margin::Percent(m)) = so.margin;
+        let percent = matches!(so.margin, Margin::Percent(_));
+        if !(m.is_finite() && m >= 0.0 && (!percent || m < 100.0)) {
+            return Err(Error::out_of_range(
+                Parameter::EnergyMargin,
+                m,
+                if percent {
+                    "must be a percentage in [0, 100)"
+                } else {
+                    "must be a finite energy of at least 0 ft-lbf"
+                },
+            ));
+        }
+    }
+    let tol = so.tol;
+    let failures = std::sync::Mutex::new(Vec::new());
+    let flights = std::sync::atomic::AtomicUsize::new(0);
+    // One flight; a failure is recorded and yields None.
+    let fly = |e: f64| -> Option<SweepPoint> {
+        flights.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        match point(glider, e, opts) {
+            Ok(p) => Some(p),
+            Err(err) => {
+                failures
+                    .lock()
+                    .expect("no panics hold it")
+                    .push(SweepFailure {
+                        energy_ft_lbf: e,
+                        error: err.to_string(),
+                    });
+                None
+            }
+        }
+    };
+    let grid: Vec<Option<SweepPoint>> = energies.par_iter().map(|&e| fly(e)).collect();
+    let points: Vec<SweepPoint> = grid.iter().flatten().copied().collect();
+    let Some(k) = (0..grid.len())
+        .filter(|&i| grid[i].is_some())
+        .max_by(|&a, &b| {
+            let r = |i: usize| grid[i].map(|p| p.range_ft).unwrap_or(f64::NEG_INFINITY);
+            r(a).total_cmp(&r(b))
+        })
+    else {
+        let f = failures.into_inner().expect("no panics hold it");
+        return Err(Error::Invalid(format!(
+            "every flight of the sweep failed; at {} ft-lbf: {}",
+            f[0].energy_ft_lbf, f[0].error
+        )));
+    };
+    // Golden-section refinement of the maximum of range on [a, b], keeping the best flight.
+    let refine = |a: f64, b: f64, start: SweepPoint| -> SweepPoint {
+        let mut best = start;
+        if b > a {
+            let _ = crate::numeric::golden_section_max(
+                |e| {
+                    let r = match fly(e) {
+                        Some(p) => {
+                            if p.range_ft > best.range_ft {
+                                best = p;
+                            }
+                            p.range_ft
+                        }
+                        None => f64::NEG_INFINITY,
+                    };
+                    Ok::<f64, Error>(r)
+                },
+                a,
+                b,
+                tol,
+            );
+        }
+        best
+    };
+    let best = refine(
         energies[k.saturating_sub(1)],
         energies[(k + 1).min(energies.len() - 1)],
-        tol,
-    )?;
+        grid[k].expect("k has a flight"),
+    );
+
+    // The cliff: from the best grid point towards the first change of "clean".
+    let clean_at_best = grid[k].expect("k has a flight").clean();
+    let neighbour = |from: usize, up: bool| -> Option<usize> {
+        let mut i = from;
+        loop {
+            i = if up {
+                i.checked_add(1)?
+            } else {
+                i.checked_sub(1)?
+            };
+            if i >= grid.len() {
+                return None;
+            }
+            if let Some(p) = grid[i] {
+                if p.clean() != clean_at_best {
+                    return Some(i);
+                }
+            }
+        }
+    };
+    let cliff = neighbour(k, clean_at_best).map(|j| {
+        // Bracket [clean, not clean] on the energy axis.
+        let (mut lo, mut hi) = if clean_at_best {
+            let below = (k..j).rev().find_map(|i| grid[i]).expect("k is clean");
+            (below, grid[j].expect("j has a flight"))
+        } else {
+            let above = (j + 1..=k).find_map(|i| grid[i]).expect("k is not clean");
+            (grid[j].expect("j has a flight"), above)
+        };
+        while hi.energy_ft_lbf - lo.energy_ft_lbf > tol {
+            let e = 0.5 * (lo.energy_ft_lbf + hi.energy_ft_lbf);
+            match fly(e) {
+                Some(p) if p.clean() => lo = p,
+                Some(p) => hi = p,
+                // A failed flight is not a clean one.
+                None => {
+                    hi = SweepPoint {
+                        energy_ft_lbf: e,
+                        range_ft: f64::NAN,
+                        flight_time_s: f64::NAN,
+                        stalled: true,
+                        looped: true,
+                    }
+                }
+            }
+        }
+        Cliff {
+            energy_ft_lbf: hi.energy_ft_lbf,
+            last_clean_ft_lbf: lo.energy_ft_lbf,
+            range_before_ft: lo.range_ft,
+            range_after_ft: hi.range_ft,
+        }
+    });
+    // A cliff below the best point (the best flight stalls or loops) still bounds the robust
+    // energy: it is the energy where clean flight ends.
+    let margin_ft_lbf = cliff.map(|c| so.margin.ft_lbf(c.last_clean_ft_lbf));
+    let robust = match (cliff, margin_ft_lbf) {
+        (Some(c), Some(m)) => {
+            let limit = c.last_clean_ft_lbf - m;
+            if best.energy_ft_lbf <= limit && best.clean() {
+                best
+            } else if limit < so.grid.0.min(c.last_clean_ft_lbf) || limit <= 0.0 {
+                // Nothing flies below the margin: the lowest clean energy is all there is.
+                fly(c.last_clean_ft_lbf.min(so.grid.0).max(1e-3)).unwrap_or(best)
+            } else {
+                let at_limit = fly(limit);
+                let below: Vec<SweepPoint> = points
+                    .iter()
+                    .copied()
+                    .filter(|p| p.energy_ft_lbf <= limit)
+                    .chain(at_limit)
+                    .collect();
+                let top = below
+                    .iter()
+                    .copied()
+                    .max_by(|a, b| a.range_ft.total_cmp(&b.range_ft))
+                    .unwrap_or(best);
+                if top.energy_ft_lbf == limit {
+                    top
+                } else {
+                    let a = (top.energy_ft_lbf - so.grid.2).max(so.grid.0);
+                    let b = (top.energy_ft_lbf + so.grid.2).min(limit);
+                    refine(a, b, top)
+                }
+            }
+        }
+        _ => best,
+    };
+    let warning = match (cliff, margin_ft_lbf) {
+        (Some(c), Some(m)) if best.energy_ft_lbf > c.last_clean_ft_lbf - m || !best.clean() => {
+            Some(format!(
+                "the best calm energy {:.4} ft-lbf lies within the margin of {:.4} ft-lbf of the cliff at {:.4} ft-lbf (where the flight starts to stall or loop): a faster launch or a gust puts it over the edge; {:.4} ft-lbf keeps the margin ({:.2} ft against {:.2} ft)",
+                best.energy_ft_lbf,
+                m,
+                c.energy_ft_lbf,
+                robust.energy_ft_lbf,
+                robust.range_ft,
+                best.range_ft
+            ))
+        }
+        _ => None,
+    };
+    let gusty = match &so.gust {
+        Some(gc) => Some(gusty_best(glider, &points, best, cliff, gc, tol, opts)?),
+        None => None,
+    };
+    let mut failures = failures.into_inner().expect("no panics hold it");
+    failures.sort_by(|a, b| a.energy_ft_lbf.total_cmp(&b.energy_ft_lbf));
     Ok(Sweep {
         name: glider.name.clone(),
         points,
         best,
-        flights,
+        cliff,
+        margin: so.margin,
+        margin_ft_lbf,
+        robust,
+        gusty,
+        warning,
+        failures,
+        flights: flights.into_inner(),
+        tol,
+    })
+}
+
+/// The energy that maximizes the `percentile` of the gusty range: the grid energies from half
+/// the cliff (or the best energy) up to it, then a golden-section search (to 0.01 ft-lbf or
+/// `tol`) on the intervals beside the best of them. Every energy flies the same seeds.
+fn gusty_best(
+    glider: &Glider,
+    points: &[SweepPoint],
+    best: SweepPoint,
+    cliff: Option<Cliff>,
+    gc: &GustCriterion,
+    tol: f64,
+    opts: &FlightOptions,
+) -> Result<GustyBest> {
+    if !(gc.percentile.is_finite() && (0.0..=100.0).contains(&gc.percentile)) {
+        return Err(Error::out_of_range(
+            Parameter::Percentile,
+            gc.percentile,
+            "must be in [0, 100]",
+        ));
+    }
+    let top = cliff.map(|c| c.energy_ft_lbf).unwrap_or(best.energy_ft_lbf);
+    let gust_opts = FlightOptions {
+        method: gc.method,
+        ..*opts
+    };
+    let eval = |e: f64| -> Result<(f64, MonteCarlo)> {
+        let mc = montecarlo(glider, e, gc.runs, gc.seed, &gust_opts, &|| {})?;
+        let mut r: Vec<f64> = mc.runs.iter().map(|r| r.range_ft).collect();
+        r.sort_by(f64::total_cmp);
+        Ok((percentile(&r, gc.percentile), mc))
+    };
+    let mut tried: Vec<(f64, f64)> = Vec::new();
+    let best_mc: std::cell::RefCell<Option<(f64, f64, MonteCarlo)>> = Default::default();
+    let consider = |e: f64, tried: &mut Vec<(f64, f64)>| -> Result<f64> {
+        let (q, mc) = match eval(e) {
+            Ok(x) => x,
+            // Every flight failed at this energy: it cannot be the robust one.
+            Err(Error::Invalid(_)) => return Ok(f64::NEG_INFINITY),
+            Err(e) => return Err(e),
+        };
+        tried.push((e, q));
+        let mut b = best_mc.borrow_mut();
+        if b.as_ref().is_none_or(|b| q > b.1) {
+            *b = Some((e, q, mc));
+        }
+        Ok(q)
+    };
+    let coarse: Vec<f64> = points
+        .iter()
+        .map(|p| p.energy_ft_lbf)
+        .filter(|&e| e >= 0.5 * top && e <= top)
+        .chain([top.min(MAX_LAUNCH_ENERGY)])
+        .collect();
+    for &e in &coarse {
+        consider(e, &mut tried)?;
+    }
+    let Some(e0) = best_mc.borrow().as_ref().map(|b| b.0) else {
+        return Err(Error::Invalid(
+            "every gusty flight of the percentile search failed".into(),
+        ));
+    };
+    let step = coarse.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+    let (a, b) = ((e0 - step).max(coarse[0]), (e0 + step).min(top));
+    if b > a {
+        crate::numeric::golden_section_max(|e| consider(e, &mut tried), a, b, tol.max(0.01))?;
+    }
+    let (energy, q, mc) = best_mc.into_inner().expect("set above");
+    tried.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(GustyBest {
+        percentile: gc.percentile,
+        runs: gc.runs,
+        seed: gc.seed,
+        energy_ft_lbf: energy,
+        range_percentile_ft: q,
+        mean_range_ft: mc.range_ft.mean,
+        stall_share: mc.stall_share,
+        failed: mc.failures.len(),
+        tried,
     })
 }
 
@@ -394,6 +845,7 @@ pub struct Stats {
     /// Sample standard deviation (n - 1).
     pub std_dev: f64,
     pub p5: f64,
+    pub p10: f64,
     pub p50: f64,
     pub p95: f64,
     pub min: f64,
@@ -427,6 +879,7 @@ impl Stats {
             mean,
             std_dev: var.sqrt(),
             p5: percentile(&s, 5.0),
+            p10: percentile(&s, 10.0),
             p50: percentile(&s, 50.0),
             p95: percentile(&s, 95.0),
             min: s[0],
@@ -439,24 +892,70 @@ impl Stats {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Run {
     pub index: usize,
+    /// The run's gust seed: `fly --gust-seed` with it replays this flight.
     pub seed: u64,
     pub range_ft: f64,
+    pub downrange_ft: f64,
+    /// Positive to the right of the launch heading (east) [ft].
+    pub crossrange_ft: f64,
     pub flight_time_s: f64,
+    /// Heading at touchdown, wrapped to (-180, 180] [deg].
+    pub final_heading_deg: f64,
+    /// Largest |bank angle| over the steps [deg].
+    pub max_bank_deg: f64,
     pub stalled: bool,
+    /// |bank| passed the spiral limit.
+    pub spiralled: bool,
+    /// Touched down behind the launch point (negative downrange).
+    pub landed_behind: bool,
+}
+
+/// A Monte Carlo flight that failed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunFailure {
+    pub index: usize,
+    pub seed: u64,
+    pub error: String,
 }
 
 /// Result of [`montecarlo`].
 #[derive(Debug, Clone, Serialize)]
 pub struct MonteCarlo {
     pub name: String,
+    /// The flights that landed, in run order.
     pub runs: Vec<Run>,
+    /// The flights that failed, in run order; the statistics are of the others.
+    pub failures: Vec<RunFailure>,
+    /// Flights asked for (runs + failures).
+    pub flights: usize,
+    pub seed: u64,
     pub gust_magnitude_ft_s: f64,
     pub launch_energy_ft_lbf: f64,
     pub range_ft: Stats,
+    pub crossrange_ft: Stats,
+    pub final_heading_deg: Stats,
     pub flight_time_s: Stats,
-    /// Share of flights whose |alpha| passed the stall blend angle.
+    /// Share of the landed flights whose |alpha| passed the stall blend angle.
     pub stall_share: f64,
+    /// Share of the landed flights whose |bank| passed `spiral_bank_limit_deg`.
+    pub spiral_share: f64,
+    pub spiral_bank_limit_deg: f64,
+    /// Share of the landed flights that touched down behind the launch point.
+    pub behind_share: f64,
 }
+
+/// Default bank angle past which a Monte Carlo flight counts as spiralled [deg].
+pub const SPIRAL_BANK_LIMIT_DEG: f64 = 60.0;
+
+/// The Monte Carlo default tolerance of Dop853 (rtol = atol): on 300 flights of
+/// `baseline-10ftlbf.json` in 2 ft/s gusts the range is within 0.03 ft of the rtol 1e-11
+/// solution (1e-5 of its 110 ft spread), at a third fewer evaluations than 1e-7.
+pub const MONTECARLO_TOLERANCE: f64 = 1e-6;
+
+/// First horizon of a flight's gust field [s]: the field is drawn this far, and four times as
+/// far again whenever a flight is still airborne at the horizon (then flown again from the
+/// launch with the longer field, which starts with the same events), up to the time limit.
+pub const GUST_HORIZON: f64 = 128.0;
 
 /// The gust seed of run `index`: a SplitMix64 hash of (seed, index), so every run's gusts
 /// depend only on the two numbers, never on scheduling.
@@ -465,14 +964,81 @@ pub fn run_seed(seed: u64, index: usize) -> u64 {
         .next_u64()
 }
 
+/// The scored competition flight at `energy` through the file's gust model drawn from
+/// `gust_seed` (a run seed of [`montecarlo`], which flies exactly this): the gust field is
+/// drawn to [`GUST_HORIZON`] and extended only if the flight is still airborne there, so a
+/// long time limit costs nothing until a flight uses it.
+pub fn gust_flight(
+    glider: &Glider,
+    energy: f64,
+    gust_seed: u64,
+    opts: &FlightOptions,
+) -> Result<(Flight, FlightSummary)> {
+    let f = gusty(glider, energy, gust_seed, opts)?;
+    let s = f.summary(glider, Some(energy.into()));
+    Ok((f, s))
+}
+
+/// The flight of [`gust_flight`] without its summary.
+fn gusty(glider: &Glider, energy: f64, gust_seed: u64, opts: &FlightOptions) -> Result<Flight> {
+    check_energy(energy)
+        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
+    // Scored flights run to touchdown under the safety cap, not the file's total time.
+    let opts = opts.scored();
+    let start = launch_state(glider, energy, opts.gravity);
+    let limit = time_limit(glider, &opts);
+    let mut field = GustField::generate(
+        glider.aero.gust_magnitude,
+        GUST_HORIZON.min(limit),
+        gust_seed,
+    );
+    loop {
+        let horizon = field.horizon().min(limit);
+        let o = FlightOptions {
+            time_limit: Some(horizon),
+            ..opts
+        };
+        let wind = Arc::new(field);
+        match fly_in_wind(glider, &start, &o, Some(wind.clone() as Arc<dyn Wind>)) {
+            Err(Error::TimeLimit { .. }) if horizon < limit => {
+                field = wind.extended((4.0 * horizon).min(limit));
+            }
+            other => return other,
+        }
+    }
+}
+
 /// Fly `runs` competition flights through independent gust fields of the file's magnitude,
 /// in parallel on the current rayon pool; results are in run order. `progress` is called
-/// once per finished flight (from worker threads).
+/// once per finished flight (from worker threads). A flight that fails is reported in
+/// `failures` (index, seed, error) and the statistics are of the rest; it is an error only
+/// when every flight fails.
 pub fn montecarlo(
     glider: &Glider,
     energy: f64,
     runs: usize,
     seed: u64,
+    opts: &FlightOptions,
+    progress: &(dyn Fn() + Sync),
+) -> Result<MonteCarlo> {
+    montecarlo_with(
+        glider,
+        energy,
+        runs,
+        seed,
+        SPIRAL_BANK_LIMIT_DEG,
+        opts,
+        progress,
+    )
+}
+
+/// [`montecarlo`] with the bank angle [deg] past which a flight counts as spiralled.
+pub fn montecarlo_with(
+    glider: &Glider,
+    energy: f64,
+    runs: usize,
+    seed: u64,
+    spiral_bank_limit_deg: f64,
     opts: &FlightOptions,
     progress: &(dyn Fn() + Sync),
 ) -> Result<MonteCarlo> {
@@ -485,38 +1051,135 @@ pub fn montecarlo(
     }
     check_energy(energy)
         .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
-    let start = launch_state(glider, energy, opts.gravity);
-    // Scored flights run to touchdown under the safety cap, not the file's total time.
-    let opts = &opts.scored();
-    let duration = crate::sim::flight::time_limit(glider, opts);
-    let g = glider.aero.gust_magnitude;
-    let results: Vec<Run> = (0..runs)
+    opts.validate()?;
+    let outcomes: Vec<std::result::Result<Run, RunFailure>> = (0..runs)
         .into_par_iter()
         .map(|i| {
             let s = run_seed(seed, i);
-            let wind: Arc<dyn Wind> = Arc::new(GustField::generate(g, duration, s));
-            let f = fly_in_wind(glider, &start, opts, Some(wind))?;
-            let sum = f.summary(glider, None);
+            let out = gusty(glider, energy, s, opts)
+                .map(|f| run_of(glider, i, s, &f, spiral_bank_limit_deg))
+                .map_err(|e| RunFailure {
+                    index: i,
+                    seed: s,
+                    error: e.to_string(),
+                });
             progress();
-            Ok(Run {
-                index: i,
-                seed: s,
-                range_ft: sum.range_ft,
-                flight_time_s: sum.flight_time_s,
-                stalled: sum.stalled,
-            })
+            out
         })
-        .collect::<Result<_>>()?;
-    let ranges: Vec<f64> = results.iter().map(|r| r.range_ft).collect();
-    let times: Vec<f64> = results.iter().map(|r| r.flight_time_s).collect();
-    let stalled = results.iter().filter(|r| r.stalled).count();
+        .collect();
+    let mut done = Vec::with_capacity(runs);
+    let mut failures = Vec::new();
+    for o in outcomes {
+        match o {
+            Ok(r) => done.push(r),
+            Err(f) => failures.push(f),
+        }
+    }
+    if done.is_empty() {
+        let f = &failures[0];
+        return Err(Error::Invalid(format!(
+            "all {runs} flights failed; run {} (gust seed {}): {}",
+            f.index, f.seed, f.error
+        )));
+    }
+    let n = done.len() as f64;
+    let col = |f: fn(&Run) -> f64| -> Stats { Stats::of(&done.iter().map(f).collect::<Vec<_>>()) };
+    let share = |f: fn(&Run) -> bool| done.iter().filter(|r| f(r)).count() as f64 / n;
     Ok(MonteCarlo {
         name: glider.name.clone(),
-        gust_magnitude_ft_s: g,
+        flights: runs,
+        seed,
+        gust_magnitude_ft_s: glider.aero.gust_magnitude,
         launch_energy_ft_lbf: energy,
-        range_ft: Stats::of(&ranges),
-        flight_time_s: Stats::of(&times),
-        stall_share: stalled as f64 / runs as f64,
-        runs: results,
+        range_ft: col(|r| r.range_ft),
+        crossrange_ft: col(|r| r.crossrange_ft),
+        final_heading_deg: col(|r| r.final_heading_deg),
+        flight_time_s: col(|r| r.flight_time_s),
+        stall_share: share(|r| r.stalled),
+        spiral_share: share(|r| r.spiralled),
+        spiral_bank_limit_deg,
+        behind_share: share(|r| r.landed_behind),
+        runs: done,
+        failures,
     })
+}
+
+/// A Monte Carlo run from its flight. Range, stall and touchdown are those of
+/// [`Flight::summary`] (the same operations, so a replay with `fly --gust-seed` agrees bit for
+/// bit), without its full model evaluation at every step: alpha needs only the air-relative
+/// velocity.
+fn run_of(glider: &Glider, index: usize, seed: u64, f: &Flight, bank_limit: f64) -> Run {
+    let traj = &f.solution.trajectory;
+    let stall_angle = glider.aero.stall.map(|s| s.alpha_blend);
+    let mut stalled = false;
+    let mut max_bank: f64 = 0.0;
+    for (&t, y) in traj.times.iter().zip(&traj.states) {
+        let e = unit_quaternion(y);
+        max_bank = max_bank.max(quaternion_to_euler(e)[0].abs());
+        if let (Some(ab), false) = (stall_angle, stalled) {
+            let rot = body_to_earth(e);
+            let body = nalgebra::Vector3::new(y[idx::U], y[idx::V], y[idx::W]);
+            let air = match &f.model.wind {
+                None => body,
+                Some(w) => {
+                    let pos = [y[idx::X], y[idx::Y], y[idx::Z]];
+                    body - rot.transpose() * nalgebra::Vector3::from(w.velocity(t, pos))
+                }
+            };
+            let (u, v, w) = (air.x, air.y, air.z);
+            let uw2 = u * u + w * w;
+            let alpha = if (u * u + v * v + w * w).sqrt() > 1e-9 && uw2 > 0.0 {
+                w.atan2(u)
+            } else {
+                0.0
+            };
+            stalled = alpha.abs() > ab;
+        }
+    }
+    let (t_end, y_end) = traj.last();
+    let y0 = &traj.states[0];
+    let down = y_end[idx::X] - y0[idx::X];
+    let cross = y_end[idx::Y] - y0[idx::Y];
+    let heading = |y: &crate::sim::dynamics::State| quaternion_to_euler(unit_quaternion(y))[2];
+    let mut dpsi = (heading(&y_end) - heading(y0)).to_degrees() % 360.0;
+    if dpsi > 180.0 {
+        dpsi -= 360.0;
+    } else if dpsi <= -180.0 {
+        dpsi += 360.0;
+    }
+    let max_bank = max_bank.to_degrees();
+    Run {
+        index,
+        seed,
+        range_ft: down.hypot(cross),
+        downrange_ft: down,
+        crossrange_ft: cross,
+        flight_time_s: t_end,
+        final_heading_deg: dpsi,
+        max_bank_deg: max_bank,
+        stalled,
+        spiralled: max_bank > bank_limit,
+        landed_behind: down < 0.0,
+    }
+}
+
+/// Most worker threads per core: the flights are CPU-bound, so more threads than cores only
+/// add memory (a stack each) and scheduling; a few per core is generous.
+pub const MAX_THREADS_PER_CORE: usize = 8;
+
+/// Check a worker-thread count: at least 1 and at most [`MAX_THREADS_PER_CORE`] per core of
+/// this machine.
+pub fn check_threads(threads: usize) -> Result<usize> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let max = MAX_THREADS_PER_CORE * cores;
+    if threads == 0 || threads > max {
+        return Err(Error::out_of_range(
+            Parameter::Threads,
+            threads,
+            format!(
+                "must be between 1 and {max} ({MAX_THREADS_PER_CORE} per core on this machine's {cores} cores)"
+            ),
+        ));
+    }
+    Ok(threads)
 }

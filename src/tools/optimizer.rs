@@ -1015,6 +1015,8 @@ pub struct Evaluated {
     pub constraints: Vec<ConstraintMargin>,
     /// Range at the best energy below the cliff (full elements, default integrator).
     pub best_energy: Option<EnergyChoice>,
+    /// The flight at the design's own launch energy (full elements, default integrator).
+    pub at_launch_energy: Option<EnergyChoice>,
     pub weight_lbf: f64,
     pub static_margin: f64,
     pub modes: Vec<ModeSummary>,
@@ -1086,7 +1088,20 @@ pub fn evaluate_for_report(problem: &GliderProblem, d: &Design) -> Evaluated {
         .glider
         .as_ref()
         .and_then(|g| energy_search(g, 0.0, 0.01, &FlightOptions::default()).ok());
+    let at_launch_energy = match (&full.glider, d.launch_energy) {
+        (Some(g), Some(e)) => competition_flight(g, e, &FlightOptions::default())
+            .ok()
+            .map(|(_, s)| EnergyChoice {
+                energy_ft_lbf: e,
+                range_ft: s.range_ft,
+                stalled: s.stalled,
+                cliff_ft_lbf: f64::NAN,
+                flights: 1,
+            }),
+        _ => None,
+    };
     Evaluated {
+        at_launch_energy,
         name: d.name.clone(),
         objective: search.objective,
         feasible: search.violation == 0.0 && full.violation == 0.0,

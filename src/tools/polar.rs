@@ -261,6 +261,7 @@ pub fn polar(glider: &Glider, opts: &PolarOptions) -> Result<PolarReport> {
         switches: AeroSwitches {
             stall: opts.stall,
             ground_effect: false,
+            ground_model: crate::model::aerodynamics::GroundEffectModel::LiftingLine,
         },
     };
     if let Some(c) = opts.cl_max {

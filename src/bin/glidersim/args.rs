@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use glidersim::sim::{DEFAULT_LOG_RATE, DEFAULT_TOLERANCE};
+use glidersim::sim::DEFAULT_LOG_RATE;
+use glidersim::tools::{MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG};
 use glidersim::G_STANDARD;
 
 #[derive(Parser)]
@@ -55,6 +56,12 @@ pub enum Atmosphere {
     Standard,
     /// One density throughout: `--density`, else the file's analysis density.
     Constant,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum GroundModelArg {
+    LiftingLine,
+    Mccormick,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -122,18 +129,34 @@ pub enum Command {
     },
     /// Range against launch energy, and the energy of the longest range.
     Sweep {
-        /// Glider file in the course JSON layout.
-        file: PathBuf,
-        /// Energy grid MIN:MAX:STEP [ft-lbf], within the 20 ft-lbf rule.
+        /// Glider files in the course JSON layout (compared side by side).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// Energy grid MIN:MAX:STEP [ft-lbf], within the 20 ft-lbf rule (at most 10,000
+        /// energies).
         #[arg(short, long, value_parser = parse_grid, default_value = "0.5:20:0.5")]
         energy: (f64, f64, f64),
-        /// Tolerance of the refined optimum [ft-lbf].
+        /// Tolerance of the refined optimum and of the cliff [ft-lbf] (at least 1e-6).
         #[arg(long, default_value_t = Num(1e-4))]
         tol: Num,
-        /// Write an SVG of range and flight time against energy.
+        /// Margin of the robust energy below the cliff: ft-lbf, or percent with a % sign.
+        #[arg(long, value_parser = parse_margin, default_value = "5%")]
+        margin: MarginArg,
+        /// Also find the energy that maximizes this percentile of the gusty Monte Carlo range
+        /// (e.g. 10).
+        #[arg(long)]
+        robust_percentile: Option<f64>,
+        /// Monte Carlo flights per energy of the percentile search (the same seeds at every
+        /// energy).
+        #[arg(long, default_value_t = 200, requires = "robust_percentile")]
+        robust_runs: usize,
+        /// Seed of the percentile search's gust fields.
+        #[arg(long, default_value_t = 1, requires = "robust_percentile")]
+        seed: u64,
+        /// Write an SVG of range and flight time against energy (one file only).
         #[arg(short = 'o', long)]
         plot: Option<PathBuf>,
-        /// Print JSON.
+        /// Print JSON (an array, one object per file).
         #[arg(short, long)]
         json: bool,
     },
@@ -165,8 +188,9 @@ pub enum Command {
     },
     /// Competition flights through the file's seeded gust model: statistics of range and time.
     Montecarlo {
-        /// Glider file in the course JSON layout.
-        file: PathBuf,
+        /// Glider files in the course JSON layout (compared side by side).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
         /// Number of flights.
         #[arg(short = 'n', long, default_value_t = 1000)]
         runs: usize,
@@ -176,17 +200,20 @@ pub enum Command {
         /// Launch energy [ft-lbf] [default: the file's, else 20].
         #[arg(short, long)]
         energy: Option<f64>,
-        /// Worker threads [default: all cores].
+        /// Worker threads [default: all cores; at most 8 per core].
         #[arg(short, long)]
         threads: Option<usize>,
-        /// Relative and absolute tolerance of the Dop853 integrator (the gusts' spread dwarfs
-        /// the integration error at this default).
-        #[arg(long, default_value_t = Num(1e-7))]
+        /// Relative and absolute tolerance of the Dop853 integrator (at this default the range
+        /// is within 0.03 ft of a 1e-11 solution, against a spread of about 100 ft).
+        #[arg(long, default_value_t = Num(MONTECARLO_TOLERANCE))]
         rtol: Num,
-        /// Write a histogram of the ranges as SVG.
+        /// Bank angle past which a flight counts as spiralled [deg].
+        #[arg(long, default_value_t = SPIRAL_BANK_LIMIT_DEG)]
+        bank_limit: f64,
+        /// Write a histogram of the ranges as SVG (one file only).
         #[arg(short = 'o', long)]
         hist: Option<PathBuf>,
-        /// Print JSON (statistics and every run).
+        /// Print JSON (an array, one object per file, with every run).
         #[arg(short, long)]
         json: bool,
     },
@@ -239,12 +266,17 @@ pub struct FlyArgs {
     /// RK4 time step [s] [default: the file's time_step, else 0.01].
     #[arg(long)]
     pub dt: Option<f64>,
-    /// Relative tolerance of the adaptive integrators.
-    #[arg(long, default_value_t = Num(DEFAULT_TOLERANCE))]
-    pub rtol: Num,
-    /// Absolute tolerance of the adaptive integrators.
-    #[arg(long, default_value_t = Num(DEFAULT_TOLERANCE))]
-    pub atol: Num,
+    /// Relative tolerance of the adaptive integrators [default: 1e-9; with --gust-seed the
+    /// Monte Carlo's 1e-6].
+    #[arg(long)]
+    pub rtol: Option<Num>,
+    /// Absolute tolerance of the adaptive integrators [default: as --rtol].
+    #[arg(long)]
+    pub atol: Option<Num>,
+    /// Fly through the file's gusts drawn from this seed: a run seed that `montecarlo`
+    /// prints, which this flight replays exactly (same energy and tolerance).
+    #[arg(long, conflicts_with = "initial_from_file")]
+    pub gust_seed: Option<u64>,
     #[command(flatten)]
     pub air: AirArgs,
     /// Switch the stall model off.
@@ -253,6 +285,10 @@ pub struct FlyArgs {
     /// Switch ground effect off.
     #[arg(long)]
     pub no_ground_effect: bool,
+    /// Ground-effect model: glidersim's lifting line (lift and induced drag) or McCormick's
+    /// induced-drag factor.
+    #[arg(long, value_enum, ignore_case = true, default_value = "lifting-line")]
+    pub ground_effect_model: GroundModelArg,
     /// Gravity [ft/s^2].
     #[arg(long, default_value_t = G_STANDARD)]
     pub gravity: f64,
@@ -428,4 +464,24 @@ fn parse_interval(s: &str) -> Result<(f64, f64), String> {
         .ok_or_else(|| format!("expected MIN:MAX, got `{s}`"))?;
     let n = |x: &str| x.trim().parse::<f64>().map_err(|e| format!("`{x}`: {e}"));
     Ok((n(a)?, n(b)?))
+}
+
+/// `--margin`: ft-lbf, or percent with a trailing %.
+#[derive(Clone, Copy, Debug)]
+pub struct MarginArg(pub glidersim::tools::Margin);
+
+pub fn parse_margin(s: &str) -> Result<MarginArg, String> {
+    let t = s.trim();
+    let (num, percent) = match t.strip_suffix('%') {
+        Some(n) => (n.trim(), true),
+        None => (t, false),
+    };
+    let v: f64 = num
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number of ft-lbf or a percentage such as 5%"))?;
+    Ok(MarginArg(if percent {
+        glidersim::tools::Margin::Percent(v)
+    } else {
+        glidersim::tools::Margin::FtLbf(v)
+    }))
 }

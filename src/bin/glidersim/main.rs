@@ -9,7 +9,9 @@ use std::process::ExitCode;
 
 use clap::{CommandFactory, Parser};
 
-use args::{Atmosphere, Cli, Cm0Arg, Command, FlyArgs, Integrator, PolarArgs, TrimArg};
+use args::{
+    Atmosphere, Cli, Cm0Arg, Command, FlyArgs, GroundModelArg, Integrator, PolarArgs, TrimArg,
+};
 use glidersim::io::{self as gio, LogRequest};
 use glidersim::linear::{self, Cm0Convention, ModesOptions};
 use glidersim::sim::{self, DensityChoice, FlightOptions, Method, DEFAULT_RK4_STEP};
@@ -44,6 +46,8 @@ fn flag(p: Parameter) -> &'static str {
         Parameter::FitClRange => "--fit-cl",
         Parameter::Runs => "--runs",
         Parameter::Threads => "--threads",
+        Parameter::EnergyMargin => "--margin",
+        Parameter::Percentile => "--robust-percentile",
         Parameter::Amplitude => "--amplitude",
         Parameter::RrdLog => "--rrd",
     }
@@ -135,22 +139,47 @@ fn run(cli: Cli) -> Result<(), Error> {
             json,
         ),
         Command::Sweep {
-            file,
+            files,
             energy,
             tol,
+            margin,
+            robust_percentile,
+            robust_runs,
+            seed,
             plot,
             json,
-        } => run_sweep(&file, energy, tol.0, plot, json),
+        } => run_sweep(
+            &files,
+            tools::SweepOptions {
+                grid: energy,
+                tol: tol.0,
+                margin: margin.0,
+                gust: robust_percentile.map(|p| tools::GustCriterion {
+                    percentile: p,
+                    runs: robust_runs,
+                    seed,
+                    method: Method::Dop853 {
+                        rtol: tools::MONTECARLO_TOLERANCE,
+                        atol: tools::MONTECARLO_TOLERANCE,
+                    },
+                }),
+            },
+            plot,
+            json,
+        ),
         Command::Montecarlo {
-            file,
+            files,
             runs,
             seed,
             energy,
             threads,
             rtol,
+            bank_limit,
             hist,
             json,
-        } => run_montecarlo(&file, runs, seed, energy, threads, rtol.0, hist, json),
+        } => run_montecarlo(
+            &files, runs, seed, energy, threads, rtol.0, bank_limit, hist, json,
+        ),
         Command::Design {
             file,
             output,
@@ -259,6 +288,14 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
         check_outputs(&[&a.file], &outputs)?;
         logs.check()?;
     }
+    // A gusty replay defaults to the Monte Carlo's tolerance, so it flies the run exactly.
+    let default_tol = if a.gust_seed.is_some() {
+        tools::MONTECARLO_TOLERANCE
+    } else {
+        sim::DEFAULT_TOLERANCE
+    };
+    let rtol = a.rtol.map_or(default_tol, |n| n.0);
+    let atol = a.atol.map_or(rtol, |n| n.0);
     let method = match a.integrator {
         Integrator::Rk4 => Method::Rk4 {
             dt: a
@@ -266,14 +303,8 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
                 .or(glider.simulation.time_step)
                 .unwrap_or(DEFAULT_RK4_STEP),
         },
-        Integrator::Dopri5 => Method::Dopri5 {
-            rtol: a.rtol.0,
-            atol: a.atol.0,
-        },
-        Integrator::Dop853 => Method::Dop853 {
-            rtol: a.rtol.0,
-            atol: a.atol.0,
-        },
+        Integrator::Dopri5 => Method::Dopri5 { rtol, atol },
+        Integrator::Dop853 => Method::Dop853 { rtol, atol },
     };
     let opts = FlightOptions {
         method,
@@ -281,11 +312,24 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
         density: density_choice(a.air.atmosphere, a.air.density)?,
         stall: !a.no_stall,
         ground_effect: !a.no_ground_effect,
+        ground_model: match a.ground_effect_model {
+            GroundModelArg::LiftingLine => glidersim::model::GroundEffectModel::LiftingLine,
+            GroundModelArg::Mccormick => glidersim::model::GroundEffectModel::McCormick,
+        },
         time_limit: a.time_limit,
     };
     let (flight, summary) = if a.initial_from_file {
         let flight = sim::fly(&glider, &sim::file_start(&glider)?, &opts)?;
         let summary = flight.summary(&glider, None);
+        (flight, summary)
+    } else if let Some(seed) = a.gust_seed {
+        let energy = sim::resolve_energy(a.energy, &glider)?;
+        let (flight, mut summary) = tools::gust_flight(&glider, energy.energy, seed, &opts)?;
+        summary.launch_energy_source = Some(energy.source);
+        summary.notes.push(format!(
+            "gusts: the file's {} ft/s gust model drawn from gust seed {seed} (a montecarlo run seed; same energy and tolerance replay that run)",
+            glider.aero.gust_magnitude
+        ));
         (flight, summary)
     } else {
         let energy = sim::resolve_energy(a.energy, &glider)?;
@@ -544,48 +588,75 @@ fn run_score(paths: &[PathBuf], csv: bool, json: bool) -> Result<(), Error> {
 }
 
 fn run_sweep(
-    file: &Path,
-    energy: (f64, f64, f64),
-    tol: f64,
+    files: &[PathBuf],
+    so: tools::SweepOptions,
     plot: Option<PathBuf>,
     json: bool,
 ) -> Result<(), Error> {
     if let Some(p) = &plot {
-        check_outputs(&[file], &[("--plot", p)])?;
+        if files.len() > 1 {
+            return Err(Error::Invalid(format!(
+                "--plot: draws one file's sweep, and {} files were given",
+                files.len()
+            )));
+        }
+        check_outputs(&[files[0].as_path()], &[("--plot", p)])?;
     }
-    let g = load(file)?;
-    let sw = tools::sweep(&g, energy, tol, &FlightOptions::default())?;
+    // Refuse a bad grid, tolerance or margin once, before any file is flown.
+    tools::check_sweep(so.grid, so.tol)?;
+    let mut all = Vec::new();
+    let mut failed = Vec::new();
+    for f in files {
+        match load(f).and_then(|g| tools::sweep_with(&g, &so, &FlightOptions::default())) {
+            Ok(sw) => {
+                if !json {
+                    render::sweep(&sw);
+                }
+                all.push(sw);
+            }
+            Err(e @ Error::OutOfRange { .. }) => return Err(e),
+            Err(e) => failed.push(in_file(f, &e)),
+        }
+    }
     if json {
-        println!("{}", to_json(&sw));
-    } else {
-        render::sweep(&sw, tol);
+        println!("{}", to_json(&all));
+    } else if all.len() > 1 {
+        render::sweep_comparison(&all);
     }
-    if let Some(p) = &plot {
-        gio::write_atomic(p, gio::sweep_plot_svg(&sw)?.as_bytes())?;
+    if let (Some(p), Some(sw)) = (&plot, all.first()) {
+        gio::write_atomic(p, gio::sweep_plot_svg(sw)?.as_bytes())?;
     }
-    Ok(())
+    some_failed(&failed, files.len())
 }
 
 #[allow(clippy::too_many_arguments)]
 fn run_montecarlo(
-    file: &Path,
+    files: &[PathBuf],
     runs: usize,
     seed: u64,
     energy: Option<f64>,
     threads: Option<usize>,
     rtol: f64,
+    bank_limit: f64,
     hist: Option<PathBuf>,
     json: bool,
 ) -> Result<(), Error> {
     if let Some(p) = &hist {
-        check_outputs(&[file], &[("--hist", p)])?;
+        if files.len() > 1 {
+            return Err(Error::Invalid(format!(
+                "--hist: draws one file's histogram, and {} files were given",
+                files.len()
+            )));
+        }
+        check_outputs(&[files[0].as_path()], &[("--hist", p)])?;
     }
-    let g = load(file)?;
-    let e = sim::resolve_energy(energy, &g)?;
-    let bar = indicatif::ProgressBar::new(runs as u64);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} flights {eta}")
-    {
-        bar.set_style(style);
+    let threads = threads.map(tools::check_threads).transpose()?;
+    if runs == 0 {
+        return Err(Error::out_of_range(
+            Parameter::Runs,
+            runs,
+            "must be at least 1",
+        ));
     }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
@@ -593,19 +664,44 @@ fn run_montecarlo(
         .map_err(|err| {
             Error::out_of_range(Parameter::Threads, threads.unwrap_or(0), err.to_string())
         })?;
-    let tick = || bar.inc(1);
     let opts = FlightOptions {
         method: Method::Dop853 { rtol, atol: rtol },
         ..Default::default()
     };
-    let mc = pool.install(|| tools::montecarlo(&g, e.energy, runs, seed, &opts, &tick))?;
-    bar.finish_and_clear();
-    if json {
-        println!("{}", to_json(&mc));
-    } else {
-        render::montecarlo(&mc, runs, seed);
+    let mut all = Vec::new();
+    let mut failed = Vec::new();
+    for f in files {
+        let bar = indicatif::ProgressBar::new(runs as u64);
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} flights {eta}")
+        {
+            bar.set_style(style);
+        }
+        let tick = || bar.inc(1);
+        let result = load(f).and_then(|g| {
+            let e = sim::resolve_energy(energy, &g)?;
+            pool.install(|| {
+                tools::montecarlo_with(&g, e.energy, runs, seed, bank_limit, &opts, &tick)
+            })
+        });
+        bar.finish_and_clear();
+        match result {
+            Ok(mc) => {
+                if !json {
+                    render::montecarlo(&mc, f, rtol);
+                }
+                all.push(mc);
+            }
+            Err(e @ Error::OutOfRange { .. }) => return Err(e),
+            Err(e) => failed.push(in_file(f, &e)),
+        }
     }
-    if let Some(p) = &hist {
+    if json {
+        println!("{}", to_json(&all));
+    } else if all.len() > 1 {
+        render::montecarlo_comparison(&all);
+    }
+    if let (Some(p), Some(mc)) = (&hist, all.first()) {
         let ranges: Vec<f64> = mc.runs.iter().map(|r| r.range_ft).collect();
         let svg = gio::histogram_svg(
             &format!(
@@ -618,7 +714,7 @@ fn run_montecarlo(
         )?;
         gio::write_atomic(p, svg.as_bytes())?;
     }
-    Ok(())
+    some_failed(&failed, files.len())
 }
 
 fn run_design(

@@ -96,40 +96,175 @@ pub fn score_table(entries: &[Entry]) {
     }
 }
 
-pub fn sweep(sw: &Sweep, tol: f64) {
+pub fn sweep(sw: &Sweep) {
     println!("glidersim sweep: {} ({} flights)", sw.name, sw.flights);
-    println!("  energy [ft-lbf]  range [ft]  time [s]  stalled");
+    println!("  energy [ft-lbf]  range [ft]  time [s]  stalled  looped");
+    let yn = |b: bool| if b { "yes" } else { "no" };
     for p in &sw.points {
         println!(
-            "  {:>15.4} {:>11.3} {:>9.3}  {}",
+            "  {:>15.4} {:>11.3} {:>9.3}  {:<7}  {}",
             p.energy_ft_lbf,
             p.range_ft,
             p.flight_time_s,
-            if p.stalled { "yes" } else { "no" }
+            yn(p.stalled),
+            yn(p.looped)
         );
     }
     let b = sw.best;
     println!(
-        "  longest range {:.4} ft at {:.5} ft-lbf (flight time {:.3} s), refined to {tol} ft-lbf",
-        b.range_ft, b.energy_ft_lbf, b.flight_time_s
+        "  longest range {:.4} ft at {:.5} ft-lbf (flight time {:.3} s), refined to {} ft-lbf",
+        b.range_ft, b.energy_ft_lbf, b.flight_time_s, sw.tol
     );
+    match (sw.cliff, sw.margin_ft_lbf) {
+        (Some(c), Some(m)) => {
+            println!(
+                "  cliff: clean at {:.5} ft-lbf ({:.3} ft), stalls or loops at {:.5} ft-lbf ({:.3} ft)",
+                c.last_clean_ft_lbf, c.range_before_ft, c.energy_ft_lbf, c.range_after_ft
+            );
+            println!(
+                "  robust energy {:.5} ft-lbf: {:.3} ft, {:.4} ft-lbf below the cliff (margin {})",
+                sw.robust.energy_ft_lbf,
+                sw.robust.range_ft,
+                c.last_clean_ft_lbf - sw.robust.energy_ft_lbf,
+                margin(&sw.margin, m)
+            );
+        }
+        _ => println!("  cliff: no grid energy stalls or loops; the robust energy is the best one"),
+    }
+    if let Some(g) = &sw.gusty {
+        println!(
+            "  gusty: p{} of the range is largest at {:.4} ft-lbf: {:.3} ft (mean {:.3} ft, stalled {:.1}%, {} runs, seed {}, {} failed)",
+            g.percentile,
+            g.energy_ft_lbf,
+            g.range_percentile_ft,
+            g.mean_range_ft,
+            100.0 * g.stall_share,
+            g.runs,
+            g.seed,
+            g.failed
+        );
+    }
+    if let Some(w) = &sw.warning {
+        println!("  warning: {w}");
+    }
+    for f in &sw.failures {
+        println!("  failed at {} ft-lbf: {}", f.energy_ft_lbf, f.error);
+    }
 }
 
-pub fn montecarlo(mc: &MonteCarlo, runs: usize, seed: u64) {
+fn margin(m: &glidersim::tools::Margin, ft_lbf: f64) -> String {
+    match m {
+        glidersim::tools::Margin::FtLbf(v) => format!("{v} ft-lbf"),
+        glidersim::tools::Margin::Percent(p) => format!("{p}% = {ft_lbf:.4} ft-lbf"),
+    }
+}
+
+/// Several files' sweeps side by side.
+pub fn sweep_comparison(all: &[Sweep]) {
+    println!("glidersim sweep: {} files side by side", all.len());
     println!(
-        "glidersim montecarlo: {} ({runs} flights, seed {seed}, gusts {} ft/s, launch {} ft-lbf)",
-        mc.name, mc.gust_magnitude_ft_s, mc.launch_energy_ft_lbf
+        "  {:<24} {:>12} {:>11} {:>12} {:>13} {:>11}",
+        "name", "best [ft-lbf]", "range [ft]", "cliff", "robust", "range [ft]"
+    );
+    for sw in all {
+        println!(
+            "  {:<24} {:>12.4} {:>11.3} {:>12} {:>13.4} {:>11.3}",
+            sw.name,
+            sw.best.energy_ft_lbf,
+            sw.best.range_ft,
+            sw.cliff
+                .map(|c| format!("{:.4}", c.energy_ft_lbf))
+                .unwrap_or_else(|| "none".into()),
+            sw.robust.energy_ft_lbf,
+            sw.robust.range_ft
+        );
+    }
+}
+
+pub fn montecarlo(mc: &MonteCarlo, file: &std::path::Path, rtol: f64) {
+    println!(
+        "glidersim montecarlo: {} ({} flights, seed {}, gusts {} ft/s, launch {} ft-lbf)",
+        mc.name, mc.flights, mc.seed, mc.gust_magnitude_ft_s, mc.launch_energy_ft_lbf
     );
     for (what, s) in [
         ("range [ft]", &mc.range_ft),
+        ("crossrange [ft]", &mc.crossrange_ft),
+        ("heading [deg]", &mc.final_heading_deg),
         ("flight time [s]", &mc.flight_time_s),
     ] {
         println!(
-            "  {what:<16} mean {:.3}  std {:.3}  p5 {:.3}  p50 {:.3}  p95 {:.3}  min {:.3}  max {:.3}",
-            s.mean, s.std_dev, s.p5, s.p50, s.p95, s.min, s.max
+            "  {what:<16} mean {:.3}  std {:.3}  p5 {:.3}  p10 {:.3}  p50 {:.3}  p95 {:.3}  min {:.3}  max {:.3}",
+            s.mean, s.std_dev, s.p5, s.p10, s.p50, s.p95, s.min, s.max
         );
     }
-    println!("  stalled in {:.1}% of the flights", 100.0 * mc.stall_share);
+    println!(
+        "  stalled {:.1}%, spiralled (|bank| > {} deg) {:.1}%, landed behind the launch point {:.1}%",
+        100.0 * mc.stall_share,
+        mc.spiral_bank_limit_deg,
+        100.0 * mc.spiral_share,
+        100.0 * mc.behind_share
+    );
+    let by_range =
+        |a: &&glidersim::tools::Run, b: &&glidersim::tools::Run| a.range_ft.total_cmp(&b.range_ft);
+    let energy = mc.launch_energy_ft_lbf;
+    let replay = |seed: u64| {
+        format!(
+            "glidersim fly {} --energy {energy} --gust-seed {seed} --rtol {rtol:e}",
+            file.display()
+        )
+    };
+    if let (Some(lo), Some(hi)) = (
+        mc.runs.iter().min_by(by_range),
+        mc.runs.iter().max_by(by_range),
+    ) {
+        println!(
+            "  shortest: run {} (gust seed {}) {:.3} ft; replay: {}",
+            lo.index,
+            lo.seed,
+            lo.range_ft,
+            replay(lo.seed)
+        );
+        println!(
+            "  longest:  run {} (gust seed {}) {:.3} ft",
+            hi.index, hi.seed, hi.range_ft
+        );
+    }
+    if !mc.failures.is_empty() {
+        println!(
+            "  {} of {} flights failed (the statistics are of the other {}):",
+            mc.failures.len(),
+            mc.flights,
+            mc.runs.len()
+        );
+        for f in &mc.failures {
+            println!("    run {} (gust seed {}): {}", f.index, f.seed, f.error);
+        }
+    }
+}
+
+/// Several files' Monte Carlo statistics side by side.
+pub fn montecarlo_comparison(all: &[MonteCarlo]) {
+    println!("glidersim montecarlo: {} files side by side", all.len());
+    println!(
+        "  {:<24} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>8} {:>8} {:>7}",
+        "name", "mean [ft]", "p5", "p10", "p50", "p95", "cross std", "stalled", "spiral", "failed"
+    );
+    for mc in all {
+        let r = &mc.range_ft;
+        println!(
+            "  {:<24} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>11.2} {:>7.1}% {:>7.1}% {:>7}",
+            mc.name,
+            r.mean,
+            r.p5,
+            r.p10,
+            r.p50,
+            r.p95,
+            mc.crossrange_ft.std_dev,
+            100.0 * mc.stall_share,
+            100.0 * mc.spiral_share,
+            mc.failures.len()
+        );
+    }
 }
 
 pub fn design(r: &glidersim::design::DesignReport) {
@@ -250,11 +385,22 @@ pub fn optimize(r: &glidersim::tools::OptimizeReport) {
             e.static_margin,
             if e.feasible { "yes" } else { "no" }
         );
-        println!("    objective (search model) {:.3}", e.objective);
+        println!(
+            "    objective ({} elements, rtol {:e}; a design without an energy flies at 20 ft-lbf) {:.3}",
+            o.elements, o.rtol, e.objective
+        );
         if let Some(b) = e.best_energy {
             println!(
                 "    best energy below the cliff: {:.3} ft at {:.4} ft-lbf (cliff {:.4} ft-lbf, {} flights)",
                 b.range_ft, b.energy_ft_lbf, b.cliff_ft_lbf, b.flights
+            );
+        }
+        if let Some(b) = e.at_launch_energy {
+            println!(
+                "    at its launch energy {:.4} ft-lbf: {:.3} ft{}",
+                b.energy_ft_lbf,
+                b.range_ft,
+                if b.stalled { " (stalls)" } else { "" }
             );
         }
         if let Some(err) = &e.error {

@@ -1125,16 +1125,31 @@ pub fn straight_wing_ground_effect(
     h_over_b: f64,
     options: &LiftingLineOptions,
 ) -> Result<GroundEffectRatios, LiftingLineError> {
+    Ok(straight_wing_ground_table(span, area, taper, alpha, &[h_over_b], options)?[0])
+}
+
+/// [`straight_wing_ground_effect`] at several heights `h/b`, sharing one lifting line and
+/// its free-air solution.
+pub fn straight_wing_ground_table(
+    span: f64,
+    area: f64,
+    taper: f64,
+    alpha: f64,
+    heights_over_span: &[f64],
+    options: &LiftingLineOptions,
+) -> Result<Vec<GroundEffectRatios>, LiftingLineError> {
     use super::geometry::{Airfoil, Section};
-    let ok = span > 0.0 && area > 0.0 && taper >= 0.0 && h_over_b > 0.0;
-    if !ok
-        || ![span, area, taper, alpha, h_over_b]
-            .iter()
-            .all(|x| x.is_finite())
-    {
+    let ok = span > 0.0 && area > 0.0 && taper >= 0.0;
+    if !ok || ![span, area, taper, alpha].iter().all(|x| x.is_finite()) {
         return Err(LiftingLineError::Input(
-            "span, area, h/b must be > 0 and taper >= 0".into(),
+            "span and area must be > 0 and taper >= 0".into(),
         ));
+    }
+    if heights_over_span
+        .iter()
+        .any(|h| !(h.is_finite() && *h > 0.0))
+    {
+        return Err(LiftingLineError::Input("h/b must be > 0".into()));
     }
     let cr = 2.0 * area / (span * (1.0 + taper));
     let wing = Surface {
@@ -1172,14 +1187,18 @@ pub fn straight_wing_ground_effect(
         ground: None,
     };
     let free = ll.solve(&cond)?.coefficients;
-    cond.ground = Some(Ground {
-        height: h_over_b * span,
-        normal: [-alpha.sin(), 0.0, alpha.cos()],
-    });
-    let near = ll.solve(&cond)?.coefficients;
-    Ok(GroundEffectRatios {
-        lift: near.lift / free.lift,
-        induced_drag: (near.induced_drag / (near.lift * near.lift))
-            / (free.induced_drag / (free.lift * free.lift)),
-    })
+    let mut out = Vec::with_capacity(heights_over_span.len());
+    for &h_over_b in heights_over_span {
+        cond.ground = Some(Ground {
+            height: h_over_b * span,
+            normal: [-alpha.sin(), 0.0, alpha.cos()],
+        });
+        let near = ll.solve(&cond)?.coefficients;
+        out.push(GroundEffectRatios {
+            lift: near.lift / free.lift,
+            induced_drag: (near.induced_drag / (near.lift * near.lift))
+                / (free.induced_drag / (free.lift * free.lift)),
+        });
+    }
+    Ok(out)
 }

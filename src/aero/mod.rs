@@ -1,0 +1,7 @@
+//! Numerical aerodynamics of lifting surfaces, independent of any glider file: the surface
+//! geometry and the Phillips-Snyder numerical lifting line (with a ground-plane image
+//! system). Depends on nothing else in the crate; [`crate::model`] uses it for ground effect
+//! and [`crate::design`] for the derivatives of a design.
+
+pub mod geometry;
+pub mod lifting_line;

@@ -1,0 +1,190 @@
+//! Ground effect from glidersim's own lifting line: the influence ratios of lift and induced
+//! drag of the file's wing (span, area, taper ratio) over a ground plane, tabulated once when
+//! the file is read and interpolated in flight.
+
+use crate::aero::lifting_line::{straight_wing_ground_table, LiftingLineOptions};
+
+/// Lowest tabulated height over span. Heights below it are floored smoothly,
+/// h_e = (h^8 + h_min^8)^(1/8) (the CG reaches the ground at h/b = 0, where a lifting line is
+/// singular); above 2 h_min the floor changes h by less than 4e-3 %.
+pub const MIN_HEIGHT_OVER_SPAN: f64 = 0.01;
+/// Highest tabulated height over span; above it the image system's far field takes over
+/// (the ratios are within 5e-4 of 1 there).
+pub const MAX_HEIGHT_OVER_SPAN: f64 = 3.0;
+/// Nodes of the table, evenly spaced in ln(h/b).
+const NODES: usize = 49;
+/// Angles of attack of the tabulation [rad]. Near the ground the ratios depend on alpha (the
+/// image of the bound vortex slows the flow along a chord tilted by alpha to the ground): at
+/// h/b = 0.1 the lift ratio falls by about 0.006 a degree, with a little curvature closer
+/// in. Each ratio is tabulated as r0(h/b) + r1(h/b) alpha + r2(h/b) alpha^2, the quadratic
+/// through these three angles.
+const TABLE_ALPHAS: [f64; 3] = [
+    0.5 * std::f64::consts::PI / 180.0,
+    4.0 * std::f64::consts::PI / 180.0,
+    8.0 * std::f64::consts::PI / 180.0,
+];
+/// Angle-of-attack range of the quadratic model [rad]; beyond it alpha saturates smoothly
+/// (C1; a stalled glider near the ground is the only one to get there), alpha_e = hi + w tanh((alpha - hi)/w) above and likewise below, so a stalled or
+/// tumbling glider near the ground does not extrapolate the fit.
+const ALPHA_LOW: f64 = -2.0 * std::f64::consts::PI / 180.0;
+const ALPHA_HIGH: f64 = 12.0 * std::f64::consts::PI / 180.0;
+const ALPHA_SATURATION: f64 = 4.0 * std::f64::consts::PI / 180.0;
+/// Elements per semispan of the tabulating lifting line (converged to 1e-4 in the ratios).
+const TABLE_ELEMENTS: usize = 20;
+
+/// Ground-effect ratios of a wing against h/b (wing height over span) and alpha:
+/// r(h/b, alpha) = r0(h/b) + r1(h/b) alpha_e + r2(h/b) alpha_e^2.
+///
+/// Between [`MIN_HEIGHT_OVER_SPAN`] and [`MAX_HEIGHT_OVER_SPAN`]: cubic splines in
+/// t = ln(h/b), continuous to the second derivative, so that fixed-step integrators keep their
+/// order through the table. Above: the far field of the image system, whose induced velocity
+/// at the wing falls off as (b/h)^2: r = r_far + (r_N - r_far) rho^2 with rho = x_N/(h/b),
+/// joined to the spline in value and slope (the spline is clamped to the tail's slope); the
+/// curvature differs there by 4 |r_N - r_far|, below 2e-3.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GroundEffectTable {
+    /// CL(h)/CL(inf) at the same angle of attack: r0, r1, r2.
+    lift: [Spline; 3],
+    /// CDi(h)/CDi(inf) at the same lift coefficient: r0, r1, r2.
+    drag: [Spline; 3],
+}
+
+/// A natural cubic spline on nodes evenly spaced in t = ln(h/b), with its far-field tail.
+#[derive(Debug, Clone, PartialEq)]
+struct Spline {
+    y: Vec<f64>,
+    /// Second derivatives at the nodes (zero at both ends).
+    m: Vec<f64>,
+    /// Far-field value.
+    far: f64,
+}
+
+const T_FIRST: f64 = -4.605_170_185_988_091; // ln(0.01)
+const T_STEP: f64 = (1.098_612_288_668_109_8 - T_FIRST) / (NODES - 1) as f64; // ln(3) - ln(0.01)
+
+impl Spline {
+    fn new(y: Vec<f64>, far: f64) -> Spline {
+        let n = y.len();
+        let h = T_STEP;
+        // Second derivatives: natural at the first node (M_0 = 0); interior rows
+        // M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i+1} - 2 y_i + y_{i-1})/h^2; at the last node
+        // clamped to the tail's slope dr/dt = -2 (y_N - far):
+        // M_{N-1} + 2 M_N = (6/h) (slope - (y_N - y_{N-1})/h). Thomas algorithm.
+        let slope_end = -2.0 * (y[n - 1] - far);
+        let mut sub = vec![1.0; n];
+        let mut diag = vec![4.0; n];
+        let mut sup = vec![1.0; n];
+        let mut rhs = vec![0.0; n];
+        diag[0] = 1.0;
+        sup[0] = 0.0;
+        for i in 1..n - 1 {
+            rhs[i] = 6.0 * (y[i + 1] - 2.0 * y[i] + y[i - 1]) / (h * h);
+        }
+        diag[n - 1] = 2.0;
+        rhs[n - 1] = 6.0 / h * (slope_end - (y[n - 1] - y[n - 2]) / h);
+        for i in 1..n {
+            let w = sub[i] / diag[i - 1];
+            diag[i] -= w * sup[i - 1];
+            rhs[i] -= w * rhs[i - 1];
+        }
+        let mut m = vec![0.0; n];
+        m[n - 1] = rhs[n - 1] / diag[n - 1];
+        for i in (0..n - 1).rev() {
+            m[i] = (rhs[i] - sup[i] * m[i + 1]) / diag[i];
+        }
+        Spline { y, m, far }
+    }
+
+    #[inline]
+    fn at(&self, t: f64, x: f64) -> f64 {
+        if x >= MAX_HEIGHT_OVER_SPAN {
+            let rho = MAX_HEIGHT_OVER_SPAN / x;
+            return self.far + (self.y[NODES - 1] - self.far) * rho * rho;
+        }
+        let u = ((t - T_FIRST) / T_STEP).clamp(0.0, (NODES - 1) as f64);
+        let i = (u as usize).min(NODES - 2);
+        let s = u - i as f64;
+        let r = 1.0 - s;
+        let h2 = T_STEP * T_STEP / 6.0;
+        r * self.y[i]
+            + s * self.y[i + 1]
+            + h2 * ((r * r * r - r) * self.m[i] + (s * s * s - s) * self.m[i + 1])
+    }
+}
+
+impl GroundEffectTable {
+    /// Tabulate the ratios of a straight wing of span `span` [ft], area `area` [ft^2] and
+    /// taper ratio `taper` (tip over root chord).
+    pub fn new(span: f64, area: f64, taper: f64) -> Result<Self, String> {
+        let heights: Vec<f64> = (0..NODES)
+            .map(|k| (T_FIRST + k as f64 * T_STEP).exp())
+            .collect();
+        let options = LiftingLineOptions {
+            elements_per_semispan: TABLE_ELEMENTS,
+            cache_size: 1,
+            ..Default::default()
+        };
+        let mut at_alpha = Vec::new();
+        for alpha in TABLE_ALPHAS {
+            let r = straight_wing_ground_table(span, area, taper, alpha, &heights, &options)
+                .map_err(|e| format!("ground-effect lifting line: {e}"))?;
+            let positive = |x: f64| x.is_finite() && x > 0.0;
+            if !r
+                .iter()
+                .all(|x| positive(x.lift) && positive(x.induced_drag))
+            {
+                return Err("ground-effect lifting line gave a non-positive ratio".into());
+            }
+            at_alpha.push(r);
+        }
+        // The quadratic in alpha through the three angles at each height (Newton form).
+        let fit = |pick: &dyn Fn(usize, usize) -> f64| -> [Spline; 3] {
+            let [a0, a1, a2] = TABLE_ALPHAS;
+            let mut out = [Vec::new(), Vec::new(), Vec::new()];
+            for k in 0..NODES {
+                let (y0, y1, y2) = (pick(0, k), pick(1, k), pick(2, k));
+                let d01 = (y1 - y0) / (a1 - a0);
+                let d12 = (y2 - y1) / (a2 - a1);
+                let c2 = (d12 - d01) / (a2 - a0);
+                let c1 = d01 - c2 * (a0 + a1);
+                out[0].push(y0 - c1 * a0 - c2 * a0 * a0);
+                out[1].push(c1);
+                out[2].push(c2);
+            }
+            let [r0, r1, r2] = out;
+            [
+                Spline::new(r0, 1.0),
+                Spline::new(r1, 0.0),
+                Spline::new(r2, 0.0),
+            ]
+        };
+        Ok(GroundEffectTable {
+            lift: fit(&|j, k| at_alpha[j][k].lift),
+            drag: fit(&|j, k| at_alpha[j][k].induced_drag),
+        })
+    }
+
+    /// (CL(h)/CL(inf), CDi(h)/CDi(inf)) at wing height over span `h_over_b` and angle of
+    /// attack `alpha` [rad].
+    #[inline]
+    pub fn ratios(&self, h_over_b: f64, alpha: f64) -> (f64, f64) {
+        let w = ALPHA_SATURATION;
+        let a = if alpha > ALPHA_HIGH {
+            ALPHA_HIGH + w * ((alpha - ALPHA_HIGH) / w).tanh()
+        } else if alpha < ALPHA_LOW {
+            ALPHA_LOW + w * ((alpha - ALPHA_LOW) / w).tanh()
+        } else {
+            alpha
+        };
+        let (x, t) = if h_over_b >= MAX_HEIGHT_OVER_SPAN {
+            (h_over_b, 0.0)
+        } else {
+            let h = h_over_b.max(0.0);
+            let (h8, m8) = (h.powi(8), MIN_HEIGHT_OVER_SPAN.powi(8));
+            let x = (h8 + m8).sqrt().sqrt().sqrt();
+            (x, x.ln())
+        };
+        let eval = |v: &[Spline; 3]| v[0].at(t, x) + a * (v[1].at(t, x) + a * v[2].at(t, x));
+        (eval(&self.lift), eval(&self.drag))
+    }
+}

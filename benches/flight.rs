@@ -58,3 +58,62 @@ fn baseline_flight(b: divan::Bencher, method: &str) {
             .stats
     });
 }
+
+/// One evaluation in ground effect (CG 1 ft above the ground, h/b = 0.11) with each
+/// ground-effect model, and with none: the cost of the lifting-line table's interpolation.
+#[divan::bench(args = ["none", "mccormick", "lifting-line"])]
+fn rhs_in_ground_effect(b: divan::Bencher, model: &str) {
+    use glidersim::model::GroundEffectModel;
+    let g = baseline();
+    let opts = FlightOptions {
+        ground_effect: model != "none",
+        ground_model: if model == "mccormick" {
+            GroundEffectModel::McCormick
+        } else {
+            GroundEffectModel::LiftingLine
+        },
+        ..Default::default()
+    };
+    let body = rigid_body(&g, &opts);
+    let mut y: State = initial_state(&start_state(&g));
+    y[glidersim::sim::idx::Z] = -(g.simulation.ground_altitude + 1.0);
+    y[glidersim::sim::idx::W] = 1.0;
+    y[glidersim::sim::idx::Q] = 0.1;
+    b.bench(|| body.derivative(0.0, divan::black_box(&y)));
+}
+
+/// Reading the course baseline, which tabulates its lifting-line ground effect.
+#[divan::bench]
+fn read_glider_file(b: divan::Bencher) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    b.bench(|| glidersim::model::parse(divan::black_box(&text), &path).unwrap());
+}
+
+/// The same file with ground effect off: reading without the table.
+#[divan::bench]
+fn read_glider_file_without_ground_effect(b: divan::Bencher) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("\"use_ground_effect\": true", "\"use_ground_effect\": false");
+    b.bench(|| glidersim::model::parse(divan::black_box(&text), &path).unwrap());
+}
+
+/// The baseline competition flight at 8 ft-lbf (about 85 s, the last seconds in ground
+/// effect) with each ground-effect model: what the interpolation costs a whole flight.
+#[divan::bench(args = ["none", "mccormick", "lifting-line"])]
+fn flight_8ftlbf_ground_effect(b: divan::Bencher, model: &str) {
+    use glidersim::model::GroundEffectModel;
+    let g = baseline();
+    let opts = FlightOptions {
+        ground_effect: model != "none",
+        ground_model: if model == "mccormick" {
+            GroundEffectModel::McCormick
+        } else {
+            GroundEffectModel::LiftingLine
+        },
+        ..Default::default()
+    };
+    b.bench(|| glidersim::competition_flight(&g, 8.0, &opts).unwrap().1.steps);
+}

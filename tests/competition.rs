@@ -47,7 +47,7 @@ fn score_ranks_by_range_breaks_ties_and_disqualifies_with_reasons() {
     .unwrap();
     files.push(broken);
     let entries = score(
-        &tools::collect_files(&[dir.clone()]).unwrap(),
+        &tools::collect_files(std::slice::from_ref(&dir)).unwrap(),
         &FlightOptions::default(),
     );
     assert_eq!(entries.len(), 6);
@@ -176,7 +176,8 @@ fn gust_velocity_averages_to_zero_within_its_statistical_bound() {
     let duration = 200_000.0;
     let g = GustField::generate(2.0, duration, 2024);
     for axis in 0..3 {
-        let integrals: Vec<f64> = g.events(axis)
+        let integrals: Vec<f64> = g
+            .events(axis)
             .iter()
             .map(|e| {
                 // Closed form of A e^(-d s) sin(w s) over [0, ln(100)/d].
@@ -205,7 +206,8 @@ fn gust_velocity_averages_to_zero_within_its_statistical_bound() {
         let sampled: f64 = (0..samples)
             .map(|k| g.velocity(k as f64 * 1e-3, [0.0; 3])[axis] * 1e-3)
             .sum();
-        let exact: f64 = g.events(axis)
+        let exact: f64 = g
+            .events(axis)
             .iter()
             .zip(&integrals)
             .filter(|(e, _)| e.end() < t_check)

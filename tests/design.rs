@@ -74,7 +74,7 @@ fn derived_baseline_flies_like_the_course_file_and_has_the_same_modes() {
     let opts = FlightOptions::default();
     let (_, a) = competition_flight(&designed, 8.0, &opts).unwrap();
     let (_, b) = competition_flight(&file, 8.0, &opts).unwrap();
-    // Measured: 1348.8 ft against 1358.9 ft (0.74%), from the few-percent differences of the
+    // Measured: 1387.3 ft against 1398.5 ft (0.80%), from the few-percent differences of the
     // lifting line and MachUp 6 in CL_alpha and Cm_alpha. Bound: 1.5%.
     assert!(
         ((a.range_ft - b.range_ft) / b.range_ft).abs() < 0.015,

@@ -85,8 +85,8 @@ fn ratios_tend_to_one_and_are_monotone_and_smooth() {
         let (p, m) = (t.ratios(h * e.exp(), a), t.ratios(h * (-e).exp(), a));
         ((p.0 - m.0) / (2.0 * e), (p.1 - m.1) / (2.0 * e))
     };
-    for k in 1..49 {
-        let h = 0.01 * (300f64).powf(k as f64 / 48.0);
+    for k in 1..41 {
+        let h = 0.01 * (300f64).powf(k as f64 / 40.0);
         let (left, right) = (
             slope(h * (-1e-4f64).exp(), 1e-6),
             slope(h * (1e-4f64).exp(), 1e-6),
@@ -127,7 +127,7 @@ fn baseline_with_each_ground_effect_model() {
     );
     assert!(ll > none && mc > none, "{none} {mc} {ll}");
     // The lifting line reduces induced drag more than McCormick (0.59 against 0.72 at
-    // h/b = 0.1) and adds lift (4%), so the glider floats further; measured 1,395.2 against
+    // h/b = 0.1) and adds lift (4%), so the glider floats further; measured 1,398.5 against
     // 1,358.9 ft (2.7%), 1,344.4 ft without ground effect.
     assert!(ll > mc, "{ll} vs {mc}");
     assert!((ll - none) / none < 0.05, "{ll} vs {none}");

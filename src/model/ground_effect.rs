@@ -6,13 +6,14 @@ use crate::aero::lifting_line::{straight_wing_ground_table, LiftingLineOptions};
 
 /// Lowest tabulated height over span. Heights below it are floored smoothly,
 /// h_e = (h^8 + h_min^8)^(1/8) (the CG reaches the ground at h/b = 0, where a lifting line is
-/// singular); above 2 h_min the floor changes h by less than 4e-3 %.
+/// singular); above 2 h_min the floor changes h by less than 4e-3 % (it is applied below
+/// 4 h_min, where it changes h by 2e-7).
 pub const MIN_HEIGHT_OVER_SPAN: f64 = 0.01;
 /// Highest tabulated height over span; above it the image system's far field takes over
 /// (the ratios are within 5e-4 of 1 there).
 pub const MAX_HEIGHT_OVER_SPAN: f64 = 3.0;
 /// Nodes of the table, evenly spaced in ln(h/b).
-const NODES: usize = 49;
+const NODES: usize = 41;
 /// Angles of attack of the tabulation [rad]. Near the ground the ratios depend on alpha (the
 /// image of the bound vortex slows the flow along a chord tilted by alpha to the ground): at
 /// h/b = 0.1 the lift ratio falls by about 0.006 a degree, with a little curvature closer
@@ -29,8 +30,9 @@ const TABLE_ALPHAS: [f64; 3] = [
 const ALPHA_LOW: f64 = -2.0 * std::f64::consts::PI / 180.0;
 const ALPHA_HIGH: f64 = 12.0 * std::f64::consts::PI / 180.0;
 const ALPHA_SATURATION: f64 = 4.0 * std::f64::consts::PI / 180.0;
-/// Elements per semispan of the tabulating lifting line (converged to 1e-4 in the ratios).
-const TABLE_ELEMENTS: usize = 20;
+/// Elements per semispan of the tabulating lifting line: its ratios agree with 20-element
+/// solutions within 1e-3 (tests/ground_effect.rs), at half the tabulation cost.
+const TABLE_ELEMENTS: usize = 14;
 
 /// Ground-effect ratios of a wing against h/b (wing height over span) and alpha:
 /// r(h/b, alpha) = r0(h/b) + r1(h/b) alpha_e + r2(h/b) alpha_e^2.
@@ -95,20 +97,45 @@ impl Spline {
         Spline { y, m, far }
     }
 
+    /// Value at the node interval `i` with the cubic-spline weights `w` (see [`Weights`]).
     #[inline]
-    fn at(&self, t: f64, x: f64) -> f64 {
-        if x >= MAX_HEIGHT_OVER_SPAN {
-            let rho = MAX_HEIGHT_OVER_SPAN / x;
-            return self.far + (self.y[NODES - 1] - self.far) * rho * rho;
-        }
+    fn at(&self, w: &Weights) -> f64 {
+        let i = w.i;
+        w.a * self.y[i] + w.b * self.y[i + 1] + w.c * self.m[i] + w.d * self.m[i + 1]
+    }
+
+    /// The far-field tail at rho^2 = (x_N/(h/b))^2.
+    #[inline]
+    fn tail(&self, rho2: f64) -> f64 {
+        self.far + (self.y[NODES - 1] - self.far) * rho2
+    }
+}
+
+/// Node interval and weights of a cubic spline at one abscissa, shared by the six splines:
+/// y = a y_i + b y_{i+1} + c M_i + d M_{i+1}.
+struct Weights {
+    i: usize,
+    a: f64,
+    b: f64,
+    c: f64,
+    d: f64,
+}
+
+impl Weights {
+    #[inline]
+    fn at(t: f64) -> Weights {
         let u = ((t - T_FIRST) / T_STEP).clamp(0.0, (NODES - 1) as f64);
         let i = (u as usize).min(NODES - 2);
         let s = u - i as f64;
         let r = 1.0 - s;
         let h2 = T_STEP * T_STEP / 6.0;
-        r * self.y[i]
-            + s * self.y[i + 1]
-            + h2 * ((r * r * r - r) * self.m[i] + (s * s * s - s) * self.m[i + 1])
+        Weights {
+            i,
+            a: r,
+            b: s,
+            c: h2 * (r * r * r - r),
+            d: h2 * (s * s * s - s),
+        }
     }
 }
 
@@ -168,23 +195,31 @@ impl GroundEffectTable {
     /// attack `alpha` [rad].
     #[inline]
     pub fn ratios(&self, h_over_b: f64, alpha: f64) -> (f64, f64) {
-        let w = ALPHA_SATURATION;
+        let sat = ALPHA_SATURATION;
         let a = if alpha > ALPHA_HIGH {
-            ALPHA_HIGH + w * ((alpha - ALPHA_HIGH) / w).tanh()
+            ALPHA_HIGH + sat * ((alpha - ALPHA_HIGH) / sat).tanh()
         } else if alpha < ALPHA_LOW {
-            ALPHA_LOW + w * ((alpha - ALPHA_LOW) / w).tanh()
+            ALPHA_LOW + sat * ((alpha - ALPHA_LOW) / sat).tanh()
         } else {
             alpha
         };
-        let (x, t) = if h_over_b >= MAX_HEIGHT_OVER_SPAN {
-            (h_over_b, 0.0)
-        } else {
-            let h = h_over_b.max(0.0);
+        if h_over_b >= MAX_HEIGHT_OVER_SPAN {
+            let rho = MAX_HEIGHT_OVER_SPAN / h_over_b;
+            let rho2 = rho * rho;
+            let eval =
+                |v: &[Spline; 3]| v[0].tail(rho2) + a * (v[1].tail(rho2) + a * v[2].tail(rho2));
+            return (eval(&self.lift), eval(&self.drag));
+        }
+        // The smooth floor only matters within a few h_min of the ground.
+        let h = h_over_b.max(0.0);
+        let x = if h < 4.0 * MIN_HEIGHT_OVER_SPAN {
             let (h8, m8) = (h.powi(8), MIN_HEIGHT_OVER_SPAN.powi(8));
-            let x = (h8 + m8).sqrt().sqrt().sqrt();
-            (x, x.ln())
+            (h8 + m8).sqrt().sqrt().sqrt()
+        } else {
+            h
         };
-        let eval = |v: &[Spline; 3]| v[0].at(t, x) + a * (v[1].at(t, x) + a * v[2].at(t, x));
+        let w = Weights::at(x.ln());
+        let eval = |v: &[Spline; 3]| v[0].at(&w) + a * (v[1].at(&w) + a * v[2].at(&w));
         (eval(&self.lift), eval(&self.drag))
     }
 }

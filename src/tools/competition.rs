@@ -354,8 +354,9 @@ impl Margin {
 }
 
 impl Default for Margin {
-    /// 5% of the cliff energy (0.5 ft-lbf at the baseline's 9.93 ft-lbf): in 2 ft/s gusts the
-    /// baseline stalls in 5% of its flights at 9.9 ft-lbf, none at 9.4.
+    /// 5% of the cliff energy (0.5 ft-lbf at the baseline's 10.0 ft-lbf): in 2 ft/s gusts the
+    /// baseline stalls in 4.7% of 1,000 flights at 9.9 ft-lbf and in 0.2% at 9.4, whose p5
+    /// range is 282 ft against 176 ft.
     fn default() -> Self {
         Margin::Percent(5.0)
     }
@@ -758,9 +759,9 @@ pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> R
     })
 }
 
-/// The energy that maximizes the `percentile` of the gusty range: the grid energies from half
-/// the cliff (or the best energy) up to it, then a golden-section search (to 0.01 ft-lbf or
-/// `tol`) on the intervals beside the best of them. Every energy flies the same seeds.
+/// The energy that maximizes the `percentile` of the gusty range: the grid energies up to the
+/// cliff (or the best energy), then a golden-section search (to 0.01 ft-lbf or `tol`) on the
+/// intervals beside the best of them. Every energy flies the same seeds.
 fn gusty_best(
     glider: &Glider,
     points: &[SweepPoint],
@@ -807,7 +808,7 @@ fn gusty_best(
     let coarse: Vec<f64> = points
         .iter()
         .map(|p| p.energy_ft_lbf)
-        .filter(|&e| e >= 0.5 * top && e <= top)
+        .filter(|&e| e <= top)
         .chain([top.min(MAX_LAUNCH_ENERGY)])
         .collect();
     for &e in &coarse {
@@ -947,9 +948,10 @@ pub struct MonteCarlo {
 /// Default bank angle past which a Monte Carlo flight counts as spiralled [deg].
 pub const SPIRAL_BANK_LIMIT_DEG: f64 = 60.0;
 
-/// The Monte Carlo default tolerance of Dop853 (rtol = atol): on 300 flights of
-/// `baseline-10ftlbf.json` in 2 ft/s gusts the range is within 0.03 ft of the rtol 1e-11
-/// solution (1e-5 of its 110 ft spread), at a third fewer evaluations than 1e-7.
+/// The Monte Carlo default tolerance of Dop853 (rtol = atol): on 2,000 flights of
+/// `baseline-10ftlbf.json` in 2 ft/s gusts the range is within 0.09 ft of the rtol 1e-10
+/// solution (99% within 7e-4 ft) against a spread of 110 ft standard deviation, the same
+/// flights stall, and it takes 18% fewer evaluations than 1e-7.
 pub const MONTECARLO_TOLERANCE: f64 = 1e-6;
 
 /// First horizon of a flight's gust field [s]: the field is drawn this far, and four times as

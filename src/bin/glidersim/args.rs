@@ -204,7 +204,7 @@ pub enum Command {
         #[arg(short, long)]
         threads: Option<usize>,
         /// Relative and absolute tolerance of the Dop853 integrator (at this default the range
-        /// is within 0.03 ft of a 1e-11 solution, against a spread of about 100 ft).
+        /// is within 0.1 ft of a 1e-10 solution, against a spread of about 110 ft).
         #[arg(long, default_value_t = Num(MONTECARLO_TOLERANCE))]
         rtol: Num,
         /// Bank angle past which a flight counts as spiralled [deg].

@@ -94,9 +94,10 @@ fn read_glider_file(b: divan::Bencher) {
 #[divan::bench]
 fn read_glider_file_without_ground_effect(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");
-    let text = std::fs::read_to_string(&path)
-        .unwrap()
-        .replace("\"use_ground_effect\": true", "\"use_ground_effect\": false");
+    let text = std::fs::read_to_string(&path).unwrap().replace(
+        "\"use_ground_effect\": true",
+        "\"use_ground_effect\": false",
+    );
     b.bench(|| glidersim::model::parse(divan::black_box(&text), &path).unwrap());
 }
 
@@ -115,5 +116,10 @@ fn flight_8ftlbf_ground_effect(b: divan::Bencher, model: &str) {
         },
         ..Default::default()
     };
-    b.bench(|| glidersim::competition_flight(&g, 8.0, &opts).unwrap().1.steps);
+    b.bench(|| {
+        glidersim::competition_flight(&g, 8.0, &opts)
+            .unwrap()
+            .1
+            .steps
+    });
 }

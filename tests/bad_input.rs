@@ -386,3 +386,44 @@ fn max_alpha_is_the_largest_magnitude() {
     );
     assert_eq!(s.landed_behind_launch, s.downrange_ft < 0.0);
 }
+
+/// `score` ranks a glider that lands behind the launch point below every forward flight, with
+/// its range negative and the reason, instead of by |range|.
+#[test]
+fn a_backwards_flight_scores_below_the_forward_ones() {
+    let dir = temp("backwards");
+    // Strongly unstable in pitch and nose-down: it pitches over and flies backwards.
+    let back = edited(|v| {
+        v["aerodynamics"]["Cm"]["alpha"] = json!(2.0);
+        v["aerodynamics"]["Cm"]["0"] = json!(-0.5);
+        v["aircraft"]["name"] = json!("backwards");
+    });
+    std::fs::write(dir.join("backwards.json"), back).unwrap();
+    std::fs::copy(
+        common::repo().join("scenarios/baseline.json"),
+        dir.join("baseline.json"),
+    )
+    .unwrap();
+    let files = vec![dir.join("backwards.json"), dir.join("baseline.json")];
+    let entries = glidersim::tools::score(&files, &glidersim::FlightOptions::default());
+    let b = entries.iter().find(|e| e.name == "backwards").unwrap();
+    let (_, s) = glidersim::competition_flight(
+        &glidersim::load(&dir.join("backwards.json")).unwrap(),
+        20.0,
+        &glidersim::FlightOptions::default(),
+    )
+    .unwrap();
+    if s.landed_behind_launch {
+        assert_eq!(b.range_ft, Some(-s.range_ft));
+        assert!(b
+            .reason
+            .as_deref()
+            .unwrap()
+            .contains("behind the launch point"));
+        assert_eq!(entries.last().unwrap().name, "backwards");
+    } else {
+        // The edit must produce a backwards flight for this test to mean anything.
+        panic!("the edited glider landed {} ft downrange", s.downrange_ft);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -90,10 +90,7 @@ fn sweep_refuses_tolerances_that_never_close_or_mean_nothing() {
     let file = file.to_str().unwrap();
     for tol in ["0", "-1e-3", "1e-300", "nan", "inf", "1e-7"] {
         let flag = format!("--tol={tol}");
-        let o = run_bounded(
-            glidersim(&["sweep", file, &flag]),
-            Duration::from_secs(20),
-        );
+        let o = run_bounded(glidersim(&["sweep", file, &flag]), Duration::from_secs(20));
         assert_refused(
             &o,
             "--tol",

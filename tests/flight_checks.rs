@@ -199,10 +199,16 @@ fn rk4_converges_at_fourth_order_and_agrees_with_the_adaptive_methods() {
     // McCormick's); their geometric mean over the two halvings estimates the order: it must be
     // 11-23 (third order would give 8, fifth 32), and each ratio must show at least third order.
     let mean = (errors[0] / errors[2]).sqrt();
-    assert!((11.0..23.0).contains(&mean), "errors {errors:?}, mean ratio {mean}");
+    assert!(
+        (11.0..23.0).contains(&mean),
+        "errors {errors:?}, mean ratio {mean}"
+    );
     for w in errors.windows(2) {
         let ratio = w[0] / w[1];
-        assert!((8.0..32.0).contains(&ratio), "errors {errors:?}, ratio {ratio}");
+        assert!(
+            (8.0..32.0).contains(&ratio),
+            "errors {errors:?}, ratio {ratio}"
+        );
     }
     // The adaptive methods at tight tolerance agree with RK4 at small dt.
     let rk4_fine = baseline_range(Method::Rk4 { dt: 0.00125 });

@@ -85,8 +85,10 @@ fn ratios_tend_to_one_and_are_monotone_and_smooth() {
         let (p, m) = (t.ratios(h * e.exp(), a), t.ratios(h * (-e).exp(), a));
         ((p.0 - m.0) / (2.0 * e), (p.1 - m.1) / (2.0 * e))
     };
-    for k in 1..41 {
-        let h = 0.01 * (300f64).powf(k as f64 / 40.0);
+    for k in 1..81 {
+        let h = (0.316_227_766_016_837_94
+            + k as f64 * (1.316_074_012_952_492_5 - 0.316_227_766_016_837_94) / 80.0f64)
+            .powi(4);
         let (left, right) = (
             slope(h * (-1e-4f64).exp(), 1e-6),
             slope(h * (1e-4f64).exp(), 1e-6),

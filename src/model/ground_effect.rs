@@ -12,8 +12,9 @@ pub const MIN_HEIGHT_OVER_SPAN: f64 = 0.01;
 /// Highest tabulated height over span; above it the image system's far field takes over
 /// (the ratios are within 5e-4 of 1 there).
 pub const MAX_HEIGHT_OVER_SPAN: f64 = 3.0;
-/// Nodes of the table, evenly spaced in ln(h/b).
-const NODES: usize = 41;
+/// Nodes of the table, evenly spaced in t = (h/b)^(1/4) (a smooth map that spreads the nodes
+/// toward the ground like ln(h/b) does, at the cost of two square roots instead of a log).
+const NODES: usize = 81;
 /// Angles of attack of the tabulation [rad]. Near the ground the ratios depend on alpha (the
 /// image of the bound vortex slows the flow along a chord tilted by alpha to the ground): at
 /// h/b = 0.1 the lift ratio falls by about 0.006 a degree, with a little curvature closer
@@ -32,13 +33,13 @@ const ALPHA_HIGH: f64 = 12.0 * std::f64::consts::PI / 180.0;
 const ALPHA_SATURATION: f64 = 4.0 * std::f64::consts::PI / 180.0;
 /// Elements per semispan of the tabulating lifting line: its ratios agree with 20-element
 /// solutions within 1e-3 (tests/ground_effect.rs), at half the tabulation cost.
-const TABLE_ELEMENTS: usize = 14;
+const TABLE_ELEMENTS: usize = 12;
 
 /// Ground-effect ratios of a wing against h/b (wing height over span) and alpha:
 /// r(h/b, alpha) = r0(h/b) + r1(h/b) alpha_e + r2(h/b) alpha_e^2.
 ///
 /// Between [`MIN_HEIGHT_OVER_SPAN`] and [`MAX_HEIGHT_OVER_SPAN`]: cubic splines in
-/// t = ln(h/b), continuous to the second derivative, so that fixed-step integrators keep their
+/// t = (h/b)^(1/4), continuous to the second derivative, so that fixed-step integrators keep their
 /// order through the table. Above: the far field of the image system, whose induced velocity
 /// at the wing falls off as (b/h)^2: r = r_far + (r_N - r_far) rho^2 with rho = x_N/(h/b),
 /// joined to the spline in value and slope (the spline is clamped to the tail's slope); the
@@ -51,7 +52,7 @@ pub struct GroundEffectTable {
     drag: [Spline; 3],
 }
 
-/// A natural cubic spline on nodes evenly spaced in t = ln(h/b), with its far-field tail.
+/// A cubic spline on nodes evenly spaced in t = (h/b)^(1/4), with its far-field tail.
 #[derive(Debug, Clone, PartialEq)]
 struct Spline {
     y: Vec<f64>,
@@ -61,8 +62,9 @@ struct Spline {
     far: f64,
 }
 
-const T_FIRST: f64 = -4.605_170_185_988_091; // ln(0.01)
-const T_STEP: f64 = (1.098_612_288_668_109_8 - T_FIRST) / (NODES - 1) as f64; // ln(3) - ln(0.01)
+const T_FIRST: f64 = 0.316_227_766_016_837_94; // 0.01^(1/4)
+const T_LAST: f64 = 1.316_074_012_952_492_5; // 3^(1/4)
+const T_STEP: f64 = (T_LAST - T_FIRST) / (NODES - 1) as f64;
 
 impl Spline {
     fn new(y: Vec<f64>, far: f64) -> Spline {
@@ -70,9 +72,9 @@ impl Spline {
         let h = T_STEP;
         // Second derivatives: natural at the first node (M_0 = 0); interior rows
         // M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i+1} - 2 y_i + y_{i-1})/h^2; at the last node
-        // clamped to the tail's slope dr/dt = -2 (y_N - far):
+        // clamped to the tail's slope dr/dt = -8 (y_N - far)/t_N (r = far + (y_N - far)(x_N/x)^2, x = t^4):
         // M_{N-1} + 2 M_N = (6/h) (slope - (y_N - y_{N-1})/h). Thomas algorithm.
-        let slope_end = -2.0 * (y[n - 1] - far);
+        let slope_end = -8.0 * (y[n - 1] - far) / T_LAST;
         let mut sub = vec![1.0; n];
         let mut diag = vec![4.0; n];
         let mut sup = vec![1.0; n];
@@ -144,7 +146,7 @@ impl GroundEffectTable {
     /// taper ratio `taper` (tip over root chord).
     pub fn new(span: f64, area: f64, taper: f64) -> Result<Self, String> {
         let heights: Vec<f64> = (0..NODES)
-            .map(|k| (T_FIRST + k as f64 * T_STEP).exp())
+            .map(|k| (T_FIRST + k as f64 * T_STEP).powi(4))
             .collect();
         let options = LiftingLineOptions {
             elements_per_semispan: TABLE_ELEMENTS,
@@ -218,7 +220,7 @@ impl GroundEffectTable {
         } else {
             h
         };
-        let w = Weights::at(x.ln());
+        let w = Weights::at(x.sqrt().sqrt());
         let eval = |v: &[Spline; 3]| v[0].at(&w) + a * (v[1].at(&w) + a * v[2].at(&w));
         (eval(&self.lift), eval(&self.drag))
     }

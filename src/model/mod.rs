@@ -12,12 +12,13 @@ pub(crate) mod wind;
 
 pub use aerodynamics::{
     flat_plate, force_coefficients, AeroModel, AeroSwitches, Coefficients, DragCoefficients, Flow,
-    FlowDirection, GroundEffect, GroundEffectModel, LIFTING_LINE_GROUND_EFFECT_SOURCE, LiftCoefficients, Loads, PitchCoefficients, RollCoefficients,
-    SideCoefficients, Stall, YawCoefficients, GROUND_EFFECT_SOURCE,
+    FlowDirection, GroundEffect, GroundEffectModel, LiftCoefficients, Loads, PitchCoefficients,
+    RollCoefficients, SideCoefficients, Stall, YawCoefficients, GROUND_EFFECT_SOURCE,
+    LIFTING_LINE_GROUND_EFFECT_SOURCE,
 };
 pub use aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
-pub use ground_effect::{GroundEffectTable, MAX_HEIGHT_OVER_SPAN, MIN_HEIGHT_OVER_SPAN};
 pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_DENSITY_5000FT};
+pub use ground_effect::{GroundEffectTable, MAX_HEIGHT_OVER_SPAN, MIN_HEIGHT_OVER_SPAN};
 pub use input::{load, parse};
 pub use steady::steady_airspeed;
 pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};

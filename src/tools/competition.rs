@@ -222,8 +222,19 @@ fn score_one(path: &Path, opts: &FlightOptions) -> Entry {
             name: glider.name.clone(),
             file: path.display().to_string(),
             disqualified: false,
-            reason: None,
-            range_ft: Some(s.range_ft),
+            // A flight that ends behind the launch point scores its range as negative, so it
+            // ranks below every forward flight instead of by |range|.
+            reason: s.landed_behind_launch.then(|| {
+                format!(
+                    "landed {:.3} ft behind the launch point: its range counts as negative",
+                    -s.downrange_ft
+                )
+            }),
+            range_ft: Some(if s.landed_behind_launch {
+                -s.range_ft
+            } else {
+                s.range_ft
+            }),
             flight_time_s: Some(s.flight_time_s),
             launch_energy_ft_lbf: Some(e.energy),
             launch_airspeed_ft_s: Some(s.launch_airspeed_ft_s),

@@ -155,8 +155,8 @@ pub fn spiral_root(model: &LinearModel) -> Complex64 {
 
 /// Dutch-roll approximation: the sideslip-yaw subsystem of the lateral matrices (roll,
 /// bank and the Ixz coupling neglected), dimensionless:
-/// R_rho_y R_zz lambda^2 - (R_rho_y Cn_rbar + R_zz CY_beta) lambda
-/// + CY_beta Cn_rbar + (R_rho_y - CY_rbar) Cn_beta = 0.
+/// R_rho_y R_zz lambda^2 - (R_rho_y Cn_rbar + R_zz CY_beta) lambda +
+/// CY_beta Cn_rbar + (R_rho_y - CY_rbar) Cn_beta = 0.
 /// This is the classical two-degree-of-freedom form, not Phillips' improved Dutch-roll
 /// approximation (2nd ed. Eqs. 11.47-11.49 as cited), which could not be checked here.
 pub fn dutch_roll_roots(model: &LinearModel) -> [Complex64; 2] {

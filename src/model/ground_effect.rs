@@ -75,7 +75,7 @@ impl Spline {
         // clamped to the tail's slope dr/dt = -8 (y_N - far)/t_N (r = far + (y_N - far)(x_N/x)^2, x = t^4):
         // M_{N-1} + 2 M_N = (6/h) (slope - (y_N - y_{N-1})/h). Thomas algorithm.
         let slope_end = -8.0 * (y[n - 1] - far) / T_LAST;
-        let mut sub = vec![1.0; n];
+        let sub = vec![1.0; n];
         let mut diag = vec![4.0; n];
         let mut sup = vec![1.0; n];
         let mut rhs = vec![0.0; n];

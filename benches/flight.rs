@@ -123,3 +123,10 @@ fn flight_8ftlbf_ground_effect(b: divan::Bencher, model: &str) {
             .steps
     });
 }
+
+/// The lifting-line ground-effect ratios alone, at h/b = 0.11 and 2 deg.
+#[divan::bench]
+fn ground_effect_ratios(b: divan::Bencher) {
+    let t = glidersim::model::GroundEffectTable::new(9.0, 6.75, 1.0).unwrap();
+    b.bench(|| t.ratios(divan::black_box(0.11), divan::black_box(0.035)));
+}

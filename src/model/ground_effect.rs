@@ -50,6 +50,9 @@ pub struct GroundEffectTable {
     lift: [Spline; 3],
     /// CDi(h)/CDi(inf) at the same lift coefficient: r0, r1, r2.
     drag: [Spline; 3],
+    /// Per node interval, the six splines (lift r0, r1, r2, drag r0, r1, r2) as cubics in the
+    /// interval fraction s, c0 + c1 s + c2 s^2 + c3 s^3: one contiguous read a lookup.
+    poly: Vec<[[f64; 4]; 6]>,
 }
 
 /// A cubic spline on nodes evenly spaced in t = (h/b)^(1/4), with its far-field tail.
@@ -99,45 +102,10 @@ impl Spline {
         Spline { y, m, far }
     }
 
-    /// Value at the node interval `i` with the cubic-spline weights `w` (see [`Weights`]).
-    #[inline]
-    fn at(&self, w: &Weights) -> f64 {
-        let i = w.i;
-        w.a * self.y[i] + w.b * self.y[i + 1] + w.c * self.m[i] + w.d * self.m[i + 1]
-    }
-
     /// The far-field tail at rho^2 = (x_N/(h/b))^2.
     #[inline]
     fn tail(&self, rho2: f64) -> f64 {
         self.far + (self.y[NODES - 1] - self.far) * rho2
-    }
-}
-
-/// Node interval and weights of a cubic spline at one abscissa, shared by the six splines:
-/// y = a y_i + b y_{i+1} + c M_i + d M_{i+1}.
-struct Weights {
-    i: usize,
-    a: f64,
-    b: f64,
-    c: f64,
-    d: f64,
-}
-
-impl Weights {
-    #[inline]
-    fn at(t: f64) -> Weights {
-        let u = ((t - T_FIRST) / T_STEP).clamp(0.0, (NODES - 1) as f64);
-        let i = (u as usize).min(NODES - 2);
-        let s = u - i as f64;
-        let r = 1.0 - s;
-        let h2 = T_STEP * T_STEP / 6.0;
-        Weights {
-            i,
-            a: r,
-            b: s,
-            c: h2 * (r * r * r - r),
-            d: h2 * (s * s * s - s),
-        }
     }
 }
 
@@ -187,10 +155,27 @@ impl GroundEffectTable {
                 Spline::new(r2, 0.0),
             ]
         };
-        Ok(GroundEffectTable {
-            lift: fit(&|j, k| at_alpha[j][k].lift),
-            drag: fit(&|j, k| at_alpha[j][k].induced_drag),
-        })
+        let lift = fit(&|j, k| at_alpha[j][k].lift);
+        let drag = fit(&|j, k| at_alpha[j][k].induced_drag);
+        // y(s) = (1-s) y_i + s y_{i+1} + h^2/6 [((1-s)^3 - (1-s)) M_i + (s^3 - s) M_{i+1}]
+        // expanded in powers of s.
+        let h2 = T_STEP * T_STEP / 6.0;
+        let poly = (0..NODES - 1)
+            .map(|i| {
+                let mut out = [[0.0; 4]; 6];
+                for (k, sp) in lift.iter().chain(drag.iter()).enumerate() {
+                    let (y0, y1, m0, m1) = (sp.y[i], sp.y[i + 1], sp.m[i], sp.m[i + 1]);
+                    out[k] = [
+                        y0,
+                        y1 - y0 - h2 * (2.0 * m0 + m1),
+                        3.0 * h2 * m0,
+                        h2 * (m1 - m0),
+                    ];
+                }
+                out
+            })
+            .collect();
+        Ok(GroundEffectTable { lift, drag, poly })
     }
 
     /// (CL(h)/CL(inf), CDi(h)/CDi(inf)) at wing height over span `h_over_b` and angle of
@@ -220,8 +205,14 @@ impl GroundEffectTable {
         } else {
             h
         };
-        let w = Weights::at(x.sqrt().sqrt());
-        let eval = |v: &[Spline; 3]| v[0].at(&w) + a * (v[1].at(&w) + a * v[2].at(&w));
-        (eval(&self.lift), eval(&self.drag))
+        let u = ((x.sqrt().sqrt() - T_FIRST) * (1.0 / T_STEP)).clamp(0.0, (NODES - 1) as f64);
+        let i = (u as usize).min(NODES - 2);
+        let s = u - i as f64;
+        let c = &self.poly[i];
+        let cubic = |k: usize| c[k][0] + s * (c[k][1] + s * (c[k][2] + s * c[k][3]));
+        (
+            cubic(0) + a * (cubic(1) + a * cubic(2)),
+            cubic(3) + a * (cubic(4) + a * cubic(5)),
+        )
     }
 }

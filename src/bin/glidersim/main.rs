@@ -19,6 +19,12 @@ use glidersim::tools;
 use glidersim::{Error, Parameter};
 
 fn main() -> ExitCode {
+    // A closed pipe (`glidersim fly ... | head`) ends the program quietly, as for any Unix
+    // filter, instead of panicking in println!.
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,

@@ -271,3 +271,31 @@ fn derivatives_converge_with_the_element_count() {
         assert!(rel < 2e-3, "derivative {k}: 20 vs 80 elements {rel:e}");
     }
 }
+
+/// The trim `glidersim design` reports (the linear model's Cm = 0) against the simulator's own
+/// trim of the derived glider in level flight with thrust equal to drag (Newton on the full
+/// nonlinear force and moment equations, constant density, stall and ground effect off): with
+/// rates zero the two must agree to the Newton tolerance in alpha, and in speed to the
+/// thrust's share of the lift (T sin(alpha) against W, below 1e-4 here).
+#[test]
+fn reported_trim_matches_the_simulators_trim() {
+    use glidersim::sim::{rigid_body, trim, DensityChoice, TrimKind};
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let r = derive(&d).unwrap();
+    let g = to_glider(&d).unwrap();
+    let opts = FlightOptions {
+        density: DensityChoice::Given(r.density_slug_ft3),
+        stall: false,
+        ground_effect: false,
+        ..Default::default()
+    };
+    let t = trim(&rigid_body(&g, &opts), TrimKind::LevelWithThrust, 4761.0).unwrap();
+    let alpha = r.trim_alpha_deg.unwrap();
+    let v = r.trim_airspeed_ft_s.unwrap();
+    assert!(
+        (t.alpha.to_degrees() - alpha).abs() < 1e-6,
+        "{} vs {alpha}",
+        t.alpha.to_degrees()
+    );
+    assert!(((t.airspeed - v) / v).abs() < 1e-4, "{} vs {v}", t.airspeed);
+}

@@ -100,6 +100,12 @@ pub struct DesignReport {
     pub rules: Vec<DesignRule>,
     pub design_airspeed_ft_s: f64,
     pub design_cl: f64,
+    /// Trim of the linear model (Cm = 0, rates zero): alpha = -Cm0/Cm_alpha [deg], its
+    /// CL = CL0 + CL_alpha alpha, and the lift-equals-weight airspeed there [ft/s] (none when
+    /// Cm_alpha is zero or the trim CL is not positive).
+    pub trim_alpha_deg: Option<f64>,
+    pub trim_cl: Option<f64>,
+    pub trim_airspeed_ft_s: Option<f64>,
     pub density_slug_ft3: f64,
     pub reference_area_ft2: f64,
     pub reference_span_ft: f64,
@@ -383,6 +389,11 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
         alpha_section_stall_deg: alpha_section_stall.to_degrees(),
         static_margin: -cm_alpha / cl_alpha,
     };
+    let trim = (cm_alpha != 0.0)
+        .then(|| -derivatives.cm0 / cm_alpha)
+        .map(|a| (a, cl0 + cl_alpha * a))
+        .filter(|&(_, c)| c > 0.0)
+        .map(|(a, c)| (a, c, steady_airspeed(weight, rho, reference.area, c)));
     let main = d.surfaces.iter().find(|s| s.is_main).expect("validated");
     let taper = main.sections.last().expect("validated").tip_chord / main.sections[0].root_chord;
     let t = &mass.total;
@@ -450,6 +461,9 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
         parts,
         design_airspeed_ft_s: airspeed,
         design_cl: cl0,
+        trim_alpha_deg: trim.map(|(a, _, _)| a.to_degrees()),
+        trim_cl: trim.map(|(_, c, _)| c),
+        trim_airspeed_ft_s: trim.map(|(_, _, v)| v),
         density_slug_ft3: rho,
         reference_area_ft2: reference.area,
         reference_span_ft: reference.span,

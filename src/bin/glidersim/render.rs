@@ -293,6 +293,13 @@ pub fn design(r: &glidersim::design::DesignReport) {
         "  design state: alpha 0, V {:.4} ft/s, CL {:.5}, density {} slug/ft^3; reference S {} ft^2, b {} ft, c {:.4} ft",
         r.design_airspeed_ft_s, r.design_cl, r.density_slug_ft3, r.reference_area_ft2, r.reference_span_ft, r.reference_chord_ft
     );
+    match (r.trim_alpha_deg, r.trim_cl, r.trim_airspeed_ft_s) {
+        (Some(a), Some(c), Some(v)) => println!(
+            "  trim (Cm = 0): alpha {a:.4} deg, CL {c:.5}, V {v:.4} ft/s at {} slug/ft^3",
+            r.density_slug_ft3
+        ),
+        _ => println!("  trim (Cm = 0): none (Cm_alpha is zero or the trim CL is not positive)"),
+    }
     println!(
         "  lifting line: {} horseshoe elements (cosine-clustered), constrained wake",
         r.elements

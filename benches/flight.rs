@@ -59,13 +59,10 @@ fn baseline_flight(b: divan::Bencher, method: &str) {
     });
 }
 
-/// One evaluation in ground effect (CG 1 ft above the ground, h/b = 0.11) with each
-/// ground-effect model, and with none: the cost of the lifting-line table's interpolation.
-#[divan::bench(args = ["none", "mccormick", "lifting-line"])]
-fn rhs_in_ground_effect(b: divan::Bencher, model: &str) {
+/// Flight options with the ground-effect model named "none", "mccormick" or "lifting-line".
+fn ground_effect_options(model: &str) -> FlightOptions {
     use glidersim::model::GroundEffectModel;
-    let g = baseline();
-    let opts = FlightOptions {
+    FlightOptions {
         ground_effect: model != "none",
         ground_model: if model == "mccormick" {
             GroundEffectModel::McCormick
@@ -73,7 +70,15 @@ fn rhs_in_ground_effect(b: divan::Bencher, model: &str) {
             GroundEffectModel::LiftingLine
         },
         ..Default::default()
-    };
+    }
+}
+
+/// One evaluation in ground effect (CG 1 ft above the ground, h/b = 0.11) with each
+/// ground-effect model, and with none: the cost of the lifting-line table's interpolation.
+#[divan::bench(args = ["none", "mccormick", "lifting-line"])]
+fn rhs_in_ground_effect(b: divan::Bencher, model: &str) {
+    let g = baseline();
+    let opts = ground_effect_options(model);
     let body = rigid_body(&g, &opts);
     let mut y: State = initial_state(&start_state(&g));
     y[glidersim::sim::idx::Z] = -(g.simulation.ground_altitude + 1.0);
@@ -105,17 +110,8 @@ fn read_glider_file_without_ground_effect(b: divan::Bencher) {
 /// effect) with each ground-effect model: what the interpolation costs a whole flight.
 #[divan::bench(args = ["none", "mccormick", "lifting-line"])]
 fn flight_8ftlbf_ground_effect(b: divan::Bencher, model: &str) {
-    use glidersim::model::GroundEffectModel;
     let g = baseline();
-    let opts = FlightOptions {
-        ground_effect: model != "none",
-        ground_model: if model == "mccormick" {
-            GroundEffectModel::McCormick
-        } else {
-            GroundEffectModel::LiftingLine
-        },
-        ..Default::default()
-    };
+    let opts = ground_effect_options(model);
     b.bench(|| {
         glidersim::competition_flight(&g, 8.0, &opts)
             .unwrap()

@@ -236,23 +236,14 @@ fn an_absurd_rk4_step_is_refused_by_the_energy_budget() {
     assert!(err.contains("baseline.json"), "{err}");
     // The same integrator at a sensible step flies the same flight within a foot of Dop853
     // (energy budget kept): the check does not refuse good flights.
-    let fine = Command::new(env!("CARGO_BIN_EXE_glidersim"))
-        .args([
-            "fly",
-            b.to_str().unwrap(),
-            "--integrator",
-            "rk4",
-            "--dt",
-            "0.01",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        fine.status.success(),
-        "{}",
-        String::from_utf8_lossy(&fine.stderr)
+    let b = b.to_str().unwrap();
+    let fine = common::run_json(&["fly", b, "--integrator", "rk4", "--dt", "0.01", "--json"]);
+    let reference = common::run_json(&["fly", b, "--json"]);
+    let (x, r) = (
+        fine["range_ft"].as_f64().unwrap(),
+        reference["range_ft"].as_f64().unwrap(),
     );
+    assert!((x - r).abs() < 1.0, "rk4 {x} against dop853 {r}");
 }
 
 #[test]
@@ -284,16 +275,7 @@ fn scored_flights_run_to_touchdown_past_the_files_total_time() {
         edited(|v| v["simulation"]["total_time[sec]"] = json!(50.0)),
     )
     .unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_glidersim"))
-        .args(["fly", f.to_str().unwrap(), "-e", "8", "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let j: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let j = common::run_json(&["fly", f.to_str().unwrap(), "-e", "8", "--json"]);
     assert!(j["flight_time_s"].as_f64().unwrap() > 50.0);
     assert!(j["notes"].as_array().unwrap().iter().any(|n| n
         .as_str()

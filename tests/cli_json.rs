@@ -2,20 +2,7 @@
 
 mod common;
 
-use std::process::Command;
-
-fn run_json(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_glidersim"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+use common::run_json;
 
 #[test]
 fn fly_json_has_the_scored_fields() {

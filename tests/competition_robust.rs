@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::process::Command;
-
 use glidersim::sim::{FlightOptions, Method};
 use glidersim::tools::{
     self, flight_at, gust_flight, montecarlo, point, run_seed, sweep_with, Margin, SweepOptions,
@@ -126,18 +124,7 @@ fn a_replayed_seed_reproduces_the_monte_carlo_run_bit_for_bit() {
     }
     // The command line: the seed that montecarlo prints, given to fly, prints the same range.
     let file = scenario("baseline-10ftlbf.json");
-    let run = |args: &[&str]| -> Value {
-        let out = Command::new(env!("CARGO_BIN_EXE_glidersim"))
-            .args(args)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
-    };
+    let run = common::run_json;
     let cli = run(&[
         "montecarlo",
         file.to_str().unwrap(),
@@ -200,18 +187,7 @@ fn monte_carlo_diagnostics_are_consistent_with_the_runs() {
 #[test]
 fn sweep_and_montecarlo_compare_several_files_as_a_json_array() {
     let files = [scenario("baseline.json"), scenario("long-tail.json")];
-    let run = |args: Vec<&str>| -> Value {
-        let out = Command::new(env!("CARGO_BIN_EXE_glidersim"))
-            .args(&args)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
-    };
+    let run = |args: Vec<&str>| common::run_json(&args);
     let f: Vec<&str> = files.iter().map(|p| p.to_str().unwrap()).collect();
     let mut args = vec!["montecarlo"];
     args.extend(&f);

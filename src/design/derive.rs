@@ -300,12 +300,7 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
     let (mut cl_alpha_hat, mut cm_alpha_hat) = (0.0, 0.0);
     for t in horizontal_tails(&d.surfaces) {
         let tail = &d.surfaces[t];
-        let area_h: f64 = 2.0
-            * tail
-                .sections
-                .iter()
-                .map(|s| s.span * 0.5 * (s.root_chord + s.tip_chord))
-                .sum::<f64>();
+        let area_h = crate::design::rules::planform_area(tail);
         let q_s = 0.5 * rho * airspeed * airspeed * area_h;
         let lift = |s: &Solution, index: usize, alpha: f64| {
             let f = s.surfaces[index].force;
@@ -447,12 +442,11 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
             "Cn": {"beta": x.cn_beta, "pbar": x.cn_pbar, "Lpbar": x.cn_lpbar, "rbar": x.cn_rbar}
         }
     });
-    let mut parts: Vec<PartReport> = mass
+    let parts: Vec<PartReport> = mass
         .parts
         .iter()
         .map(|p| part_report(&p.name, &p.props))
         .collect();
-    parts.shrink_to_fit();
     Ok(DesignReport {
         name: d.name.clone(),
         file: d.file.display().to_string(),

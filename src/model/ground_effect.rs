@@ -43,13 +43,13 @@ const TABLE_ELEMENTS: usize = 12;
 /// order through the table. Above: the far field of the image system, whose induced velocity
 /// at the wing falls off as (b/h)^2: r = r_far + (r_N - r_far) rho^2 with rho = x_N/(h/b),
 /// joined to the spline in value and slope (the spline is clamped to the tail's slope); the
-/// curvature differs there by 4 |r_N - r_far|, below 2e-3.
+/// curvature may differ there by up to 4 |r_N - r_far|.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GroundEffectTable {
-    /// CL(h)/CL(inf) at the same angle of attack: r0, r1, r2.
-    lift: [Spline; 3],
-    /// CDi(h)/CDi(inf) at the same lift coefficient: r0, r1, r2.
-    drag: [Spline; 3],
+    /// Lift ratio CL(h)/CL(inf) at the same alpha (r0, r1, r2), then the induced-drag ratio
+    /// CDi(h)/CDi(inf) at the same CL (r0, r1, r2), throughout.
+    /// The six splines' last values and far-field values (y_N, far): the tail above the table.
+    ends: [(f64, f64); 6],
     /// Per node interval, the six splines (lift r0, r1, r2, drag r0, r1, r2) as cubics in the
     /// interval fraction s, c0 + c1 s + c2 s^2 + c3 s^3: one contiguous read a lookup.
     poly: Vec<[[f64; 4]; 6]>,
@@ -59,7 +59,7 @@ pub struct GroundEffectTable {
 #[derive(Debug, Clone, PartialEq)]
 struct Spline {
     y: Vec<f64>,
-    /// Second derivatives at the nodes (zero at both ends).
+    /// Second derivatives at the nodes (zero at the first; the last end is clamped in slope).
     m: Vec<f64>,
     /// Far-field value.
     far: f64,
@@ -100,12 +100,6 @@ impl Spline {
             m[i] = (rhs[i] - sup[i] * m[i + 1]) / diag[i];
         }
         Spline { y, m, far }
-    }
-
-    /// The far-field tail at rho^2 = (x_N/(h/b))^2.
-    #[inline]
-    fn tail(&self, rho2: f64) -> f64 {
-        self.far + (self.y[NODES - 1] - self.far) * rho2
     }
 }
 
@@ -175,7 +169,11 @@ impl GroundEffectTable {
                 out
             })
             .collect();
-        Ok(GroundEffectTable { lift, drag, poly })
+        let ends = std::array::from_fn(|k| {
+            let sp = if k < 3 { &lift[k] } else { &drag[k - 3] };
+            (sp.y[NODES - 1], sp.far)
+        });
+        Ok(GroundEffectTable { ends, poly })
     }
 
     /// (CL(h)/CL(inf), CDi(h)/CDi(inf)) at wing height over span `h_over_b` and angle of
@@ -193,9 +191,14 @@ impl GroundEffectTable {
         if h_over_b >= MAX_HEIGHT_OVER_SPAN {
             let rho = MAX_HEIGHT_OVER_SPAN / h_over_b;
             let rho2 = rho * rho;
-            let eval =
-                |v: &[Spline; 3]| v[0].tail(rho2) + a * (v[1].tail(rho2) + a * v[2].tail(rho2));
-            return (eval(&self.lift), eval(&self.drag));
+            let tail = |k: usize| {
+                let (y, far) = self.ends[k];
+                far + (y - far) * rho2
+            };
+            return (
+                tail(0) + a * (tail(1) + a * tail(2)),
+                tail(3) + a * (tail(4) + a * tail(5)),
+            );
         }
         // The smooth floor only matters within a few h_min of the ground.
         let h = h_over_b.max(0.0);

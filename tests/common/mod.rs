@@ -15,6 +15,20 @@ pub fn nesc_dir() -> PathBuf {
     repo().join("tests/data/nesc")
 }
 
+/// Run the glidersim binary, require success, and parse its standard output as JSON.
+pub fn run_json(args: &[&str]) -> Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_glidersim"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 pub fn baseline_value() -> Value {
     let text = std::fs::read_to_string(repo().join("scenarios/baseline.json")).unwrap();
     serde_json::from_str(&text).unwrap()

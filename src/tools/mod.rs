@@ -19,5 +19,6 @@ pub use optimizer::{
     Scored, Stability, Stage, Variable, ENERGY_VARIABLE, MIN_SEARCH_ENERGY, VARIABLES,
 };
 pub use polar::{
-    polar, simulated_range, to_csv, DragPolar, PolarOptions, PolarReport, SteadyFlight,
+    polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,
+    SteadyFlight,
 };

@@ -53,6 +53,15 @@ pub struct PolarPoint {
     pub cl_beta: f64,
     /// Yaw stability derivative Cn_beta [1/rad].
     pub cn_beta: f64,
+    /// Aerodynamic center at this alpha (handout A21); none where it is not defined.
+    pub aerodynamic_center: Option<AerodynamicCenter>,
+}
+
+/// Location of the aerodynamic center relative to the CG, body axes [ft]: x forward, z down.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AerodynamicCenter {
+    pub x_ft: f64,
+    pub z_ft: f64,
 }
 
 /// CD = CD0 + CD1 CL + CD2 CL^2, least squares over the table's points.
@@ -183,6 +192,7 @@ impl SteadyFlight<'_> {
             cm_alpha: cm_a,
             cl_beta: self.glider.aero.roll.beta,
             cn_beta: self.glider.aero.yaw.beta,
+            aerodynamic_center: None,
         }
     }
 }

@@ -503,10 +503,7 @@ fn linear_fit(x: &[f64], y: &[f64]) -> (f64, f64) {
 fn blend_angle_for_peak(cl0: f64, cl_alpha: f64, alpha_s: f64) -> f64 {
     let target = cl0 + cl_alpha * alpha_s;
     let peak = |ab: f64| {
-        let stall = crate::model::Stall {
-            alpha_blend: ab,
-            blending_factor: BLENDING_FACTOR,
-        };
+        let stall = crate::model::Stall::new(ab, BLENDING_FACTOR);
         (0..=2000)
             .map(|k| k as f64 * (ab + 0.35) / 2000.0)
             .map(|a| {

@@ -83,20 +83,42 @@ pub struct Stall {
     pub alpha_blend: f64,
     /// Blending factor M [1/rad].
     pub blending_factor: f64,
+    /// e^(-2 M alpha_b), cached: see [`Stall::attached_weight`].
+    product: f64,
 }
 
 impl Stall {
+    /// The blend at angle alpha_b [rad] with factor M [1/rad].
+    pub fn new(alpha_blend: f64, blending_factor: f64) -> Self {
+        Stall {
+            alpha_blend,
+            blending_factor,
+            product: (-2.0 * blending_factor * alpha_blend).exp(),
+        }
+    }
+
     /// Weight of the attached-flow model, 1 - sigma, with
     /// sigma = (1 + e^(-M(a-ab)) + e^(M(a+ab))) / ((1 + e^(-M(a-ab))) (1 + e^(M(a+ab)))).
     ///
     /// Written as 1/(1 + e^(M(a-ab)) + e^(-M(a+ab)) + e^(-2 M ab)), which is the same
-    /// expression divided through by e^(-M(a-ab)) e^(M(a+ab)): an overflowing exponential
-    /// then gives exactly 0 instead of inf/inf, so it is safe at any alpha.
+    /// expression divided through by e^(-M(a-ab)) e^(M(a+ab)), and factored: the last term is
+    /// the product of the two before it, so the denominator is (1 + e^(M(a-ab)))
+    /// (1 + e^(-M(a+ab))); and since that product is the constant e^(-2 M ab), the second
+    /// exponential is the cached constant over the first: one exponential an evaluation
+    /// (the blend runs at every evaluation of the equations of motion). An overflowing
+    /// exponential gives exactly 0 (1/inf) instead of inf/inf, so it is safe at any alpha;
+    /// where the quotient is not a number (the first exponential and the constant both 0 or
+    /// both inf) both exponentials are taken.
     #[inline]
     pub fn attached_weight(&self, alpha: f64) -> f64 {
         let m = self.blending_factor;
         let ab = self.alpha_blend;
-        1.0 / (1.0 + (m * (alpha - ab)).exp() + (-m * (alpha + ab)).exp() + (-2.0 * m * ab).exp())
+        let e1 = (m * (alpha - ab)).exp();
+        let mut e2 = self.product / e1;
+        if e2.is_nan() {
+            e2 = (-m * (alpha + ab)).exp();
+        }
+        1.0 / ((1.0 + e1) * (1.0 + e2))
     }
 }
 
@@ -105,9 +127,18 @@ impl Stall {
 #[inline]
 pub fn flat_plate(alpha: f64) -> (f64, f64, f64) {
     let (s, c) = alpha.sin_cos();
+    flat_plate_of(alpha, s, c)
+}
+
+/// [`flat_plate`] from sin(alpha) `s` and cos(alpha) `c` (the equations of motion have them
+/// from the velocity, w/sqrt(u^2 + w^2) and u/sqrt(u^2 + w^2), without trigonometry).
+#[inline]
+pub fn flat_plate_of(alpha: f64, s: f64, c: f64) -> (f64, f64, f64) {
+    // |s|^1.5 as |s| sqrt|s|: the same to rounding, without a pow.
+    let a = s.abs();
     (
         2.0 * alpha.signum() * s * s * c,
-        2.0 * s.abs().powf(1.5),
+        2.0 * a * a.sqrt(),
         -0.8 * s,
     )
 }
@@ -252,6 +283,18 @@ impl AeroModel {
     /// polar that grows with the square of lift (the CD_L CL term and CD_L0 are profile drag).
     #[inline]
     pub fn coefficients(&self, f: &Flow, switches: AeroSwitches) -> CoefficientsWithAlphaHat {
+        self.coefficients_of(f, f.alpha.sin_cos(), switches)
+    }
+
+    /// [`AeroModel::coefficients`] given (sin(alpha), cos(alpha)) of the flow (only the stall
+    /// blend's flat plate uses them).
+    #[inline]
+    pub fn coefficients_of(
+        &self,
+        f: &Flow,
+        (sin_alpha, cos_alpha): (f64, f64),
+        switches: AeroSwitches,
+    ) -> CoefficientsWithAlphaHat {
         let l = &self.lift;
         let cl1 = l.cl0 + l.alpha * f.alpha;
         let (r_lift, r_drag) = match (switches.ground_effect, &self.ground_effect) {
@@ -293,7 +336,7 @@ impl AeroModel {
         };
         if let (true, Some(stall)) = (switches.stall && self.use_stall, self.stall) {
             let w = stall.attached_weight(f.alpha);
-            let (clp, cdp, cmp) = flat_plate(f.alpha);
+            let (clp, cdp, cmp) = flat_plate_of(f.alpha, sin_alpha, cos_alpha);
             let b = &mut out.base;
             b.cl = w * b.cl + (1.0 - w) * clp;
             b.cd = w * b.cd + (1.0 - w) * cdp;
@@ -380,22 +423,26 @@ mod tests {
 
     #[test]
     fn stall_weight_matches_the_handout_form_and_is_safe() {
-        let st = Stall {
-            alpha_blend: 12.7f64.to_radians(),
-            blending_factor: 40.0,
-        };
+        let st = Stall::new(12.7f64.to_radians(), 40.0);
         for i in -40..=40 {
             let a = i as f64 * 0.02;
             let direct = 1.0 - sigma_direct(&st, a);
             assert!((st.attached_weight(a) - direct).abs() < 1e-12, "alpha {a}");
         }
-        for a in [-1e6, -100.0, -10.0, 10.0, 100.0, 1e6, f64::MAX] {
-            let w = st.attached_weight(a);
-            assert!(
-                w.is_finite() && (0.0..=1e-12).contains(&w),
-                "alpha {a}: {w}"
-            );
+        // A steep blend whose cached e^(-2 M ab) underflows to 0: the quotient form is 0/0
+        // at large negative alpha and must fall back, not return NaN.
+        let steep = Stall::new(1.0, 1000.0);
+        for st in [st, steep] {
+            for a in [-1e6, -100.0, -10.0, 10.0, 100.0, 1e6, f64::MAX, f64::MIN] {
+                let w = st.attached_weight(a);
+                assert!(
+                    w.is_finite() && (0.0..=1e-12).contains(&w),
+                    "M {}, alpha {a}: {w}",
+                    st.blending_factor
+                );
+            }
         }
+        assert!((steep.attached_weight(0.0) - 1.0).abs() < 1e-15);
     }
 
     #[test]

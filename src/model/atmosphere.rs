@@ -85,11 +85,76 @@ pub fn standard(altitude: f64) -> AirState {
     }
 }
 
-/// Standard-atmosphere density [slug/ft^3] at geometric altitude [ft] (the equations of
-/// motion call this at every evaluation, so it skips the speed of sound).
+/// Standard-atmosphere density [slug/ft^3] at geometric altitude [ft].
+///
+/// The equations of motion call this at every evaluation, and the troposphere's
+/// P = Pb (Tb/T)^(g0/(R L)) costs a `pow` (14% of a gusty competition flight). So from
+/// [`TABLE_BOTTOM`] to [`TABLE_TOP`] it reads a table of the exact formula instead:
+/// 250 ft cells, each a degree-[`CHEBYSHEV_DEGREE`] Chebyshev interpolant through the exact
+/// values at its Chebyshev points. Over half a cell the density changes by about 0.4%, a
+/// nearly exponential e^(-z/H) with H about 30,000 ft, whose Chebyshev coefficients on a
+/// cell fall as 2 (a/2)^n/n! with a = 125/H: the sixth is 1e-19, so the degree-5 table is
+/// exact to rounding (tested against the formula to 1e-14). Elsewhere the formula itself.
 pub fn standard_density(altitude: f64) -> f64 {
+    if (TABLE_BOTTOM..TABLE_TOP).contains(&altitude) {
+        let table = density_table();
+        let u = (altitude - TABLE_BOTTOM) / TABLE_CELL;
+        let i = (u as usize).min(table.len() - 1);
+        // Cell coordinate x in [-1, 1], Clenshaw's recurrence.
+        let x = 2.0 * (u - i as f64) - 1.0;
+        let c = &table[i];
+        let (mut b1, mut b2) = (0.0, 0.0);
+        for &ck in c[1..].iter().rev() {
+            let b0 = 2.0 * x * b1 - b2 + ck;
+            b2 = b1;
+            b1 = b0;
+        }
+        x * b1 - b2 + c[0]
+    } else {
+        exact_density(altitude)
+    }
+}
+
+/// rho = P/(R T) from the layer formulas [slug/ft^3].
+fn exact_density(altitude: f64) -> f64 {
     let (t, p) = temperature_pressure(altitude);
     p / (R_AIR * t)
+}
+
+/// Geometric altitudes covered by the density table [ft]: from well below sea level to just
+/// under the tropopause (geopotential 11 km is geometric 36,152 ft), so one layer formula,
+/// smooth, holds in every cell.
+pub const TABLE_BOTTOM: f64 = -5_000.0;
+pub const TABLE_TOP: f64 = 36_000.0;
+const TABLE_CELL: f64 = 250.0;
+/// Degree of each cell's interpolant.
+pub const CHEBYSHEV_DEGREE: usize = 5;
+
+type Cell = [f64; CHEBYSHEV_DEGREE + 1];
+
+/// Chebyshev coefficients of the exact density in each table cell.
+fn density_table() -> &'static [Cell] {
+    use std::sync::OnceLock;
+    static TABLE: OnceLock<Vec<Cell>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        const N: usize = CHEBYSHEV_DEGREE + 1;
+        let cells = ((TABLE_TOP - TABLE_BOTTOM) / TABLE_CELL).round() as usize;
+        (0..cells)
+            .map(|i| {
+                let lo = TABLE_BOTTOM + i as f64 * TABLE_CELL;
+                // Values at the Chebyshev points x_j = cos(pi (j + 1/2)/N), then the discrete
+                // cosine transform c_k = (2/N) sum_j f(x_j) cos(pi k (j + 1/2)/N), c_0 halved.
+                let theta = |j: usize| std::f64::consts::PI * (j as f64 + 0.5) / N as f64;
+                let f: Vec<f64> = (0..N)
+                    .map(|j| exact_density(lo + 0.5 * TABLE_CELL * (theta(j).cos() + 1.0)))
+                    .collect();
+                std::array::from_fn(|k| {
+                    let sum: f64 = (0..N).map(|j| f[j] * (k as f64 * theta(j)).cos()).sum();
+                    sum * if k == 0 { 1.0 } else { 2.0 } / N as f64
+                })
+            })
+            .collect()
+    })
 }
 
 /// Temperature [degR] and pressure [lbf/ft^2] at geometric altitude [ft].
@@ -143,6 +208,32 @@ mod tests {
         // Handout Section I.D.3 gives 0.0020482 slug/ft^3 at 5,000 ft (5 significant figures).
         let rho = standard_density(5000.0);
         assert!((rho - HANDOUT_DENSITY_5000FT).abs() < 5e-8, "{rho}");
+    }
+
+    #[test]
+    fn density_table_is_the_formula_to_rounding() {
+        // Every 7.3 ft across the table (not aligned with its cells), and both sides of
+        // every cell edge: the interpolant against the layer formula.
+        let mut worst: f64 = 0.0;
+        let mut z = TABLE_BOTTOM;
+        while z < TABLE_TOP {
+            let rel = (standard_density(z) - exact_density(z)).abs() / exact_density(z);
+            worst = worst.max(rel);
+            z += 7.3;
+        }
+        for k in 1..164 {
+            let edge = TABLE_BOTTOM + k as f64 * TABLE_CELL;
+            for z in [edge.next_down(), edge, edge.next_up()] {
+                let rel = (standard_density(z) - exact_density(z)).abs() / exact_density(z);
+                worst = worst.max(rel);
+            }
+        }
+        // A few ulps: the interpolation error is below 1e-16 and Clenshaw adds rounding.
+        assert!(worst < 1e-14, "worst relative error {worst:e}");
+        // Outside the table the formula itself.
+        for z in [TABLE_BOTTOM - 1.0, TABLE_TOP, 50_000.0] {
+            assert_eq!(standard_density(z), exact_density(z));
+        }
     }
 
     #[test]

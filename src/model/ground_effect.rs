@@ -26,8 +26,11 @@ const TABLE_ALPHAS: [f64; 3] = [
     8.0 * std::f64::consts::PI / 180.0,
 ];
 /// Angle-of-attack range of the quadratic model [rad]; beyond it alpha saturates smoothly
-/// (C1; a stalled glider near the ground is the only one to get there), alpha_e = hi + w tanh((alpha - hi)/w) above and likewise below, so a stalled or
-/// tumbling glider near the ground does not extrapolate the fit.
+/// (smooth; a stalled glider near the ground is the only one to get there),
+/// alpha_e = hi + w s((alpha - hi)/w) above and likewise below with s(x) = x/sqrt(1 + x^2)
+/// (slope 1 at the edge, bounded by w; a square root instead of tanh, which cost 4% of a
+/// gusty flight that dips below -2 deg), so a stalled or tumbling glider near the ground
+/// does not extrapolate the fit.
 const ALPHA_LOW: f64 = -2.0 * std::f64::consts::PI / 180.0;
 const ALPHA_HIGH: f64 = 12.0 * std::f64::consts::PI / 180.0;
 const ALPHA_SATURATION: f64 = 4.0 * std::f64::consts::PI / 180.0;
@@ -181,10 +184,11 @@ impl GroundEffectTable {
     #[inline]
     pub fn ratios(&self, h_over_b: f64, alpha: f64) -> (f64, f64) {
         let sat = ALPHA_SATURATION;
+        let soft = |x: f64| x / (1.0 + x * x).sqrt();
         let a = if alpha > ALPHA_HIGH {
-            ALPHA_HIGH + sat * ((alpha - ALPHA_HIGH) / sat).tanh()
+            ALPHA_HIGH + sat * soft((alpha - ALPHA_HIGH) / sat)
         } else if alpha < ALPHA_LOW {
-            ALPHA_LOW + sat * ((alpha - ALPHA_LOW) / sat).tanh()
+            ALPHA_LOW + sat * soft((alpha - ALPHA_LOW) / sat)
         } else {
             alpha
         };

@@ -833,10 +833,7 @@ impl Validator {
             self.positive("aerodynamics.stall.blending_factor", m)?;
         }
         let stall = match (r.stall.alpha_blend, r.stall.blending_factor) {
-            (Some(ab), Some(m)) => Some(Stall {
-                alpha_blend: ab.to_radians(),
-                blending_factor: m,
-            }),
+            (Some(ab), Some(m)) => Some(Stall::new(ab.to_radians(), m)),
             (None, _) if r.stall.use_stall_model => {
                 return Err(self.err(
                     "aerodynamics.stall.alpha_blend[deg]",

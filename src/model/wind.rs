@@ -286,7 +286,7 @@ impl GustField {
             if let Some(e) = self.active(k, t) {
                 let s = t - e.start;
                 let env = e.amplitude * (-e.decay * s).exp();
-                let (sn, cs) = (e.omega * s).sin_cos();
+                let (sn, cs) = crate::numeric::sin_cos(e.omega * s);
                 w[k] = env * sn;
                 r[k] = env * (e.omega * cs - e.decay * sn);
             }

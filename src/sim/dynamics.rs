@@ -281,16 +281,19 @@ impl RigidBody {
         let (flow, alpha_hat, coefficients, ld) = if airspeed > 1e-9 && uw2 > 0.0 {
             let inv_2v = 0.5 / airspeed;
             let flow = Flow {
-                alpha: w.atan2(u),
+                // atan(w/u) is atan2(w, u) for u > 0 at half the cost.
+                alpha: if u > 0.0 { (w / u).atan() } else { w.atan2(u) },
                 beta: (v / airspeed).clamp(-1.0, 1.0).asin(),
                 pbar: p * self.span * inv_2v,
                 qbar: q * self.chord * inv_2v,
                 rbar: r * self.span * inv_2v,
                 height_over_span: (altitude - self.ground_altitude) / self.span,
             };
-            let split = self.aero.coefficients(&flow, self.switches);
-            let q_s = 0.5 * density * v2 * self.area;
             let vxz = uw2.sqrt();
+            let split = self
+                .aero
+                .coefficients_of(&flow, (w / vxz, u / vxz), self.switches);
+            let q_s = 0.5 * density * v2 * self.area;
             let dir = FlowDirection {
                 sin_alpha: w / vxz,
                 cos_alpha: u / vxz,

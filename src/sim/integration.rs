@@ -1,8 +1,7 @@
 //! Time integration of the 13-state equations of motion, with exact event location.
 //!
-//! Three methods: fixed-step classical RK4 (own implementation), and the adaptive
-//! error-controlled Dormand-Prince pairs Dopri5 (5(4)) and Dop853 (8(5,3)) of
-//! `ode_solvers`. A terminal event g(y) = 0 (ground contact: height above ground) is
+//! Three methods: fixed-step classical RK4 and the adaptive error-controlled Dormand-Prince
+//! pairs Dop853 (8(5,3), our own stepper in `dop853.rs`) and Dopri5 (5(4), `ode_solvers`). A terminal event g(y) = 0 (ground contact: height above ground) is
 //! located inside the step where g changes sign by a safeguarded Newton iteration on
 //! the sub-step length h, each iterate being the integrator's own solution from the
 //! start of that step over h: the contact state is the method's solution at the contact
@@ -10,7 +9,8 @@
 
 use std::cell::Cell;
 
-use ode_solvers::{Dop853, Dopri5, OutputType, System};
+use ode_solvers::dop_shared::{IntegrationError, Stats as SolverStats};
+use ode_solvers::{Dopri5, OutputType, System};
 
 use crate::error::{Error, Parameter, Result};
 use crate::sim::dynamics::{normalize_quaternion, State};
@@ -512,11 +512,25 @@ where
     }
 
     fn solout(&mut self, t: f64, y: &Augmented, _dy: &Augmented) -> bool {
+        if !y[13].is_finite() {
+            self.diverged = Some(t);
+            return true;
+        }
+        self.accept(t, &split_time(y).0)
+    }
+}
+
+impl<F, E> Recorder<'_, F, E>
+where
+    E: Event,
+{
+    /// Record an accepted step end; true stops the run (non-finite state, or past the event).
+    fn accept(&mut self, t: f64, y: &State) -> bool {
         if !y.iter().all(|v| v.is_finite()) {
             self.diverged = Some(t);
             return true;
         }
-        let (mut y, _) = split_time(y);
+        let mut y = *y;
         normalize_quaternion(&mut y);
         self.traj.push(t, y);
         if self.event.value(&y) <= 0.0 {
@@ -537,7 +551,7 @@ fn run_adaptive<F, E>(
     rtol: f64,
     atol: f64,
     h0: f64,
-) -> std::result::Result<ode_solvers::dop_shared::Stats, ode_solvers::dop_shared::IntegrationError>
+) -> std::result::Result<SolverStats, IntegrationError>
 where
     F: Fn(f64, &State) -> State,
     E: Event,
@@ -569,25 +583,36 @@ where
             s.integrate()
         }
         Method::Dop853 { .. } => {
-            let mut s = Dop853::from_param(
-                rec,
+            let (f, window) = (rec.f, rec.window);
+            let mut rhs = |t: f64, y: &State| f(t.clamp(window.0, window.1), y);
+            let mut accepted = |t: f64, y: &State| rec.accept(t, y);
+            crate::sim::dop853::integrate(
+                &mut rhs,
                 t0,
                 t1,
-                h_max,
-                y0a,
+                y0,
                 rtol,
                 atol,
-                0.9,
-                0.0,
-                0.333,
-                6.0,
-                h_max,
-                h0.min(h_max),
-                MAX_STEPS as u32,
-                u32::MAX,
-                OutputType::Sparse,
-            );
-            s.integrate()
+                h0,
+                MAX_STEPS,
+                &mut accepted,
+            )
+            .map(|s| SolverStats {
+                num_eval: s.evaluations as u32,
+                accepted_steps: s.accepted as u32,
+                rejected_steps: s.rejected as u32,
+            })
+            .map_err(|e| match e {
+                crate::sim::dop853::Failure::TooManySteps { t, steps } => {
+                    IntegrationError::MaxNumStepReached {
+                        x: t,
+                        n_step: steps as u32,
+                    }
+                }
+                crate::sim::dop853::Failure::StepUnderflow { t } => {
+                    IntegrationError::StepSizeUnderflow { x: t }
+                }
+            })
         }
         Method::Rk4 { .. } => unreachable!("RK4 is integrated directly"),
     }

@@ -2,6 +2,7 @@
 //! the competition launch, flights and their summaries, trims and fixed-rate samples.
 //! Depends on [`crate::model`].
 
+pub(crate) mod dop853;
 pub(crate) mod dynamics;
 pub(crate) mod flight;
 pub(crate) mod integration;

@@ -131,6 +131,123 @@ fn mcap_reads_back_with_the_right_channels_counts_times_and_values() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+fn stamp_seconds(t: &serde_json::Value) -> f64 {
+    t["sec"].as_u64().unwrap() as f64 + t["nsec"].as_u64().unwrap() as f64 * 1e-9
+}
+
+#[test]
+fn mcap_scene_and_log_channels_match_the_flight() {
+    // RK4 at dt = 0.01 s and a 100 Hz log, so the sample count is known in closed form.
+    let dir = temp_dir("scene");
+    let v = common::baseline_value();
+    let (g, f) = flight(Method::Rk4 { dt: 0.01 });
+    let summary = f.summary(&g, None);
+    let req = LogRequest {
+        mcap: Some(dir.join("flight.mcap")),
+        rrd: None,
+        rate: 100.0,
+    };
+    write_flight_logs(&req, &g, &f, &summary).unwrap();
+    let msgs = messages(req.mcap.as_ref().unwrap());
+
+    // The scene is written once, at launch, under Foxglove's schema name.
+    let scenes: Vec<_> = msgs.iter().filter(|m| m.0 == "/glider/scene").collect();
+    assert_eq!(scenes.len(), 1, "one SceneUpdate, at launch");
+    assert_eq!(scenes[0].1, "foxglove.SceneUpdate");
+    assert_eq!(scenes[0].2, 0);
+    let entities = scenes[0].3["entities"].as_array().unwrap();
+    let entity = |id: &str| {
+        entities
+            .iter()
+            .find(|e| e["id"] == id)
+            .unwrap_or_else(|| panic!("entity {id}"))
+    };
+    for id in ["ground", "launch_platform", "glider", "trajectory"] {
+        entity(id);
+    }
+
+    // The glider: boxes in its own frame, locked to it; the wing is the file's span by the
+    // mean chord S/b.
+    let glider = entity("glider");
+    assert_eq!(glider["frame_id"], "glider");
+    assert_eq!(glider["frame_locked"], true);
+    let span = v["aircraft"]["wing_span[ft]"].as_f64().unwrap();
+    let chord = v["aircraft"]["wing_area[ft^2]"].as_f64().unwrap() / span;
+    assert!(
+        glider["cubes"].as_array().unwrap().iter().any(|c| {
+            (c["size"]["y"].as_f64().unwrap() - span).abs() < 1e-12
+                && (c["size"]["x"].as_f64().unwrap() - chord).abs() < 1e-12
+        }),
+        "a {span} ft x {chord} ft wing"
+    );
+
+    // The trajectory: one point per sample (k/100 s for k = 0..floor(100 T), then
+    // touchdown), in the z-up world (north, west, height above ground).
+    let traj = entity("trajectory");
+    assert_eq!(traj["frame_id"], "world");
+    let line = &traj["lines"][0];
+    assert_eq!(line["type"], 0, "a line strip");
+    let points = line["points"].as_array().unwrap();
+    let n_expected = (summary.flight_time_s * 100.0).floor() as usize + 2;
+    assert_eq!(points.len(), n_expected);
+    assert_eq!(
+        points.len(),
+        msgs.iter().filter(|m| m.0 == "/glider/state").count()
+    );
+    let ground = v["simulation"]["ground_altitude[ft]"].as_f64().unwrap();
+    let solution = &f.solution.trajectory;
+    for (point, y) in [
+        (&points[0], solution.states[0]),
+        (points.last().unwrap(), solution.last().1),
+    ] {
+        // NED (x north, y east, z down, from sea level) to z-up above the ground.
+        let want = [y[idx::X], -y[idx::Y], -y[idx::Z] - ground];
+        let got = [
+            point["x"].as_f64().unwrap(),
+            point["y"].as_f64().unwrap(),
+            point["z"].as_f64().unwrap(),
+        ];
+        for k in 0..3 {
+            assert!((got[k] - want[k]).abs() < 1e-9, "{got:?} vs {want:?}");
+        }
+    }
+    assert!(
+        (points[0]["z"].as_f64().unwrap() - 50.0).abs() < 1e-9,
+        "launched 50 ft up"
+    );
+    assert!(
+        points.last().unwrap()["z"].as_f64().unwrap().abs() < 1e-9,
+        "lands on the ground"
+    );
+    assert!(
+        (points.last().unwrap()["x"].as_f64().unwrap() - summary.downrange_ft).abs() < 1e-9,
+        "ends at the scored downrange"
+    );
+
+    // One foxglove.Log per event, at the event's time (1 ns stamps).
+    let events: Vec<_> = msgs.iter().filter(|m| m.0 == "/glider/events").collect();
+    let logs: Vec<_> = msgs.iter().filter(|m| m.0 == "/glider/log").collect();
+    assert!(logs.iter().all(|l| l.1 == "foxglove.Log"));
+    assert_eq!(logs.len(), events.len());
+    assert!(events.len() >= 3, "launch, an apex, touchdown");
+    for (log, event) in logs.iter().zip(&events) {
+        let t = event.3["time_s"].as_f64().unwrap();
+        assert!((stamp_seconds(&log.3["timestamp"]) - t).abs() <= 0.5e-9);
+        assert_eq!(log.2, event.2, "same log time");
+        let kind = event.3["kind"].as_str().unwrap();
+        assert!(log.3["message"].as_str().unwrap().starts_with(kind));
+        let level = if kind == "stall_onset" { 3 } else { 2 };
+        assert_eq!(log.3["level"], level, "WARNING for a stall, else INFO");
+    }
+    assert_eq!(stamp_seconds(&logs[0].3["timestamp"]), 0.0);
+    let t_last = stamp_seconds(&logs.last().unwrap().3["timestamp"]);
+    assert!(
+        (t_last - summary.flight_time_s).abs() <= 0.5e-9,
+        "touchdown last"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 #[test]
 fn adaptive_samples_are_the_solution_at_their_times() {
     // Samples between Dop853 steps are the method advanced from the step before: compare
@@ -326,5 +443,176 @@ fn rrd_is_written_atomically_beside_the_mcap() {
         .filter(|e| e.file_name() != "f.rrd")
         .collect();
     assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Every message of an `.rrd`, decoded by rerun's own reader.
+#[cfg(feature = "rerun")]
+fn rrd_messages(path: &std::path::Path) -> Vec<rerun::log::LogMsg> {
+    use rerun::external::re_log_encoding::DecoderApp;
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    DecoderApp::decode_eager(file)
+        .unwrap()
+        .map(|m| m.unwrap())
+        .collect()
+}
+
+#[cfg(feature = "rerun")]
+#[test]
+fn rrd_carries_the_blueprint_and_the_flight_properties() {
+    use rerun::log::{Chunk, LogMsg};
+    use rerun::StoreKind;
+    let dir = temp_dir("blueprint");
+    let (g, f) = flight(Method::Dop853 {
+        rtol: 1e-9,
+        atol: 1e-9,
+    });
+    let summary = f.summary(&g, None);
+    let req = LogRequest {
+        mcap: None,
+        rrd: Some(dir.join("f.rrd")),
+        rate: 50.0,
+    };
+    write_flight_logs(&req, &g, &f, &summary).unwrap();
+    let msgs = rrd_messages(req.rrd.as_ref().unwrap());
+
+    // A recording and a blueprint, both under the glider's name; the blueprint activated.
+    let stores: Vec<_> = msgs
+        .iter()
+        .filter_map(|m| match m {
+            LogMsg::SetStoreInfo(s) => Some(s.info.store_id.clone()),
+            _ => None,
+        })
+        .collect();
+    for kind in [StoreKind::Recording, StoreKind::Blueprint] {
+        assert!(
+            stores
+                .iter()
+                .any(|s| s.kind() == kind && s.application_id().as_str() == "baseline"),
+            "{kind:?} store of application `baseline` in {stores:?}"
+        );
+    }
+    let activation = msgs
+        .iter()
+        .find_map(|m| match m {
+            LogMsg::BlueprintActivationCommand(c) => Some(c),
+            _ => None,
+        })
+        .expect("a blueprint activation");
+    assert!(activation.make_active && activation.make_default);
+    assert_eq!(activation.blueprint_id.kind(), StoreKind::Blueprint);
+
+    let chunks: Vec<(StoreKind, Chunk)> = msgs
+        .iter()
+        .filter_map(|m| match m {
+            LogMsg::ArrowMsg(id, a) => Some((id.kind(), Chunk::from_arrow_msg(a).unwrap())),
+            _ => None,
+        })
+        .collect();
+    let component = |kind: StoreKind, path_part: &str, field: &str| -> Vec<String> {
+        chunks
+            .iter()
+            .filter(|(k, c)| *k == kind && c.entity_path().to_string().contains(path_part))
+            .flat_map(|(_, c)| {
+                c.iter_component::<rerun::components::Text>(
+                    rerun::ComponentIdentifier::try_new(field).unwrap(),
+                )
+                .flat_map(|texts| {
+                    texts
+                        .iter()
+                        .map(|t| t.as_str().to_string())
+                        .collect::<Vec<_>>()
+                })
+                .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+
+    // The 3D view follows an entity that has its own boxes (the viewer tracks an entity by
+    // its own bounding box).
+    let tracked = component(
+        StoreKind::Blueprint,
+        "/EyeControls3D",
+        "EyeControls3D:tracking_entity",
+    );
+    assert_eq!(tracked, vec!["/world/glider/body".to_string()]);
+    assert!(chunks.iter().any(|(k, c)| *k == StoreKind::Recording
+        && c.entity_path().to_string() == "/world/glider/body"
+        && c.components()
+            .contains_component("Boxes3D:half_sizes".into())));
+
+    // Plots: the lateral channels of this symmetric flight are zero in the data and left out
+    // of the plots; the longitudinal ones are shown.
+    let shown = component(StoreKind::Blueprint, "/ViewContents", "ViewContents:query");
+    for channel in [
+        "angles/alpha",
+        "angles/theta",
+        "rates/q",
+        "coefficients/CL",
+        "speed/airspeed",
+    ] {
+        assert!(
+            shown.contains(&format!("/plots/{channel}")),
+            "{channel} plotted: {shown:?}"
+        );
+    }
+    for channel in [
+        "angles/beta",
+        "angles/phi",
+        "rates/p",
+        "rates/r",
+        "coefficients/Cn",
+    ] {
+        assert!(
+            !shown.contains(&format!("/plots/{channel}")),
+            "{channel} not plotted"
+        );
+        let values: Vec<f64> = chunks
+            .iter()
+            .filter(|(k, c)| {
+                *k == StoreKind::Recording
+                    && c.entity_path().to_string() == format!("/plots/{channel}")
+            })
+            .flat_map(|(_, c)| {
+                c.iter_component::<rerun::components::Scalar>("Scalars:scalars".into())
+                    .flat_map(|v| v.iter().map(|s| s.0 .0).collect::<Vec<_>>())
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        assert!(
+            !values.is_empty() && values.iter().all(|v| *v == 0.0),
+            "{channel} logged, zero"
+        );
+    }
+    // Every series is named with its units in brackets.
+    let names = component(StoreKind::Recording, "/plots/", "SeriesLines:names");
+    // airspeed, height, four angles, three rates, six coefficients, L/D.
+    assert_eq!(names.len(), 16, "{names:?}");
+    assert!(
+        names.iter().all(|n| n.contains('[') && n.ends_with(']')),
+        "{names:?}"
+    );
+
+    // Range and flight time as recording properties, the recording named after the glider.
+    let property = |field: &str| -> f64 {
+        chunks
+            .iter()
+            .filter(|(k, c)| {
+                *k == StoreKind::Recording && c.entity_path().to_string() == "/__properties/flight"
+            })
+            .flat_map(|(_, c)| {
+                c.iter_component::<rerun::components::Scalar>(
+                    rerun::ComponentIdentifier::try_new(field).unwrap(),
+                )
+                .flat_map(|v| v.iter().map(|s| s.0 .0).collect::<Vec<_>>())
+                .collect::<Vec<_>>()
+            })
+            .next()
+            .unwrap_or_else(|| panic!("property {field}"))
+    };
+    assert_eq!(property("range_ft"), summary.range_ft);
+    assert_eq!(property("flight_time_s"), summary.flight_time_s);
+    let name = component(StoreKind::Recording, "/__properties", "RecordingInfo:name");
+    assert!(name.iter().any(|n| n.starts_with("baseline")), "{name:?}");
     std::fs::remove_dir_all(&dir).ok();
 }

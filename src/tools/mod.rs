@@ -1,9 +1,11 @@
-//! Competition tools: the rules, scoring a field, the launch-energy sweep, gust Monte Carlo and
-//! the steady-flight polar. Depends on [`crate::model`] and [`crate::sim`].
+//! Competition tools: the rules, scoring a field, the launch-energy sweep, gust Monte Carlo,
+//! the steady-flight polar, the design optimizer and the data of the course report. Depends on
+//! [`crate::model`], [`crate::design`], [`crate::sim`] and [`crate::linear`].
 
 pub(crate) mod competition;
 pub(crate) mod optimizer;
 pub(crate) mod polar;
+pub(crate) mod report;
 
 pub use competition::{
     check_sweep, check_threads, collect_files, flight_at, gust_flight, montecarlo, montecarlo_with,
@@ -21,4 +23,8 @@ pub use optimizer::{
 pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,
     SteadyFlight,
+};
+pub use report::{
+    build_report, gather_glider, CompetitionRun, DesignData, GliderData, PlanformArea, Report,
+    ReportOptions, Role, StructuralCheck,
 };

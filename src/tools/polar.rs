@@ -53,7 +53,8 @@ pub struct PolarPoint {
     pub cl_beta: f64,
     /// Yaw stability derivative Cn_beta [1/rad].
     pub cn_beta: f64,
-    /// Aerodynamic center at this alpha (handout A21); none where it is not defined.
+    /// Aerodynamic center at this alpha (handout A21, [`SteadyFlight::aerodynamic_center`]);
+    /// none where it is not defined.
     pub aerodynamic_center: Option<AerodynamicCenter>,
 }
 
@@ -192,10 +193,57 @@ impl SteadyFlight<'_> {
             cm_alpha: cm_a,
             cl_beta: self.glider.aero.roll.beta,
             cn_beta: self.glider.aero.yaw.beta,
-            aerodynamic_center: None,
+            aerodynamic_center: self.aerodynamic_center(alpha),
         }
     }
+
+    /// Aerodynamic center at alpha [rad]: the point of the body x-z plane about which the
+    /// pitching moment does not change with alpha, to first and second order (Phillips,
+    /// *Mechanics of Flight*, 2nd ed., Sec. 4.8, Eqs. 4.8.29-31; MachUpX `Scene.aero_center`).
+    ///
+    /// With the normal and axial force coefficients CN = CL cos(a) + CD sin(a) and
+    /// CA = CD cos(a) - CL sin(a), the moment about a point (x, z) from the CG (body axes, x
+    /// forward, z down, in mean chords c = S/b) is Cm_P = Cm - x CN + z CA, Cm about the CG.
+    /// Setting its first and second alpha derivatives to zero,
+    ///
+    ///   x = (CA_a Cm_aa - Cm_a CA_aa) / D,  z = (CN_a Cm_aa - Cm_a CN_aa) / D,
+    ///   D = CA_a CN_aa - CN_a CA_aa,
+    ///
+    /// returned in ft (x c, z c). The derivatives are five-point central differences with a
+    /// step of [`AC_ALPHA_STEP`] (error about 1e-10 of the coefficients' scale). Undefined
+    /// (`None`) where D vanishes against its two terms (within 1e-8 of |CA_a CN_aa| +
+    /// |CN_a CA_aa|, the differences' noise: the forces then do not fix a point, as for a
+    /// force that does not turn or grow with alpha) or a result is not finite.
+    pub fn aerodynamic_center(&self, alpha: f64) -> Option<AerodynamicCenter> {
+        let h = AC_ALPHA_STEP;
+        let at = |k: f64| {
+            let a = alpha + k * h;
+            let (cl, cd, cm) = self.coefficients(a);
+            let (s, c) = a.sin_cos();
+            [cl * c + cd * s, cd * c - cl * s, cm]
+        };
+        let (m2, m1, z0, p1, p2) = (at(-2.0), at(-1.0), at(0.0), at(1.0), at(2.0));
+        let d1 = |i: usize| (m2[i] - 8.0 * m1[i] + 8.0 * p1[i] - p2[i]) / (12.0 * h);
+        let d2 = |i: usize| {
+            (-m2[i] + 16.0 * m1[i] - 30.0 * z0[i] + 16.0 * p1[i] - p2[i]) / (12.0 * h * h)
+        };
+        let (cn_a, ca_a, cm_a) = (d1(0), d1(1), d1(2));
+        let (cn_aa, ca_aa, cm_aa) = (d2(0), d2(1), d2(2));
+        let (t1, t2) = (ca_a * cn_aa, cn_a * ca_aa);
+        let det = t1 - t2;
+        if det.is_nan() || det.abs() <= 1e-8 * (t1.abs() + t2.abs()) {
+            return None;
+        }
+        let chord = self.glider.mean_chord();
+        let x = (ca_a * cm_aa - cm_a * ca_aa) / det * chord;
+        let z = (cn_a * cm_aa - cm_a * cn_aa) / det * chord;
+        (x.is_finite() && z.is_finite()).then_some(AerodynamicCenter { x_ft: x, z_ft: z })
+    }
 }
+
+/// Alpha step of the aerodynamic center's differences [rad]: five-point differences err by
+/// about h^4 (1e-12) and lose about eps/h^2 (2e-10) to rounding, the balance near 1e-3.
+pub const AC_ALPHA_STEP: f64 = 1e-3;
 
 /// Least-squares fit CD = c0 + c1 CL + c2 CL^2 (normal equations, 3x3).
 pub fn fit_drag_polar(points: &[(f64, f64)], aspect_ratio: f64) -> Option<DragPolar> {
@@ -461,13 +509,13 @@ fn first_positive_lift(sf: &SteadyFlight, lo: f64, hi: f64) -> Option<f64> {
 /// The table as CSV (one header line, one line per alpha; empty cells where undefined).
 pub fn to_csv(reports: &[PolarReport]) -> String {
     let mut s = String::from(
-        "name,alpha_deg,CL,CD,Cm,L_over_D,velocity_ft_s,drag_lbf,power_ft_lbf_s,static_margin,glide_ratio,sink_rate_ft_s,Cm_alpha,Cl_beta,Cn_beta\n",
+        "name,alpha_deg,CL,CD,Cm,L_over_D,velocity_ft_s,drag_lbf,power_ft_lbf_s,static_margin,glide_ratio,sink_rate_ft_s,Cm_alpha,Cl_beta,Cn_beta,x_ac_ft,z_ac_ft\n",
     );
     let o = |x: Option<f64>| x.map(|v| format!("{v:.10e}")).unwrap_or_default();
     for r in reports {
         for p in &r.points {
             s += &format!(
-                "{},{},{:.10e},{:.10e},{:.10e},{:.10e},{},{},{},{:.10e},{:.10e},{},{:.10e},{:.10e},{:.10e}\n",
+                "{},{},{:.10e},{:.10e},{:.10e},{:.10e},{},{},{},{:.10e},{:.10e},{},{:.10e},{:.10e},{:.10e},{},{}\n",
                 r.name,
                 p.alpha_deg,
                 p.cl,
@@ -482,7 +530,9 @@ pub fn to_csv(reports: &[PolarReport]) -> String {
                 o(p.sink_rate_ft_s),
                 p.cm_alpha,
                 p.cl_beta,
-                p.cn_beta
+                p.cn_beta,
+                o(p.aerodynamic_center.map(|a| a.x_ft)),
+                o(p.aerodynamic_center.map(|a| a.z_ft))
             );
         }
     }
@@ -500,10 +550,10 @@ impl PolarReport {
             "glidersim polar: {} (steady flight, lift = weight, density {} slug/ft^3)\n",
             self.name, self.density_slug_ft3
         );
-        s += "  alpha      CL       CD        Cm     L/D   V[ft/s]  D[lbf]  P[ft-lbf/s]   SM    sink[ft/s]  Cm_a     Cl_b     Cn_b\n";
+        s += "  alpha      CL       CD        Cm     L/D   V[ft/s]  D[lbf]  P[ft-lbf/s]   SM    sink[ft/s]  Cm_a     Cl_b     Cn_b   x_ac[ft] z_ac[ft]\n";
         for p in &self.points {
             s += &format!(
-                "{:7.2} {:8.4} {:8.5} {:8.4} {:7.2} {} {} {} {:7.4} {} {:8.4} {:8.4} {:8.4}\n",
+                "{:7.2} {:8.4} {:8.5} {:8.4} {:7.2} {} {} {} {:7.4} {} {:8.4} {:8.4} {:8.4} {} {}\n",
                 p.alpha_deg,
                 p.cl,
                 p.cd,
@@ -516,7 +566,9 @@ impl PolarReport {
                 o(p.sink_rate_ft_s, 10, 4),
                 p.cm_alpha,
                 p.cl_beta,
-                p.cn_beta
+                p.cn_beta,
+                o(p.aerodynamic_center.map(|a| a.x_ft), 8, 4),
+                o(p.aerodynamic_center.map(|a| a.z_ft), 8, 4)
             );
         }
         if let Some(d) = &self.drag_polar {

@@ -239,6 +239,18 @@ pub enum Command {
     /// Maximize the simulated competition range of a design over its geometry, ballast and
     /// launch energy, under every rule and the stability constraints.
     Optimize(OptimizeArgs),
+    /// The course report (handout IV.B, items 2-13) of a baseline and a new glider: Markdown,
+    /// HTML and SVG figures in one folder.
+    Report {
+        /// The baseline: a course JSON or a design file.
+        baseline: PathBuf,
+        /// The new glider: a course JSON or a design file.
+        design: PathBuf,
+        /// Folder of report.md, report.html and the figures (created; files of an earlier
+        /// report are replaced, nothing else).
+        #[arg(short = 'o', long)]
+        output: PathBuf,
+    },
     /// Print shell completions for glidersim.
     Completions {
         /// The shell.
@@ -255,11 +267,14 @@ pub enum Command {
 
 #[derive(Args)]
 pub struct FlyArgs {
-    /// Glider file in the course JSON layout.
-    pub file: PathBuf,
-    /// Launch kinetic energy [ft-lbf] [default: the file's, else the 20 ft-lbf rule maximum].
-    #[arg(short, long)]
-    pub energy: Option<f64>,
+    /// Glider files in the course JSON layout (several: one flight per file and energy,
+    /// compared on the same figures).
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Launch kinetic energy [ft-lbf]; several as 8,10 or repeated -e [default: the file's,
+    /// else the 20 ft-lbf rule maximum].
+    #[arg(short, long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub energy: Vec<f64>,
     /// Integration method.
     #[arg(long, value_enum, ignore_case = true, default_value = "dop853")]
     pub integrator: Integrator,
@@ -299,10 +314,21 @@ pub struct FlyArgs {
     /// Fly the file's own `initial` block (a free simulation, not a scored flight).
     #[arg(long, conflicts_with = "energy")]
     pub initial_from_file: bool,
-    /// Print one JSON object instead of the summary.
+    /// Print JSON instead of the summary: one object, or an array for several flights.
     #[arg(short, long)]
     pub json: bool,
-    /// Write logs/<name>.mcap and logs/<name>.rrd.
+    /// Write the samples (at --log-rate) as CSV here; several flights write PATH's stem
+    /// plus _<file stem>_<E>ftlbf per flight.
+    #[arg(long, value_name = "PATH")]
+    pub csv: Option<PathBuf>,
+    /// Write the trajectory figures (height against downrange, top view, airspeed, alpha,
+    /// theta, phi against time; every flight on each) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+    /// Print the model notes (ground effect, gusts, time limit) in full.
+    #[arg(short, long)]
+    pub verbose: bool,
+    /// Write logs/<name>.mcap and logs/<name>.rrd (several flights: logs/<name>_<E>ftlbf.*).
     #[arg(long)]
     pub log: bool,
     /// Write the MCAP (Foxglove) log here.
@@ -311,7 +337,7 @@ pub struct FlyArgs {
     /// Write the rerun .rrd log here.
     #[arg(long)]
     pub rrd: Option<PathBuf>,
-    /// Log sample rate [Hz].
+    /// Sample rate of the logs and of --csv and --plot [Hz].
     #[arg(long, default_value_t = DEFAULT_LOG_RATE)]
     pub log_rate: f64,
 }

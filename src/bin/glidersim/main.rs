@@ -202,6 +202,11 @@ fn run(cli: Cli) -> Result<(), Error> {
             steps_output.design_output,
         ),
         Command::Optimize(a) => run_optimize(a),
+        Command::Report {
+            baseline,
+            design,
+            output,
+        } => run_report(&baseline, &design, &output),
         Command::Completions { shell } => {
             clap_complete::generate(
                 shell,
@@ -264,35 +269,140 @@ fn density_choice(
     }
 }
 
-fn run_fly(a: FlyArgs) -> Result<(), Error> {
-    let glider = load(&a.file)?;
-    let name = stem(&a.file, &glider.name);
-    let mut logs = if a.log {
-        let dir = PathBuf::from("logs");
-        gio::create_dir(&dir)?;
-        LogRequest::default_paths(&dir, &name, a.log_rate)
-    } else {
-        LogRequest {
-            mcap: None,
-            rrd: None,
-            rate: a.log_rate,
+/// One flight of `fly`: a file at one launch energy (none for a free flight).
+struct FlyRun {
+    /// Index into the files and gliders.
+    file: usize,
+    energy: Option<sim::LaunchEnergy>,
+    /// Legend and table label: "stem @ E ft-lbf".
+    label: String,
+    /// File-name part: "stem_Eftlbf".
+    slug: String,
+}
+
+/// The flights of `fly`: every file at every `--energy` (file-major order), or at its own
+/// energy when none is given; energies are checked before anything is flown.
+fn fly_runs(a: &FlyArgs, gliders: &[glidersim::Glider]) -> Result<Vec<FlyRun>, Error> {
+    let mut runs = Vec::new();
+    for (k, (file, g)) in a.files.iter().zip(gliders).enumerate() {
+        let name = stem(file, &g.name);
+        if a.initial_from_file {
+            runs.push(FlyRun {
+                file: k,
+                energy: None,
+                label: format!("{name} (initial state)"),
+                slug: name,
+            });
+            continue;
         }
+        let given: Vec<Option<f64>> = if a.energy.is_empty() {
+            vec![None]
+        } else {
+            a.energy.iter().map(|&e| Some(e)).collect()
+        };
+        for e in given {
+            let energy = sim::resolve_energy(e, g)?;
+            let seed = a
+                .gust_seed
+                .map(|s| format!(", gust seed {s}"))
+                .unwrap_or_default();
+            runs.push(FlyRun {
+                file: k,
+                energy: Some(energy),
+                label: format!("{name} @ {} ft-lbf{seed}", energy.energy),
+                slug: format!("{name}_{}ftlbf", energy.energy),
+            });
+        }
+    }
+    Ok(runs)
+}
+
+/// `--csv PATH` of one of several flights: PATH's stem, `_`, the flight's slug, PATH's
+/// extension (`traj.csv` -> `traj_baseline_8ftlbf.csv`).
+fn per_run_path(path: &Path, slug: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let name = match path.extension() {
+        Some(ext) => format!("{stem}_{slug}.{}", ext.to_string_lossy()),
+        None => format!("{stem}_{slug}"),
     };
+    path.with_file_name(name)
+}
+
+fn run_fly(a: FlyArgs) -> Result<(), Error> {
+    let gliders = a
+        .files
+        .iter()
+        .map(|f| load(f))
+        .collect::<Result<Vec<_>, Error>>()?;
+    let runs = fly_runs(&a, &gliders)?;
+    let several = runs.len() > 1;
+    if several {
+        for (flag, given) in [("--mcap", a.mcap.is_some()), ("--rrd", a.rrd.is_some())] {
+            if given {
+                return Err(Error::Invalid(format!(
+                    "{flag}: writes one flight's log, and {} flights were asked for (files x energies); use --log for one log per flight under logs/",
+                    runs.len()
+                )));
+            }
+        }
+    }
+    let inputs: Vec<&Path> = a.files.iter().map(|f| f.as_path()).collect();
+    // Every run's logs, checked before anything is flown.
     let mcap_flag = if a.mcap.is_some() { "--mcap" } else { "--log" };
     let rrd_flag = if a.rrd.is_some() { "--rrd" } else { "--log" };
-    if a.mcap.is_some() {
-        logs.mcap = a.mcap;
+    let mut requests = Vec::new();
+    for run in &runs {
+        let mut logs = if a.log {
+            let dir = PathBuf::from("logs");
+            gio::create_dir(&dir)?;
+            let name = if several {
+                run.slug.clone()
+            } else {
+                stem(&a.files[run.file], &gliders[run.file].name)
+            };
+            LogRequest::default_paths(&dir, &name, a.log_rate)
+        } else {
+            LogRequest {
+                mcap: None,
+                rrd: None,
+                rate: a.log_rate,
+            }
+        };
+        if a.mcap.is_some() {
+            logs.mcap = a.mcap.clone();
+        }
+        if a.rrd.is_some() {
+            logs.rrd = a.rrd.clone();
+        }
+        requests.push(logs);
     }
-    if a.rrd.is_some() {
-        logs.rrd = a.rrd;
-    }
-    let logging = logs.mcap.is_some() || logs.rrd.is_some();
-    if logging {
-        let mut outputs = Vec::new();
+    let csv_paths: Vec<PathBuf> = match &a.csv {
+        Some(p) if several => runs.iter().map(|r| per_run_path(p, &r.slug)).collect(),
+        Some(p) => vec![p.clone()],
+        None => Vec::new(),
+    };
+    let mut outputs: Vec<(&str, &Path)> = Vec::new();
+    for logs in &requests {
         outputs.extend(logs.mcap.as_deref().map(|p| (mcap_flag, p)));
         outputs.extend(logs.rrd.as_deref().map(|p| (rrd_flag, p)));
-        check_outputs(&[&a.file], &outputs)?;
-        logs.check()?;
+    }
+    outputs.extend(csv_paths.iter().map(|p| ("--csv", p.as_path())));
+    if !outputs.is_empty() {
+        check_outputs(&inputs, &outputs)?;
+    }
+    for logs in &requests {
+        // The .rrd feature and the sample rate (also the rate of --csv and --plot).
+        if !logs.paths().is_empty() || a.csv.is_some() || a.plot.is_some() {
+            logs.check()?;
+        }
+    }
+    if let Some(dir) = &a.plot {
+        gio::create_dir(dir)
+            .and_then(|()| gio::check_writable(&dir.join("height_downrange.svg")))
+            .map_err(|e| Error::Invalid(format!("--plot: {e}")))?;
     }
     // A gusty replay defaults to the Monte Carlo's tolerance, so it flies the run exactly.
     let default_tol = if a.gust_seed.is_some() {
@@ -302,60 +412,145 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
     };
     let rtol = a.rtol.map_or(default_tol, |n| n.0);
     let atol = a.atol.map_or(rtol, |n| n.0);
-    let method = match a.integrator {
-        Integrator::Rk4 => Method::Rk4 {
-            dt: a
-                .dt
-                .or(glider.simulation.time_step)
-                .unwrap_or(DEFAULT_RK4_STEP),
-        },
-        Integrator::Dopri5 => Method::Dopri5 { rtol, atol },
-        Integrator::Dop853 => Method::Dop853 { rtol, atol },
-    };
-    let opts = FlightOptions {
-        method,
-        gravity: a.gravity,
-        density: density_choice(a.air.atmosphere, a.air.density)?,
-        stall: !a.no_stall,
-        ground_effect: !a.no_ground_effect,
-        ground_model: match a.ground_effect_model {
-            GroundModelArg::LiftingLine => glidersim::model::GroundEffectModel::LiftingLine,
-            GroundModelArg::Mccormick => glidersim::model::GroundEffectModel::McCormick,
-        },
-        time_limit: a.time_limit,
-    };
-    let (flight, summary) = if a.initial_from_file {
-        let flight = sim::fly(&glider, &sim::file_start(&glider)?, &opts)?;
-        let summary = flight.summary(&glider, None);
-        (flight, summary)
-    } else if let Some(seed) = a.gust_seed {
-        let energy = sim::resolve_energy(a.energy, &glider)?;
-        let (flight, mut summary) = tools::gust_flight(&glider, energy.energy, seed, &opts)?;
-        summary.launch_energy_source = Some(energy.source);
-        summary.notes.push(format!(
-            "gusts: the file's {} ft/s gust model drawn from gust seed {seed} (a montecarlo run seed; same energy and tolerance replay that run)",
-            glider.aero.gust_magnitude
+    let density = density_choice(a.air.atmosphere, a.air.density)?;
+    let mut flights = Vec::new();
+    for run in &runs {
+        let glider = &gliders[run.file];
+        let method = match a.integrator {
+            Integrator::Rk4 => Method::Rk4 {
+                dt: a
+                    .dt
+                    .or(glider.simulation.time_step)
+                    .unwrap_or(DEFAULT_RK4_STEP),
+            },
+            Integrator::Dopri5 => Method::Dopri5 { rtol, atol },
+            Integrator::Dop853 => Method::Dop853 { rtol, atol },
+        };
+        let opts = FlightOptions {
+            method,
+            gravity: a.gravity,
+            density,
+            stall: !a.no_stall,
+            ground_effect: !a.no_ground_effect,
+            ground_model: match a.ground_effect_model {
+                GroundModelArg::LiftingLine => glidersim::model::GroundEffectModel::LiftingLine,
+                GroundModelArg::Mccormick => glidersim::model::GroundEffectModel::McCormick,
+            },
+            time_limit: a.time_limit,
+        };
+        let (flight, summary) = match (run.energy, a.gust_seed) {
+            (None, _) => {
+                let flight = sim::fly(glider, &sim::file_start(glider)?, &opts)?;
+                let summary = flight.summary(glider, None);
+                (flight, summary)
+            }
+            (Some(energy), Some(seed)) => {
+                let (flight, mut summary) = tools::gust_flight(glider, energy.energy, seed, &opts)?;
+                summary.launch_energy_source = Some(energy.source);
+                summary.notes.push(format!(
+                    "gusts: the file's {} ft/s gust model drawn from gust seed {seed} (a montecarlo run seed; same energy and tolerance replay that run)",
+                    glider.aero.gust_magnitude
+                ));
+                (flight, summary)
+            }
+            (Some(energy), None) => sim::competition_flight(glider, energy, &opts)?,
+        };
+        flights.push((flight, summary));
+    }
+    // Every CSV, log and figure of the command, or none of them.
+    let mut batch = gio::OutputBatch::new();
+    let mut written = Vec::new();
+    let sampled = a.csv.is_some() || a.plot.is_some();
+    let mut samples = Vec::new();
+    for (k, (run, (flight, summary))) in runs.iter().zip(&flights).enumerate() {
+        let glider = &gliders[run.file];
+        if sampled {
+            samples.push(sim::sample(flight, a.log_rate)?);
+        }
+        if let Some(p) = csv_paths.get(k) {
+            let text = gio::trajectory_csv(flight, glider, &samples[k]);
+            batch.write_bytes(p, text.as_bytes())?;
+            written.push(("CSV", p.clone()));
+        }
+        if !requests[k].paths().is_empty() {
+            for p in gio::stage_flight_logs(&mut batch, &requests[k], glider, flight, summary)? {
+                written.push(("log", p));
+            }
+        }
+    }
+    let mut figures_line = None;
+    if let Some(dir) = &a.plot {
+        let traj: Vec<gio::TrajectoryRun> = runs
+            .iter()
+            .zip(&samples)
+            .map(|(run, s)| gio::TrajectoryRun {
+                label: run.label.clone(),
+                samples: s,
+                ground_altitude_ft: gliders[run.file].simulation.ground_altitude,
+            })
+            .collect();
+        let figures = gio::trajectory_plots_svg(&traj)?;
+        let paths: Vec<PathBuf> = figures.iter().map(|(name, _)| dir.join(name)).collect();
+        let mut all: Vec<(&str, &Path)> = outputs.clone();
+        all.extend(paths.iter().map(|p| ("--plot", p.as_path())));
+        check_outputs(&inputs, &all)?;
+        for (p, (_, svg)) in paths.iter().zip(&figures) {
+            batch.write_bytes(p, svg.as_bytes())?;
+        }
+        let names: Vec<&str> = figures.iter().map(|(n, _)| n.as_str()).collect();
+        figures_line = Some(format!(
+            "  figures written to {}: {}",
+            dir.display(),
+            names.join(", ")
         ));
-        (flight, summary)
-    } else {
-        let energy = sim::resolve_energy(a.energy, &glider)?;
-        sim::competition_flight(&glider, energy, &opts)?
-    };
-    let written = if logging {
-        gio::write_flight_logs(&logs, &glider, &flight, &summary)?
-    } else {
-        Vec::new()
-    };
+    }
+    batch.commit()?;
     if a.log && !gio::RERUN_AVAILABLE && !a.json {
         println!("note: built without the `rerun` feature, no .rrd written");
     }
     if a.json {
-        println!("{}", to_json(&summary));
-    } else {
-        render::flight_summary(&summary);
-        for p in &written {
-            println!("  log written to {}", p.display());
+        if several {
+            let all: Vec<&sim::FlightSummary> = flights.iter().map(|(_, s)| s).collect();
+            println!("{}", to_json(&all));
+        } else {
+            println!("{}", to_json(&flights[0].1));
         }
+        return Ok(());
+    }
+    for (run, (flight, summary)) in runs.iter().zip(&flights) {
+        let looped = gio::flew_backwards(flight) || summary.landed_behind_launch;
+        render::flight_summary(
+            summary,
+            &render::FlyContext {
+                file: &a.files[run.file],
+                looped,
+                verbose: a.verbose,
+                gust_seed: a.gust_seed,
+            },
+        );
+        if several {
+            println!();
+        }
+    }
+    if several {
+        let rows: Vec<(&str, &sim::FlightSummary, bool)> = runs
+            .iter()
+            .zip(&flights)
+            .map(|(r, (f, s))| {
+                (
+                    r.label.as_str(),
+                    s,
+                    gio::flew_backwards(f) || s.landed_behind_launch,
+                )
+            })
+            .collect();
+        render::fly_comparison(&rows);
+    }
+    for (what, p) in &written {
+        println!("  {what} written to {}", p.display());
+    }
+    if let Some(line) = figures_line {
+        println!("{line}");
     }
     Ok(())
 }
@@ -416,6 +611,7 @@ fn run_polar(a: PolarArgs) -> Result<(), Error> {
         let plots: Vec<PathBuf> = gio::polar_quantities()
             .iter()
             .map(|q| plot_file(dir, q))
+            .chain([dir.join("polar_aero_center.svg")])
             .collect();
         let inputs: Vec<&Path> = a.files.iter().map(|f| f.as_path()).collect();
         let outputs: Vec<(&str, &Path)> =
@@ -473,6 +669,11 @@ fn run_polar(a: PolarArgs) -> Result<(), Error> {
         for q in gio::polar_quantities() {
             let svg = gio::polar_plot_svg(&reports, &q)?;
             batch.write_bytes(&plot_file(dir, &q), svg.as_bytes())?;
+        }
+        // The locus of aerodynamic centers (handout A21), where the table defines one.
+        match gio::aero_center_plot_svg(&reports) {
+            Ok(svg) => batch.write_bytes(&dir.join("polar_aero_center.svg"), svg.as_bytes())?,
+            Err(e) => eprintln!("{}", describe(&e)),
         }
         batch.commit()?;
         if !a.json && !a.csv {
@@ -906,5 +1107,50 @@ fn run_optimize(a: args::OptimizeArgs) -> Result<(), Error> {
             println!("  {f} written to {}", p.display());
         }
     }
+    Ok(())
+}
+
+/// `report`: both gliders' analyses into DIR/report.md, DIR/report.html and the figures.
+fn run_report(baseline: &Path, design: &Path, dir: &Path) -> Result<(), Error> {
+    let inputs = [baseline, design];
+    let flagged = |e: Error| match e {
+        Error::Write { .. } => Error::Invalid(format!("--output: {e}")),
+        e => e,
+    };
+    // The documents are checked before any work; the figures with them when written.
+    let documents = gio::report_documents(dir);
+    let paths: Vec<&Path> = documents.iter().map(|p| p.as_path()).collect();
+    gio::check_report_outputs(&inputs, &paths).map_err(flagged)?;
+    let report = tools::build_report(baseline, design, &tools::ReportOptions::default())?;
+    for g in report.gliders() {
+        for w in &g.glider.warnings {
+            eprintln!("warning: {w}");
+        }
+    }
+    let written = gio::write_report(&report, dir, &inputs).map_err(flagged)?;
+    for g in report.gliders() {
+        match &g.flight {
+            Ok(c) => println!(
+                "  {}: {} at {:.3} ft-lbf: range {:.2} ft in {:.2} s{}",
+                g.role.label(),
+                g.glider.name,
+                c.energy.energy,
+                c.summary.range_ft,
+                c.summary.flight_time_s,
+                if c.summary.stalled { " (stalled)" } else { "" }
+            ),
+            Err(e) => println!(
+                "  {}: {}: competition flight failed: {e}",
+                g.role.label(),
+                g.glider.name
+            ),
+        }
+    }
+    println!(
+        "report written to {} and {} with {} figures",
+        written[0].display(),
+        written[1].display(),
+        written.len() - 2
+    );
     Ok(())
 }

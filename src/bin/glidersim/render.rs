@@ -1,5 +1,7 @@
 //! Text output of the commands: the library's results, laid out for a terminal.
 
+use std::path::Path;
+
 use glidersim::sim::{EnergySource, FlightSummary};
 use glidersim::tools::{Entry, MonteCarlo, Status, Sweep};
 
@@ -12,7 +14,73 @@ pub fn energy_source(source: EnergySource) -> &'static str {
     }
 }
 
-pub fn flight_summary(s: &FlightSummary) {
+/// What `fly` knows about a flight beyond its summary.
+pub struct FlyContext<'a> {
+    /// The file as given on the command line (for the suggested next command).
+    pub file: &'a Path,
+    /// Whether the glider flew backwards at a step or landed behind the launch point.
+    pub looped: bool,
+    /// Print the model notes in full.
+    pub verbose: bool,
+    pub gust_seed: Option<u64>,
+}
+
+/// Notes about the models (printed in full with `--verbose`, else summed up in one line).
+fn is_model_note(n: &str) -> bool {
+    ["ground effect:", "gusts:", "time:"]
+        .iter()
+        .any(|p| n.starts_with(p))
+}
+
+/// The model notes in one short line.
+fn models_line(s: &FlightSummary, c: &FlyContext) -> String {
+    let mut parts = Vec::new();
+    match s.ground_effect.as_deref() {
+        Some(d) if d == glidersim::model::LIFTING_LINE_GROUND_EFFECT_SOURCE => {
+            parts.push("lifting-line ground effect".to_string())
+        }
+        Some(_) => parts.push("McCormick ground effect".to_string()),
+        None if s.notes.iter().any(|n| n.starts_with("ground effect:")) => {
+            parts.push("ground effect off".to_string())
+        }
+        None => {}
+    }
+    parts.push(match (s.gusts_applied, c.gust_seed) {
+        (true, Some(seed)) => format!("{} ft/s gusts of seed {seed}", s.gust_magnitude_ft_s),
+        (true, None) => format!("{} ft/s gusts", s.gust_magnitude_ft_s),
+        (false, _) if s.gust_magnitude_ft_s > 0.0 => {
+            format!("calm air (file's {} ft/s gusts off)", s.gust_magnitude_ft_s)
+        }
+        (false, _) => "calm air".to_string(),
+    });
+    if s.notes.iter().any(|n| n.starts_with("time:")) {
+        parts.push("total_time ignored".to_string());
+    }
+    format!("{} (--verbose for details)", parts.join(", "))
+}
+
+/// The next step after a flight that stalled or looped, in one line; none after a clean one.
+fn next_step(s: &FlightSummary, c: &FlyContext) -> Option<String> {
+    let what = match (s.stalled, c.looped) {
+        (false, false) => return None,
+        (true, false) => format!("stalled (|alpha| up to {:.1} deg)", s.max_alpha_deg),
+        (false, true) => "looped (flew backwards)".to_string(),
+        (true, true) => format!(
+            "stalled (|alpha| up to {:.1} deg) and looped (flew backwards)",
+            s.max_alpha_deg
+        ),
+    };
+    Some(if s.scored {
+        format!(
+            "{what}; `glidersim sweep {}` finds the launch energies that fly clean",
+            c.file.display()
+        )
+    } else {
+        what
+    })
+}
+
+pub fn flight_summary(s: &FlightSummary, c: &FlyContext) {
     let title = if s.scored {
         "competition flight"
     } else {
@@ -23,9 +91,9 @@ pub fn flight_summary(s: &FlightSummary) {
         println!("  launch energy     {e:.4} ft-lbf ({})", energy_source(src));
     }
     println!("  launch airspeed   {:.4} ft/s", s.launch_airspeed_ft_s);
-    println!("  range             {:.4} ft", s.range_ft);
-    println!("    downrange       {:.4} ft", s.downrange_ft);
-    println!("    crossrange      {:.4} ft", s.crossrange_ft);
+    println!("  range             {:.2} ft", s.range_ft);
+    println!("    downrange       {:.2} ft", s.downrange_ft);
+    println!("    crossrange      {:.2} ft", s.crossrange_ft);
     println!("  flight time       {:.4} s", s.flight_time_s);
     println!("  max height AGL    {:.4} ft", s.max_height_agl_ft);
     println!("  min airspeed      {:.4} ft/s", s.min_airspeed_ft_s);
@@ -44,8 +112,40 @@ pub fn flight_summary(s: &FlightSummary) {
         "  integrator        {}: {} steps, {} rhs evaluations",
         s.integrator, s.steps, s.rhs_evaluations
     );
-    for n in &s.notes {
-        println!("  note: {n}");
+    if c.verbose {
+        for n in &s.notes {
+            println!("  note: {n}");
+        }
+    } else {
+        println!("  models            {}", models_line(s, c));
+        for n in s.notes.iter().filter(|n| !is_model_note(n)) {
+            println!("  note: {n}");
+        }
+    }
+    if let Some(step) = next_step(s, c) {
+        println!("  next step: {step}");
+    }
+}
+
+/// Several flights of `fly` side by side: (label, summary, looped).
+pub fn fly_comparison(rows: &[(&str, &FlightSummary, bool)]) {
+    println!("glidersim fly: {} flights side by side", rows.len());
+    let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(6).max(6);
+    println!(
+        "  {:<w$}  {:>10}  {:>9}  {:>14}  {:>12}  {:>7}  {:>6}",
+        "flight", "range [ft]", "time [s]", "max AGL [ft]", "min V [ft/s]", "stalled", "looped"
+    );
+    let yn = |b: bool| if b { "yes" } else { "no" };
+    for (label, s, looped) in rows {
+        println!(
+            "  {label:<w$}  {:>10.2}  {:>9.3}  {:>14.3}  {:>12.3}  {:>7}  {:>6}",
+            s.range_ft,
+            s.flight_time_s,
+            s.max_height_agl_ft,
+            s.min_airspeed_ft_s,
+            yn(s.stalled),
+            yn(*looped)
+        );
     }
 }
 

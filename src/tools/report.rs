@@ -1,0 +1,297 @@
+//! The data of the course report (handout IV.B, items 2-13) for a baseline and a new glider.
+//!
+//! Nothing is computed here that the library does not already compute: each item is the
+//! result of the analysis that owns it (design mass properties and rules, the simulator's
+//! trim, the polar, the modal analysis, the competition flight and the energy sweep), called
+//! with the report's settings and kept as typed data for `io::write_report` to render.
+//! A course JSON carries no geometry, parts or materials: those items are `None` for it.
+
+use std::path::{Path, PathBuf};
+
+use crate::design::{self, Design, DesignReport, Side};
+use crate::error::{Error, Result};
+use crate::linear::{self, DensitySource, ModalAnalysis, ModesOptions};
+use crate::model::Glider;
+use crate::sim::{self, DensityChoice, FlightOptions, FlightSummary, LaunchEnergy, Sample, Trim};
+use crate::tools::competition::{self, Sweep, SweepOptions};
+use crate::tools::polar::{self, PolarOptions, PolarReport};
+
+/// Settings of the report's analyses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReportOptions {
+    /// Angle-of-attack grid of the performance plots [deg]: the handout asks for -10 to +10
+    /// deg in steps of at most 2 deg (report item 8).
+    pub alpha_deg: (f64, f64, f64),
+    /// The energy sweep (default grid 0.5 to 20 by 0.5 ft-lbf).
+    pub sweep: SweepOptions,
+    /// Integrator and models of the competition flights and the sweep.
+    pub flight: FlightOptions,
+    /// Sample rate of the trajectory figures [Hz].
+    pub sample_rate_hz: f64,
+}
+
+impl Default for ReportOptions {
+    fn default() -> Self {
+        ReportOptions {
+            alpha_deg: (-10.0, 10.0, 1.0),
+            sweep: SweepOptions::default(),
+            flight: FlightOptions::default(),
+            sample_rate_hz: 20.0,
+        }
+    }
+}
+
+/// Which glider of the comparison.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    Baseline,
+    NewGlider,
+}
+
+impl Role {
+    /// The handout's name of the column (Table 1).
+    pub fn label(&self) -> &'static str {
+        match self {
+            Role::Baseline => "Baseline",
+            Role::NewGlider => "New glider",
+        }
+    }
+}
+
+/// Planform (foam) area of one lifting surface (report item 4).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanformArea {
+    pub surface: String,
+    /// Both halves, or one side (a fin).
+    pub both_sides: bool,
+    /// Tip-to-tip span of a two-sided surface, the height of a one-sided one [ft].
+    pub span_ft: f64,
+    /// [`design::planform_area`] [ft^2].
+    pub area_ft2: f64,
+}
+
+/// Handout Eq. 1 for one surface (report item 5):
+/// R_A <= 16 (t/c) sigma_max W_w / (21 W_f b gamma).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StructuralCheck {
+    pub surface: String,
+    /// Thinnest airfoil's t/c.
+    pub thickness: f64,
+    /// Foam maximum stress sigma_max [lbf/ft^2].
+    pub max_stress_lbf_ft2: f64,
+    /// Foam specific weight gamma [lbf/ft^3].
+    pub specific_weight_lbf_ft3: f64,
+    /// The surface's weight W_w [lbf].
+    pub surface_weight_lbf: f64,
+    /// Fuselage weight W_f, tube and ballast [lbf].
+    pub fuselage_weight_lbf: f64,
+    /// Span b [ft].
+    pub span_ft: f64,
+    /// b^2 / S.
+    pub aspect_ratio: f64,
+    /// The right-hand side of Eq. 1: the rule's margin plus the aspect ratio.
+    pub limit: f64,
+    /// `design::check_rules`' margin (limit - R_A).
+    pub margin: f64,
+    pub passed: bool,
+}
+
+/// What a design file adds: geometry, parts, areas, rules (report items 2-5).
+#[derive(Debug, Clone)]
+pub struct DesignData {
+    pub design: Design,
+    /// `design::derive`: parts, total, rules, design trim, derivatives.
+    pub derived: DesignReport,
+    pub planform: Vec<PlanformArea>,
+    /// Sum of the planform areas [ft^2] against [`design::FOAM_SHEET_AREA`].
+    pub total_area_ft2: f64,
+    pub structural: Vec<StructuralCheck>,
+    /// Tube and ballast [lbf].
+    pub fuselage_weight_lbf: f64,
+}
+
+/// The competition flight at the file's energy (report: range, time, trajectory).
+#[derive(Debug, Clone)]
+pub struct CompetitionRun {
+    pub energy: LaunchEnergy,
+    pub summary: FlightSummary,
+    /// Flew backwards at some step (a loop), from [`competition::point`].
+    pub looped: bool,
+    /// Samples at [`ReportOptions::sample_rate_hz`], launch and touchdown included.
+    pub samples: Vec<Sample>,
+}
+
+/// Everything the report shows of one glider. Analyses that can fail on a given glider (no
+/// trim, a flight that does not land) keep their error as text, and the report says so.
+#[derive(Debug, Clone)]
+pub struct GliderData {
+    pub role: Role,
+    pub file: PathBuf,
+    pub glider: Glider,
+    /// Present for design files.
+    pub design: Option<DesignData>,
+    /// The analysis density of the polar, the trim and the modes.
+    pub density: DensitySource,
+    /// Steady glide of the nonlinear model ([`sim::trim`], [`sim::TrimKind::Glide`]) at the
+    /// launch altitude and the analysis density, out of ground effect.
+    pub trim: std::result::Result<Trim, String>,
+    pub polar: PolarReport,
+    pub modes: std::result::Result<ModalAnalysis, String>,
+    pub flight: std::result::Result<CompetitionRun, String>,
+    pub sweep: std::result::Result<Sweep, String>,
+}
+
+/// The report's data: the baseline and the new glider.
+#[derive(Debug, Clone)]
+pub struct Report {
+    pub baseline: GliderData,
+    pub new_glider: GliderData,
+    pub options: ReportOptions,
+}
+
+impl Report {
+    /// Both gliders, baseline first.
+    pub fn gliders(&self) -> [&GliderData; 2] {
+        [&self.baseline, &self.new_glider]
+    }
+}
+
+/// Gather the report of a baseline and a new glider, each a course JSON or a design file.
+pub fn build_report(baseline: &Path, new_glider: &Path, opts: &ReportOptions) -> Result<Report> {
+    Ok(Report {
+        baseline: gather_glider(baseline, Role::Baseline, opts)?,
+        new_glider: gather_glider(new_glider, Role::NewGlider, opts)?,
+        options: *opts,
+    })
+}
+
+/// The data of one file.
+pub fn gather_glider(file: &Path, role: Role, opts: &ReportOptions) -> Result<GliderData> {
+    let glider = design::load_any(file)?;
+    let text = std::fs::read_to_string(file).map_err(|source| Error::Io {
+        file: file.to_path_buf(),
+        source,
+    })?;
+    let design = if design::is_design(&text) {
+        Some(design_data(design::parse_design(&text, file)?)?)
+    } else {
+        None
+    };
+    let density = linear::analysis_density(&glider, None)?;
+    let altitude = glider.simulation.ground_altitude + sim::PLATFORM_HEIGHT;
+    let trim_opts = FlightOptions {
+        density: DensityChoice::Given(density.density),
+        ground_effect: false,
+        ..opts.flight
+    };
+    let trim = sim::trim(
+        &sim::rigid_body(&glider, &trim_opts),
+        sim::TrimKind::Glide,
+        altitude,
+    )
+    .map_err(|e| e.to_string());
+    let polar = polar::polar(
+        &glider,
+        &PolarOptions {
+            alpha_deg: opts.alpha_deg,
+            density: density.density,
+            stall: true,
+            cl_max: None,
+            fit_cl: None,
+        },
+    )?;
+    let modes = linear::analyze(&glider, &ModesOptions::default()).map_err(|e| e.to_string());
+    let flight = competition_run(&glider, opts).map_err(|e| e.to_string());
+    let sweep =
+        competition::sweep_with(&glider, &opts.sweep, &opts.flight).map_err(|e| e.to_string());
+    Ok(GliderData {
+        role,
+        file: file.to_path_buf(),
+        glider,
+        design,
+        density,
+        trim,
+        polar,
+        modes,
+        flight,
+        sweep,
+    })
+}
+
+fn competition_run(glider: &Glider, opts: &ReportOptions) -> Result<CompetitionRun> {
+    let energy = sim::resolve_energy(None, glider)?;
+    let (flight, summary) = sim::competition_flight(glider, energy, &opts.flight)?;
+    let samples = sim::sample(&flight, opts.sample_rate_hz)?;
+    let looped = competition::point(glider, energy.energy, &opts.flight)?.looped;
+    Ok(CompetitionRun {
+        energy,
+        summary,
+        looped,
+        samples,
+    })
+}
+
+fn design_data(d: Design) -> Result<DesignData> {
+    let derived = design::derive(&d)?;
+    let fuselage_weight_lbf = derived
+        .parts
+        .iter()
+        .filter(|p| p.name == "tube" || p.name == "ballast")
+        .map(|p| p.weight_lbf)
+        .sum();
+    let span = |s: &design::Surface| {
+        let half: f64 = s.sections.iter().map(|x| x.span).sum();
+        if s.side == Side::Both {
+            2.0 * half
+        } else {
+            half
+        }
+    };
+    let planform: Vec<PlanformArea> = d
+        .surfaces
+        .iter()
+        .map(|s| PlanformArea {
+            surface: s.name.clone(),
+            both_sides: s.side == Side::Both,
+            span_ft: span(s),
+            area_ft2: design::planform_area(s),
+        })
+        .collect();
+    let total_area_ft2 = planform.iter().map(|p| p.area_ft2).sum();
+    // Eq. 1 is one rule per main wing or horizontal tail, named after the surface.
+    let mut structural = Vec::new();
+    for (i, s) in d.surfaces.iter().enumerate() {
+        let name = format!("{}: aspect-ratio structural limit", s.name);
+        let Some(rule) = derived.rules.iter().find(|r| r.rule.starts_with(&name)) else {
+            continue;
+        };
+        let area = design::planform_area(s);
+        let b = span(s);
+        let aspect_ratio = b * b / area;
+        structural.push(StructuralCheck {
+            surface: s.name.clone(),
+            thickness: s
+                .sections
+                .iter()
+                .map(|x| x.airfoil.data().thickness)
+                .fold(f64::INFINITY, f64::min),
+            max_stress_lbf_ft2: crate::design::rules::FOAM_MAX_STRESS,
+            specific_weight_lbf_ft3: crate::design::rules::FOAM_SPECIFIC_WEIGHT,
+            surface_weight_lbf: derived.parts[i].weight_lbf,
+            fuselage_weight_lbf,
+            span_ft: b,
+            aspect_ratio,
+            limit: aspect_ratio + rule.margin,
+            margin: rule.margin,
+            passed: rule.passed,
+        });
+    }
+    Ok(DesignData {
+        design: d,
+        derived,
+        planform,
+        total_area_ft2,
+        structural,
+        fuselage_weight_lbf,
+    })
+}

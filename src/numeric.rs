@@ -58,9 +58,9 @@ pub fn percent_error(value: f64, reference: f64) -> f64 {
 /// Beyond |x| = 1e6 it falls back to the library.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // first 33 bits of pi/2
-    const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11; // pi/2 - PIO2_1
-    if !(x.abs() < 1e6) {
+    const PIO2_1: f64 = 1.570_796_326_734_125_6; // first 33 bits of pi/2
+    const PIO2_1T: f64 = 6.077_100_506_506_192e-11; // pi/2 - PIO2_1
+    if x.abs() >= 1e6 || x.is_nan() {
         return x.sin_cos();
     }
     // Nearest quadrant by truncation (one instruction; `round` is a library call here).

@@ -29,31 +29,31 @@ const FONT_FAMILY: &str = "DejaVu Sans, Verdana, Arial, sans-serif";
 pub(crate) const PLOT_HEIGHT: f64 = 230.0;
 
 /// Advance widths of DejaVu Sans (the widest of the common sans-serif faces) for ASCII 32 to
-/// 126, in em, read from its hmtx table: text measured with them is never narrower than drawn.
-const ADVANCE: [f64; 95] = [
-    0.318, 0.401, 0.46, 0.838, 0.636, 0.95, 0.78, 0.275, 0.39, 0.39, 0.5, 0.838, 0.318, 0.361,
-    0.318, 0.337, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636, 0.636, 0.337,
-    0.337, 0.838, 0.838, 0.838, 0.531, 1.0, 0.684, 0.686, 0.698, 0.77, 0.632, 0.575, 0.775, 0.752,
-    0.295, 0.295, 0.656, 0.557, 0.863, 0.748, 0.787, 0.603, 0.787, 0.695, 0.635, 0.611, 0.732,
-    0.684, 0.989, 0.685, 0.611, 0.685, 0.39, 0.337, 0.39, 0.838, 0.5, 0.5, 0.613, 0.635, 0.55,
-    0.635, 0.615, 0.352, 0.635, 0.634, 0.278, 0.278, 0.579, 0.278, 0.974, 0.634, 0.612, 0.635,
-    0.635, 0.411, 0.521, 0.392, 0.634, 0.592, 0.818, 0.592, 0.592, 0.525, 0.636, 0.337, 0.636,
-    0.838,
+/// 126, in its units of 1/2048 em, read from its hmtx table: text measured with them is
+/// never narrower than drawn.
+const ADVANCE: [u16; 95] = [
+    651, 821, 942, 1716, 1303, 1946, 1597, 563, 799, 799, 1024, 1716, 651, 739, 651, 690, 1303,
+    1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 690, 690, 1716, 1716, 1716, 1087, 2048,
+    1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604, 604, 1343, 1141, 1767, 1532, 1612, 1235,
+    1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403, 1251, 1403, 799, 690, 799, 1716, 1024, 1024,
+    1255, 1300, 1126, 1300, 1260, 721, 1300, 1298, 569, 569, 1186, 569, 1995, 1298, 1253, 1300,
+    1300, 842, 1067, 803, 1298, 1212, 1675, 1212, 1212, 1075, 1303, 690, 1303, 1716,
 ];
 
-/// Width of `s` drawn at `size` px [px] (non-ASCII characters: Greek letters 0.66 em, the
-/// minus and multiplication signs 0.838 em, others 0.8 em).
+/// Width of `s` drawn at `size` px [px]: DejaVu Sans advances; the minus and multiplication
+/// signs 1716/2048 em, Greek letters 1351, the degree sign 1024, anything else 1640 (0.8 em).
 pub(crate) fn text_width(s: &str, size: f64) -> f64 {
     s.chars()
         .map(|c| match c as u32 {
             32..=126 => ADVANCE[c as usize - 32],
-            0x2212 | 0xD7 => 0.838,
-            0x391..=0x3C9 => 0.66,
-            0xB0 | 0x2013 => 0.5,
-            _ => 0.8,
-        })
+            0x2212 | 0xD7 => 1716,
+            0x391..=0x3C9 => 1351,
+            0xB0 | 0x2013 => 1024,
+            _ => 1640,
+        } as f64)
         .sum::<f64>()
         * size
+        / 2048.0
 }
 
 /// Okabe-Ito colours (distinguishable with the common colour-vision deficiencies), black and
@@ -533,12 +533,10 @@ fn clip(a: (f64, f64), b: (f64, f64), r: &Rect) -> Option<((f64, f64), (f64, f64
             }
         }
     }
-    (t0 <= t1).then(|| {
-        (
-            (a.0 + t0 * dx, a.1 + t0 * dy),
-            (a.0 + t1 * dx, a.1 + t1 * dy),
-        )
-    })
+    (t0 <= t1).then_some((
+        (a.0 + t0 * dx, a.1 + t0 * dy),
+        (a.0 + t1 * dx, a.1 + t1 * dy),
+    ))
 }
 
 /// Pixel polylines of a series: clipped to the plot, vertices closer than 0.5 px to the
@@ -661,6 +659,8 @@ fn path_d(l: &[(f64, f64)]) -> String {
 
 /// `<text>` with the content on its own line (whitespace outside the content is dropped by
 /// SVG rendering).
+// Position, size, anchor, colour and content: one SVG element's attributes.
+#[allow(clippy::too_many_arguments)]
 fn text(
     out: &mut String,
     class: &str,

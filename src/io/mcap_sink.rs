@@ -532,7 +532,7 @@ pub fn scene_update_message(glider: &Glider, samples: &[Sample], summary: &Fligh
 /// The foxglove.Log message of a flight event: at the event's time, INFO (a stall onset is a
 /// WARNING), "kind: detail", from `glidersim`, naming the input file (no line: 0).
 pub fn log_message(e: &FlightEvent, input_file: &str) -> Value {
-    let kind = serde_json::to_value(&e.kind).expect("event kind serializes");
+    let kind = serde_json::to_value(e.kind).expect("event kind serializes");
     let level = if e.kind == crate::sim::sampling::EventKind::StallOnset {
         LOG_WARNING
     } else {

@@ -24,6 +24,4 @@ pub use report::{
     check_report_outputs, render_report, report_documents, write_report, RenderedReport,
     REPORT_HTML, REPORT_MARKDOWN, REPORT_MARKER,
 };
-pub use trajectory::{
-    csv_number, flew_backwards, trajectory_csv, trajectory_row, TRAJECTORY_COLUMNS,
-};
+pub use trajectory::{csv_number, trajectory_csv, trajectory_row, TRAJECTORY_COLUMNS};

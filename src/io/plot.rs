@@ -329,8 +329,7 @@ pub fn polar_plot_svg(reports: &[PolarReport], q: &PolarQuantity) -> Result<Stri
     let mut panel = Panel::new(x, Axis::new(q.label));
     // The capped velocity axis says itself what it leaves out.
     panel.count_off_scale = !capped;
-    let mut k = 0;
-    for (r, d) in reports.iter().zip(&data) {
+    for (k, (r, d)) in reports.iter().zip(&data).enumerate() {
         if q.x == PolarAxis::Lift {
             // Model points as markers, the fitted polar as a line over its fitted CL range.
             let st = style(k);
@@ -416,7 +415,6 @@ pub fn polar_plot_svg(reports: &[PolarReport], q: &PolarQuantity) -> Result<Stri
                 });
             }
         }
-        k += 1;
     }
     if q.x == PolarAxis::Velocity {
         notes.push("Dotted lines: speeds [ft/s] of the same colour's glider.".into());

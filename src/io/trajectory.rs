@@ -2,7 +2,7 @@
 //! the MCAP and rerun logs hold) as CSV, one row per sample, units in the header.
 
 use crate::model::aircraft::Glider;
-use crate::sim::dynamics::{body_to_earth, idx, unit_quaternion};
+use crate::sim::dynamics::idx;
 use crate::sim::flight::Flight;
 use crate::sim::sampling::Sample;
 
@@ -104,14 +104,4 @@ pub fn trajectory_csv(flight: &Flight, glider: &Glider, samples: &[Sample]) -> S
         out.push('\n');
     }
     out
-}
-
-/// Whether the glider flew backwards at any accepted step: the north (launch heading)
-/// component of the earth-relative velocity R(q) (u, v, w) negative. This is the sweep's
-/// "looped" criterion (a loop over the top, or a stall that falls back).
-pub fn flew_backwards(flight: &Flight) -> bool {
-    flight.solution.trajectory.states.iter().any(|y| {
-        let rot = body_to_earth(unit_quaternion(y));
-        (rot * nalgebra::Vector3::new(y[idx::U], y[idx::V], y[idx::W])).x < 0.0
-    })
 }

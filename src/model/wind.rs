@@ -4,9 +4,8 @@
 //! see the air-relative velocity (u, v, w) - R^T W, and alpha_hat includes the rate of change
 //! of the wind along the path, so any field supplies its velocity and its total time rate.
 
-use std::cell::Cell;
 use std::fmt::Debug;
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A wind field: velocity of the air relative to the earth, in earth axes [ft/s].
 pub trait Wind: Send + Sync + Debug {
@@ -14,6 +13,17 @@ pub trait Wind: Send + Sync + Debug {
     fn velocity(&self, t: f64, position: [f64; 3]) -> [f64; 3];
     /// Total rate dW/dt = dW/dt|_p + (dW/dp) p_dot along a path with velocity `p_dot`.
     fn rate(&self, t: f64, position: [f64; 3], p_dot: [f64; 3]) -> [f64; 3];
+    /// Velocity and total rate together: the equations of motion need both at every
+    /// evaluation, and a field that computes them from the same terms (the gusts' exponential
+    /// and sine) overrides this to do it once.
+    fn velocity_and_rate(
+        &self,
+        t: f64,
+        position: [f64; 3],
+        p_dot: [f64; 3],
+    ) -> ([f64; 3], [f64; 3]) {
+        (self.velocity(t, position), self.rate(t, position, p_dot))
+    }
     /// Times [s] where the field or its rate jumps (integrators restart there).
     fn breakpoints(&self) -> Vec<f64> {
         Vec::new()
@@ -136,18 +146,6 @@ pub struct GustField {
     /// Index of the event found last on each axis: a hint that saves the search when the
     /// integrator asks for nearby times, as it does; any value gives the same answer.
     hint: [AtomicUsize; 3],
-    /// Identity of this field's (immutable) events, for the per-thread cache of the rate.
-    id: u64,
-}
-
-/// Source of [`GustField`] identities: a field's events never change, so (id, t) names a value.
-static NEXT_FIELD_ID: AtomicU64 = AtomicU64::new(1);
-
-thread_local! {
-    /// The rate computed beside the last velocity on this thread: (field id, t bits, rate).
-    /// The equations of motion ask for the velocity and then the rate at the same time, and
-    /// both need the same exponential and sine, so the second call is a lookup.
-    static LAST_RATE: Cell<(u64, u64, [f64; 3])> = const { Cell::new((0, 0, [0.0; 3])) };
 }
 
 /// A gust event ready for evaluation: w = A e^(-d s) sin(omega s), s = t - start, active on
@@ -182,7 +180,6 @@ impl Clone for GustField {
             axes: self.axes.clone(),
             compiled: self.compiled.clone(),
             hint: Default::default(),
-            id: self.id,
         }
     }
 }
@@ -227,7 +224,6 @@ impl GustField {
             axes,
             compiled,
             hint: Default::default(),
-            id: NEXT_FIELD_ID.fetch_add(1, Ordering::Relaxed),
         }
     }
 
@@ -279,7 +275,7 @@ impl GustField {
     /// Velocity and rate of the field at t: w = env sin(omega s) and
     /// w' = env (omega cos(omega s) - d sin(omega s)), env = A e^(-d s).
     #[inline]
-    fn velocity_and_rate(&self, t: f64) -> ([f64; 3], [f64; 3]) {
+    fn at(&self, t: f64) -> ([f64; 3], [f64; 3]) {
         let mut w = [0.0; 3];
         let mut r = [0.0; 3];
         for k in 0..3 {
@@ -297,16 +293,13 @@ impl GustField {
 
 impl Wind for GustField {
     fn velocity(&self, t: f64, _p: [f64; 3]) -> [f64; 3] {
-        let (w, r) = self.velocity_and_rate(t);
-        LAST_RATE.set((self.id, t.to_bits(), r));
-        w
+        self.at(t).0
     }
     fn rate(&self, t: f64, _p: [f64; 3], _v: [f64; 3]) -> [f64; 3] {
-        let (id, bits, r) = LAST_RATE.get();
-        if id == self.id && bits == t.to_bits() {
-            return r;
-        }
-        self.velocity_and_rate(t).1
+        self.at(t).1
+    }
+    fn velocity_and_rate(&self, t: f64, _p: [f64; 3], _v: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+        self.at(t)
     }
     /// Every event start (the rate jumps from 0 to A 2 pi/T) and end; an event of zero
     /// amplitude has no jump.

@@ -11,6 +11,8 @@
 //! had to work around by carrying time in the state. Same algorithm and controller, so the
 //! same steps to rounding (tests in `integration.rs` check order and event location).
 
+#![allow(clippy::excessive_precision)] // the tableau as published (Hairer), digits beyond f64 included
+
 use crate::sim::dynamics::State;
 
 /// Nodes c_i (c_12 = 1: the last stage is at the step end).

@@ -255,8 +255,10 @@ impl RigidBody {
             ),
             Some(wf) => {
                 let pos = [y[idx::X], y[idx::Y], y[idx::Z]];
-                let wb = rot.transpose() * Vector3::from(wf.velocity(t, pos));
-                let wdot = Vector3::from(wf.rate(t, pos, [vel_earth.x, vel_earth.y, vel_earth.z]));
+                let (w_earth, w_rate) =
+                    wf.velocity_and_rate(t, pos, [vel_earth.x, vel_earth.y, vel_earth.z]);
+                let wb = rot.transpose() * Vector3::from(w_earth);
+                let wdot = Vector3::from(w_rate);
                 let omega = Vector3::new(p, q, r);
                 (
                     Vector3::new(y[idx::U], y[idx::V], y[idx::W]) - wb,

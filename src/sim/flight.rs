@@ -6,7 +6,7 @@ use crate::error::{Error, Parameter, Result};
 use crate::model::aerodynamics::{AeroSwitches, GroundEffectModel};
 use crate::model::aircraft::{Glider, InitialState};
 use crate::model::atmosphere::{Atmosphere, HANDOUT_DENSITY_5000FT};
-use crate::sim::dynamics::{idx, initial_state, RigidBody, State};
+use crate::sim::dynamics::{body_to_earth, idx, initial_state, unit_quaternion, RigidBody, State};
 use crate::sim::integration::{integrate_with_breaks, Event, Method, Solution, Stats, Termination};
 use crate::sim::launch::{check_energy, launch_state, LaunchEnergy};
 
@@ -379,6 +379,16 @@ fn check_energy_budget(
 }
 
 impl Flight {
+    /// Whether the glider flew backwards at an accepted step: the earth-relative velocity
+    /// (body velocity rotated to earth axes) had a negative north (downrange) component, the
+    /// sign of a loop. The sweep's cliff and `fly`'s next-step hint use this test.
+    pub fn flew_backwards(&self) -> bool {
+        self.solution.trajectory.states.iter().any(|y| {
+            let rot = body_to_earth(unit_quaternion(y));
+            (rot * nalgebra::Vector3::new(y[idx::U], y[idx::V], y[idx::W])).x < 0.0
+        })
+    }
+
     /// Summarize and score the flight.
     pub fn summary(
         &self,

@@ -479,15 +479,7 @@ pub fn point(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<Sweep
         range_ft: s.range_ft,
         flight_time_s: s.flight_time_s,
         stalled: s.stalled,
-        looped: flew_backwards(&f),
-    })
-}
-
-/// Whether the earth-axis north (downrange) velocity is negative at some step.
-fn flew_backwards(f: &Flight) -> bool {
-    f.solution.trajectory.states.iter().any(|y| {
-        let rot = body_to_earth(unit_quaternion(y));
-        (rot * nalgebra::Vector3::new(y[idx::U], y[idx::V], y[idx::W])).x < 0.0
+        looped: f.flew_backwards(),
     })
 }
 
@@ -959,11 +951,14 @@ pub struct MonteCarlo {
 /// Default bank angle past which a Monte Carlo flight counts as spiralled [deg].
 pub const SPIRAL_BANK_LIMIT_DEG: f64 = 60.0;
 
-/// The Monte Carlo default tolerance of Dop853 (rtol = atol): on 2,000 flights of
-/// `baseline-10ftlbf.json` in 2 ft/s gusts the range is within 0.09 ft of the rtol 1e-10
-/// solution (99% within 7e-4 ft) against a spread of 110 ft standard deviation, the same
-/// flights stall, and it takes 18% fewer evaluations than 1e-7.
-pub const MONTECARLO_TOLERANCE: f64 = 1e-6;
+/// The Monte Carlo default tolerance of Dop853 (rtol = atol). On 5,000 flights of
+/// `baseline-10ftlbf.json` in 2 ft/s gusts, against the rtol 1e-10 solution: median range
+/// error 6.5e-5 ft, 99% within 0.013 ft, 8 flights beyond 0.1 ft and one beyond 1 ft (21 ft:
+/// a flight on the edge of a stall, whose outcome bifurcates; it already appears at 3e-6),
+/// the same flights stall, and the mean range is within 0.005 ft, against a spread of 110 ft
+/// standard deviation (a sampling error of the mean of 1.6 ft). 14% fewer evaluations than
+/// 1e-6 (whose worst flight is 0.42 ft off); `--rtol` sets it per run.
+pub const MONTECARLO_TOLERANCE: f64 = 1e-5;
 
 /// First horizon of a flight's gust field [s]: the field is drawn this far, and four times as
 /// far again whenever a flight is still airborne at the horizon (then flown again from the

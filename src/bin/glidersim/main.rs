@@ -518,7 +518,7 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
         return Ok(());
     }
     for (run, (flight, summary)) in runs.iter().zip(&flights) {
-        let looped = gio::flew_backwards(flight) || summary.landed_behind_launch;
+        let looped = flight.flew_backwards() || summary.landed_behind_launch;
         render::flight_summary(
             summary,
             &render::FlyContext {
@@ -540,7 +540,7 @@ fn run_fly(a: FlyArgs) -> Result<(), Error> {
                 (
                     r.label.as_str(),
                     s,
-                    gio::flew_backwards(f) || s.landed_behind_launch,
+                    f.flew_backwards() || s.landed_behind_launch,
                 )
             })
             .collect();

@@ -249,7 +249,7 @@ pub fn render_report(r: &Report) -> Result<RenderedReport> {
     structure(&mut doc, r);
     trim(&mut doc, r);
     doc.section("7. Design process");
-    doc.para("Not in the files: describe the design process in the text (for example `glidersim design --steps` and `glidersim optimize`).");
+    doc.para("Not in the files: describe the design process in the text (for example the design steps A4-A13 and the optimization that produced the design).");
     performance(&mut doc, r)?;
     aero_center(&mut doc, r)?;
     speeds(&mut doc, r);

@@ -107,17 +107,20 @@ impl Stall {
     /// exponential is the cached constant over the first: one exponential an evaluation
     /// (the blend runs at every evaluation of the equations of motion). An overflowing
     /// exponential gives exactly 0 (1/inf) instead of inf/inf, so it is safe at any alpha;
-    /// where the quotient is not a number (the first exponential and the constant both 0 or
-    /// both inf) both exponentials are taken.
+    /// where the first exponential or the constant is subnormal or zero (a steep blend,
+    /// M ab > 354), both exponentials are taken.
     #[inline]
     pub fn attached_weight(&self, alpha: f64) -> f64 {
         let m = self.blending_factor;
         let ab = self.alpha_blend;
         let e1 = (m * (alpha - ab)).exp();
-        let mut e2 = self.product / e1;
-        if e2.is_nan() {
-            e2 = (-m * (alpha + ab)).exp();
-        }
+        // The quotient only where both are normal numbers: a subnormal e1 or constant has
+        // few significant bits (M ab > 354), and 0/0 is not a number.
+        let e2 = if e1 >= f64::MIN_POSITIVE && self.product >= f64::MIN_POSITIVE {
+            self.product / e1
+        } else {
+            (-m * (alpha + ab)).exp()
+        };
         1.0 / ((1.0 + e1) * (1.0 + e2))
     }
 }
@@ -443,6 +446,24 @@ mod tests {
             }
         }
         assert!((steep.attached_weight(0.0) - 1.0).abs() < 1e-15);
+        // Near alpha = -ab of a blend with M ab = 370 the constant is subnormal: the weight
+        // must still be the handout form's, not a quotient of few-bit numbers. There
+        // e^(-M(a-ab)) overflows, so the reference is the handout form with numerator and
+        // denominator divided by it (exponents added before exponentiating).
+        let subnormal = Stall::new(0.37, 1000.0);
+        let sigma_scaled = |a: f64| {
+            let (m, ab) = (1000.0, 0.37);
+            let t = (m * (a - ab)).exp();
+            (t + 1.0 + (2.0 * m * a).exp()) / ((t + 1.0) * (1.0 + (m * (a + ab)).exp()))
+        };
+        for k in -20..=20 {
+            let a = -0.37 + k as f64 * 1e-4;
+            let direct = 1.0 - sigma_scaled(a);
+            assert!(
+                (subnormal.attached_weight(a) - direct).abs() < 1e-12,
+                "alpha {a}"
+            );
+        }
     }
 
     #[test]

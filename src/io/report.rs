@@ -76,7 +76,14 @@ fn sig(x: f64, digits: usize) -> String {
     if x == 0.0 {
         return "0".into();
     }
-    let e = x.abs().log10().floor() as i32;
+    // The decimal exponent after rounding to `digits` (9.9996 at 4 digits is 10.00, not
+    // 10.000): Rust's exponent format rounds first.
+    let rounded = format!("{:.*e}", digits.saturating_sub(1), x.abs());
+    let e: i32 = rounded
+        .rsplit('e')
+        .next()
+        .and_then(|t| t.parse().ok())
+        .unwrap_or(0);
     if !(-4..7).contains(&e) {
         return format!("{x:.prec$e}", prec = digits.saturating_sub(1));
     }
@@ -1481,4 +1488,16 @@ pub fn write_report(r: &Report, dir: &Path, inputs: &[&Path]) -> Result<Vec<Path
         batch.write_bytes(p, bytes)?;
     }
     batch.commit()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn significant_digits_count_after_rounding() {
+        // Rounding up across a power of ten keeps the digit count.
+        assert_eq!(super::sig(9.9996, 4), "10.00");
+        assert_eq!(super::sig(0.012345, 3), "0.0123");
+        assert_eq!(super::sig(-0.99999, 3), "-1.00");
+        assert_eq!(super::sig(123.456, 4), "123.5");
+    }
 }

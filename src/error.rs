@@ -97,6 +97,14 @@ pub enum Parameter {
     Amplitude,
     /// The `.rrd` log, which needs the `rerun` feature.
     RrdLog,
+    /// Smallest static margin of the optimizer's stability constraints.
+    StaticMarginMin,
+    /// Largest static margin of the optimizer's stability constraints.
+    StaticMarginMax,
+    /// Shortest spiral doubling time of the optimizer's stability constraints [s].
+    SpiralDoublingMin,
+    /// Smallest yaw stability Cn_beta of the optimizer's stability constraints [1/rad].
+    CnBetaMin,
 }
 
 impl std::fmt::Display for Parameter {
@@ -121,6 +129,10 @@ impl std::fmt::Display for Parameter {
             Parameter::Percentile => "percentile of the gusty range",
             Parameter::Amplitude => "perturbation amplitude",
             Parameter::RrdLog => "rerun log",
+            Parameter::StaticMarginMin => "smallest static margin",
+            Parameter::StaticMarginMax => "largest static margin",
+            Parameter::SpiralDoublingMin => "shortest spiral doubling time [s]",
+            Parameter::CnBetaMin => "smallest Cn_beta [1/rad]",
         })
     }
 }

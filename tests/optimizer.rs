@@ -262,3 +262,50 @@ fn the_optimum_satisfies_every_rule_and_beats_its_start() {
     let best = r.optimum.best_energy.unwrap();
     assert!(best.range_ft >= s.range_ft - 1e-6 || best.energy_ft_lbf != e);
 }
+
+#[test]
+fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
+    // The baseline design has Cn_beta 0.077 (lifting line, README); a floor of 0.09 rules
+    // the baseline itself out, and the optimum must meet it when re-derived independently.
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let mut opts = OptimizeOptions {
+        objective: Objective::Range,
+        de: DeOptions {
+            population: 10,
+            generations: 4,
+            seed: 3,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    opts.stability.cn_beta_min = 0.09;
+    let r = optimize(&d, &opts, &|| {}).unwrap();
+    let floor = |e: &glidersim::tools::Evaluated| {
+        e.constraints
+            .iter()
+            .find(|c| c.constraint.contains("Cn_beta"))
+            .map(|c| (c.value, c.margin))
+            .expect("the Cn_beta constraint is reported")
+    };
+    let (base_value, base_margin) = floor(&r.baseline);
+    assert!(base_value < 0.09 && base_margin < 0.0 && !r.baseline.feasible);
+    if r.optimum.feasible {
+        let optimum = parse_design(&r.design_json.to_string(), "o.json".as_ref()).unwrap();
+        // 20 elements here against the search's 10: the derivative moves by about 1%.
+        let cn_beta = derive(&optimum).unwrap().derivatives.cn_beta;
+        assert!(cn_beta >= 0.09 * 0.98, "Cn_beta {cn_beta}");
+    }
+    for (field, value) in [("cn", f64::NAN), ("max", 0.01), ("spiral", 0.0)] {
+        let mut bad = opts.clone();
+        match field {
+            "cn" => bad.stability.cn_beta_min = value,
+            "max" => bad.stability.static_margin_max = value,
+            _ => bad.stability.spiral_doubling_min_s = value,
+        }
+        let e = optimize(&d, &bad, &|| {}).unwrap_err();
+        assert!(
+            matches!(e, glidersim::Error::OutOfRange { .. }),
+            "{field}: {e}"
+        );
+    }
+}

@@ -23,7 +23,7 @@ use crate::design::{
     Design, DesignPoint, DesignReport, DesignRule, LiftingLineOptions, Section, Side, StepTargets,
     Surface, Tube,
 };
-use crate::error::{Error, Result};
+use crate::error::{Error, Parameter, Result};
 use crate::linear::{analyze, ModeName, ModesOptions};
 use crate::model::{Glider, SplitMix64};
 use crate::sim::{competition_flight, FlightOptions, Method, MAX_LAUNCH_ENERGY};
@@ -426,6 +426,9 @@ pub struct Stability {
     pub static_margin_max: f64,
     /// A divergent spiral may not double faster than this [s].
     pub spiral_doubling_min_s: f64,
+    /// Smallest yaw stability derivative Cn_beta [1/rad]: weathercock stability (the
+    /// handout's design step A9 targets 0.10; without a floor the search traded it away).
+    pub cn_beta_min: f64,
     /// Short period, phugoid, Dutch roll and roll must be convergent.
     pub convergent_modes: bool,
 }
@@ -436,6 +439,7 @@ impl Default for Stability {
             static_margin_min: 0.05,
             static_margin_max: 0.40,
             spiral_doubling_min_s: 10.0,
+            cn_beta_min: 0.0,
             convergent_modes: true,
         }
     }
@@ -605,6 +609,35 @@ impl GliderProblem {
                 "{}: the template needs a horizontal tail and a fin",
                 template.file.display()
             )));
+        }
+        let st = &options.stability;
+        if !st.static_margin_min.is_finite() {
+            return Err(Error::out_of_range(
+                Parameter::StaticMarginMin,
+                st.static_margin_min,
+                "must be finite",
+            ));
+        }
+        if !(st.static_margin_max.is_finite() && st.static_margin_max > st.static_margin_min) {
+            return Err(Error::out_of_range(
+                Parameter::StaticMarginMax,
+                st.static_margin_max,
+                "must be finite and above the smallest static margin",
+            ));
+        }
+        if !(st.spiral_doubling_min_s > 0.0 && st.spiral_doubling_min_s.is_finite()) {
+            return Err(Error::out_of_range(
+                Parameter::SpiralDoublingMin,
+                st.spiral_doubling_min_s,
+                "must be a positive time [s]",
+            ));
+        }
+        if !st.cn_beta_min.is_finite() {
+            return Err(Error::out_of_range(
+                Parameter::CnBetaMin,
+                st.cn_beta_min,
+                "must be finite [1/rad]",
+            ));
         }
         Ok(GliderProblem { template, options })
     }
@@ -839,6 +872,13 @@ impl GliderProblem {
             value: sm,
             limit: st.static_margin_max,
             margin: st.static_margin_max - sm,
+        });
+        let cn_beta = report.derivatives.cn_beta;
+        a.constraints.push(ConstraintMargin {
+            constraint: "yaw stability Cn_beta [1/rad] at least the minimum".into(),
+            value: cn_beta,
+            limit: st.cn_beta_min,
+            margin: cn_beta - st.cn_beta_min,
         });
         match analyze(&glider, &ModesOptions::default()) {
             Ok(m) => {

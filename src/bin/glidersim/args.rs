@@ -450,6 +450,9 @@ pub struct OptimizeArgs {
     /// Shortest spiral doubling time allowed [s].
     #[arg(long, default_value_t = 10.0)]
     pub spiral_doubling: f64,
+    /// Smallest yaw stability derivative Cn_beta allowed [1/rad].
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub cn_beta_min: f64,
     /// Allow divergent short period, phugoid, Dutch roll or roll modes.
     #[arg(long)]
     pub allow_divergent: bool,

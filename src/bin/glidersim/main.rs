@@ -56,6 +56,10 @@ fn flag(p: Parameter) -> &'static str {
         Parameter::Percentile => "--robust-percentile",
         Parameter::Amplitude => "--amplitude",
         Parameter::RrdLog => "--rrd",
+        Parameter::StaticMarginMin => "--margin-min",
+        Parameter::StaticMarginMax => "--margin-max",
+        Parameter::SpiralDoublingMin => "--spiral-doubling",
+        Parameter::CnBetaMin => "--cn-beta-min",
     }
 }
 
@@ -1036,6 +1040,7 @@ fn run_optimize(a: args::OptimizeArgs) -> Result<(), Error> {
             static_margin_min: a.margin_min,
             static_margin_max: a.margin_max,
             spiral_doubling_min_s: a.spiral_doubling,
+            cn_beta_min: a.cn_beta_min,
             convergent_modes: !a.allow_divergent,
         },
         de: tools::DeOptions {

@@ -309,3 +309,29 @@ fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
         );
     }
 }
+
+#[test]
+fn the_energy_search_finds_a_clean_band_below_its_last_two_ft_lbf_step() {
+    // The shipped optimum flies clean only up to about 1.68 ft-lbf: every 2 ft-lbf step from
+    // 20 down to 2 stalls, so the search must try its lowest energy (1 ft-lbf) too. The
+    // sweep's bisected cliff is the independent reference.
+    let g = glidersim::model::load(&common::repo().join("scenarios/optimized.json")).unwrap();
+    let opts = glidersim::sim::FlightOptions::default();
+    let tol = 1.0 / 64.0;
+    let found = glidersim::tools::energy_search(&g, 0.0, tol, &opts).unwrap();
+    let sweep = glidersim::tools::sweep_with(&g, &glidersim::tools::SweepOptions::default(), &opts)
+        .unwrap();
+    let cliff = sweep.cliff.expect("the optimum stalls at 20 ft-lbf");
+    assert!(!found.stalled, "{found:?}");
+    assert!(
+        (found.cliff_ft_lbf - cliff.energy_ft_lbf).abs() <= tol + 1e-3,
+        "search cliff {} against the sweep's {}",
+        found.cliff_ft_lbf,
+        cliff.energy_ft_lbf
+    );
+    // Its best clean flight is within the golden-section tolerance's range loss of the
+    // sweep's refined best (range is flat near the optimum: a few feet).
+    assert!(
+        found.range_ft > sweep.best.range_ft - 10.0 && found.range_ft <= sweep.best.range_ft + 1e-6
+    );
+}

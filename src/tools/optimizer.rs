@@ -307,8 +307,8 @@ pub struct EnergyChoice {
 }
 
 /// The best launch energy below the stall cliff, backed off by `backoff` [ft-lbf]: the cliff by
-/// stepping down from 20 ft-lbf by 2 to the first energy that flies and bisecting on "stalled or
-/// not" above it (to `tol`), then a golden-section
+/// stepping down from 20 ft-lbf by 2 (and last to the lowest searched energy) to the first
+/// energy that flies and bisecting on "stalled or not" above it (to `tol`), then a golden-section
 /// search for the longest range on [top/2, top], top = (highest energy that flies) - backoff.
 /// The best non-stalling flight flown at or below top is returned (all flights stalled: the
 /// best of them). About 15 flights instead of a 60-flight sweep.
@@ -333,13 +333,19 @@ pub fn energy_search(
         // Slow launches can stall too (alpha rises as the glider sinks), so step down from
         // the top in 2 ft-lbf steps to the first energy that flies, then bisect the cliff.
         flying = f64::NAN;
+        // The last step is the lowest energy searched itself, so a glider whose whole clean
+        // band lies below the last 2 ft-lbf step (a light one: 1.0-1.68 ft-lbf) is found.
         let mut e = MAX_LAUNCH_ENERGY - 2.0;
-        while e >= MIN_SEARCH_ENERGY - 1e-12 {
-            if !fly(e, &mut seen)?.1 {
-                flying = e;
+        loop {
+            let at = e.max(MIN_SEARCH_ENERGY);
+            if !fly(at, &mut seen)?.1 {
+                flying = at;
                 break;
             }
-            hi = e;
+            hi = at;
+            if at <= MIN_SEARCH_ENERGY {
+                break;
+            }
             e -= 2.0;
         }
         if flying.is_finite() {

@@ -408,6 +408,28 @@ fn the_report_prints_the_librarys_results() {
     }
     // The baseline loops at the 20 ft-lbf rule maximum (README), the design does not.
     assert_eq!(row(flights, "stalled"), ["yes", "no"]);
+    // So the baseline is also flown at its sweep's robust energy: the range printed there is
+    // the library's flight at that energy, and it flies clean.
+    let opts = glidersim::FlightOptions::default();
+    let sw = glidersim::tools::sweep_with(
+        &gliders[0],
+        &glidersim::tools::SweepOptions::default(),
+        &opts,
+    )
+    .unwrap();
+    let e = sw.robust.energy_ft_lbf;
+    let (_, s) = glidersim::competition_flight(
+        &gliders[0],
+        glidersim::sim::resolve_energy(Some(e), &gliders[0]).unwrap(),
+        &opts,
+    )
+    .unwrap();
+    let text = read(dir, "report.md");
+    let sentence = format!(
+        "at the sweep's robust energy {e:.3} ft-lbf it flies {:.2} ft in {:.2} s without stalling",
+        s.range_ft, s.flight_time_s
+    );
+    assert!(!s.stalled && text.contains(&sentence), "{sentence}");
 
     // Mass properties of the design: the total against design::mass_properties, the parts
     // adding up to it (mass conservation, each weight printed to 1e-6 lbf); the course file's

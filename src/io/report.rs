@@ -1211,6 +1211,36 @@ fn flights(doc: &mut Doc, r: &Report) -> Result<()> {
                     samples: &c.samples,
                     ground_altitude_ft: g.glider.simulation.ground_altitude,
                 });
+                match &g.robust_flight {
+                    Some(Ok(rc)) => {
+                        doc.para(format!(
+                            "{}: at the sweep's robust energy {} ft-lbf it flies {} ft in {} s{} (drawn in the figures below too).",
+                            g.role.label(),
+                            fixed(rc.energy.energy, 3),
+                            fixed(rc.summary.range_ft, 2),
+                            fixed(rc.summary.flight_time_s, 2),
+                            if rc.summary.stalled || rc.looped {
+                                ", stalling or looping"
+                            } else {
+                                " without stalling"
+                            }
+                        ));
+                        runs.push(plot::TrajectoryRun {
+                            label: format!(
+                                "{} (robust {} ft-lbf)",
+                                legend(g),
+                                fixed(rc.energy.energy, 2)
+                            ),
+                            samples: &rc.samples,
+                            ground_altitude_ft: g.glider.simulation.ground_altitude,
+                        });
+                    }
+                    Some(Err(e)) => doc.para(format!(
+                        "{}: the flight at the sweep's robust energy failed: {e}",
+                        g.role.label()
+                    )),
+                    None => {}
+                }
             }
             Err(e) => doc.para(format!(
                 "{}: the competition flight failed: {e}",
@@ -1227,7 +1257,7 @@ fn flights(doc: &mut Doc, r: &Report) -> Result<()> {
             "top_view" => "Top view: crossrange against downrange".to_string(),
             other => format!("{} against time", other.replace('_', " ")),
         };
-        doc.figure(&file, svg, &format!("{what}, both competition flights"));
+        doc.figure(&file, svg, &format!("{what}, the competition flights"));
     }
     Ok(())
 }

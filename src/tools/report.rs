@@ -139,6 +139,9 @@ pub struct GliderData {
     pub modes: std::result::Result<ModalAnalysis, String>,
     pub flight: std::result::Result<CompetitionRun, String>,
     pub sweep: std::result::Result<Sweep, String>,
+    /// When the flight at the file's energy stalls or loops: the flight at the sweep's robust
+    /// energy (the longest clean one that keeps the margin below the cliff).
+    pub robust_flight: Option<std::result::Result<CompetitionRun, String>>,
 }
 
 /// The report's data: the baseline and the new glider.
@@ -201,9 +204,17 @@ pub fn gather_glider(file: &Path, role: Role, opts: &ReportOptions) -> Result<Gl
         },
     )?;
     let modes = linear::analyze(&glider, &ModesOptions::default()).map_err(|e| e.to_string());
-    let flight = competition_run(&glider, opts).map_err(|e| e.to_string());
+    let flight = competition_run(&glider, None, opts).map_err(|e| e.to_string());
     let sweep =
         competition::sweep_with(&glider, &opts.sweep, &opts.flight).map_err(|e| e.to_string());
+    let unclean = flight.as_ref().is_ok_and(|c| c.summary.stalled || c.looped);
+    let robust_flight = match (&sweep, unclean) {
+        (Ok(sw), true) => Some(
+            competition_run(&glider, Some(sw.robust.energy_ft_lbf), opts)
+                .map_err(|e| e.to_string()),
+        ),
+        _ => None,
+    };
     Ok(GliderData {
         role,
         file: file.to_path_buf(),
@@ -215,14 +226,21 @@ pub fn gather_glider(file: &Path, role: Role, opts: &ReportOptions) -> Result<Gl
         modes,
         flight,
         sweep,
+        robust_flight,
     })
 }
 
-fn competition_run(glider: &Glider, opts: &ReportOptions) -> Result<CompetitionRun> {
-    let energy = sim::resolve_energy(None, glider)?;
+/// The competition flight at `energy` (none: the file's, else the rule maximum).
+fn competition_run(
+    glider: &Glider,
+    energy: Option<f64>,
+    opts: &ReportOptions,
+) -> Result<CompetitionRun> {
+    let energy = sim::resolve_energy(energy, glider)?;
     let (flight, summary) = sim::competition_flight(glider, energy, &opts.flight)?;
     let samples = sim::sample(&flight, opts.sample_rate_hz)?;
-    let looped = competition::point(glider, energy.energy, &opts.flight)?.looped;
+    // The sweep's test (flew backwards at a step), on this flight rather than a second one.
+    let looped = flight.flew_backwards();
     Ok(CompetitionRun {
         energy,
         summary,

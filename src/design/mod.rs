@@ -22,7 +22,10 @@ pub use lifting_line::{
     WakeModel,
 };
 pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};
-pub use rules::{check_rules, planform_area, DesignRule, FOAM_SHEET_AREA, MAX_TUBE_LENGTH};
+pub use rules::{
+    check_rules, planform_area, structural_checks, DesignRule, StructuralCheck, FOAM_SHEET_AREA,
+    MAX_TUBE_LENGTH,
+};
 pub use steps::{
     bracketed_root, design_json, design_steps, tail_indices, StepResult, StepTargets, StepsReport,
 };

@@ -54,6 +54,73 @@ pub fn planform_area(s: &crate::design::geometry::Surface) -> f64 {
     }
 }
 
+/// Eq. 1 (I.B) for one main wing or horizontal tail, with its inputs:
+/// R_A = b^2/S <= 16 (t/c) sigma_max W_w / (21 W_f b gamma).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StructuralCheck {
+    pub surface: String,
+    /// Thinnest airfoil's t/c.
+    pub thickness: f64,
+    /// Foam maximum stress sigma_max [lbf/ft^2].
+    pub max_stress_lbf_ft2: f64,
+    /// Foam specific weight gamma [lbf/ft^3].
+    pub specific_weight_lbf_ft3: f64,
+    /// The surface's weight W_w [lbf].
+    pub surface_weight_lbf: f64,
+    /// Fuselage weight W_f, tube and ballast [lbf].
+    pub fuselage_weight_lbf: f64,
+    /// Span b, both halves [ft].
+    pub span_ft: f64,
+    /// R_A = b^2 / S.
+    pub aspect_ratio: f64,
+    /// The right-hand side of Eq. 1.
+    pub limit: f64,
+}
+
+impl StructuralCheck {
+    /// limit - R_A: positive inside.
+    pub fn margin(&self) -> f64 {
+        self.limit - self.aspect_ratio
+    }
+}
+
+/// Eq. 1 for the main wing and the horizontal stabilizer(s) (surfaces with two halves).
+pub fn structural_checks(d: &Design, mass: &AircraftMass) -> Vec<StructuralCheck> {
+    let fuselage = mass
+        .parts
+        .iter()
+        .filter(|p| p.name == "tube" || p.name == "ballast")
+        .map(|p| p.props.weight(G_STANDARD))
+        .sum::<f64>();
+    let mut out = Vec::new();
+    for (i, s) in d.surfaces.iter().enumerate() {
+        if !(s.is_main || s.side == Side::Both) {
+            continue;
+        }
+        let span = 2.0 * s.sections.iter().map(|x| x.span).sum::<f64>();
+        let aspect = span * span / planform_area(s);
+        let w_w = mass.parts[i].props.weight(G_STANDARD);
+        let t = s
+            .sections
+            .iter()
+            .map(|x| x.airfoil.data().thickness)
+            .fold(f64::INFINITY, f64::min);
+        out.push(StructuralCheck {
+            surface: s.name.clone(),
+            thickness: t,
+            max_stress_lbf_ft2: FOAM_MAX_STRESS,
+            specific_weight_lbf_ft3: FOAM_SPECIFIC_WEIGHT,
+            surface_weight_lbf: w_w,
+            fuselage_weight_lbf: fuselage,
+            span_ft: span,
+            aspect_ratio: aspect,
+            limit: 16.0 * t * FOAM_MAX_STRESS * w_w
+                / (21.0 * fuselage * span * FOAM_SPECIFIC_WEIGHT),
+        });
+    }
+    out
+}
+
 /// Every rule the design's geometry and materials decide.
 pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
     let mut out = Vec::new();
@@ -123,33 +190,15 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
             ),
         ));
     }
-    // Eq. 1 for the main wing and the horizontal stabilizer(s).
-    let fuselage = mass
-        .parts
-        .iter()
-        .filter(|p| p.name == "tube" || p.name == "ballast")
-        .map(|p| p.props.weight(G_STANDARD))
-        .sum::<f64>();
-    for (i, s) in d.surfaces.iter().enumerate() {
-        if !(s.is_main || s.side == Side::Both) {
-            continue;
-        }
-        let span = 2.0 * s.sections.iter().map(|x| x.span).sum::<f64>();
-        let area = planform_area(s);
-        let aspect = span * span / area;
-        let w_w = mass.parts[i].props.weight(G_STANDARD);
-        let t = s
-            .sections
-            .iter()
-            .map(|x| x.airfoil.data().thickness)
-            .fold(f64::INFINITY, f64::min);
-        let limit =
-            16.0 * t * FOAM_MAX_STRESS * w_w / (21.0 * fuselage * span * FOAM_SPECIFIC_WEIGHT);
+    for c in structural_checks(d, mass) {
         out.push(rule(
-            &format!("{}: aspect-ratio structural limit, Eq. 1 (I.B)", s.name),
-            limit - aspect,
+            &format!("{}: aspect-ratio structural limit, Eq. 1 (I.B)", c.surface),
+            c.limit - c.aspect_ratio,
             "",
-            format!("R_A {aspect:.3} against a limit of {limit:.3}"),
+            format!(
+                "R_A {:.3} against a limit of {:.3}",
+                c.aspect_ratio, c.limit
+            ),
         ));
     }
     out

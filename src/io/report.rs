@@ -654,8 +654,13 @@ fn structure(doc: &mut Doc, r: &Report) {
                     fixed(s.span_ft, 4),
                     fixed(s.aspect_ratio, 3),
                     fixed(s.limit, 3),
-                    fixed(s.margin, 3),
-                    if s.passed { "sound" } else { "too slender" }.into(),
+                    fixed(s.margin(), 3),
+                    if s.margin() >= 0.0 {
+                        "sound"
+                    } else {
+                        "too slender"
+                    }
+                    .into(),
                 ]
             })
             .collect();

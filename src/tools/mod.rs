@@ -26,5 +26,5 @@ pub use polar::{
 };
 pub use report::{
     build_report, gather_glider, CompetitionRun, DesignData, GliderData, PlanformArea, Report,
-    ReportOptions, Role, StructuralCheck,
+    ReportOptions, Role,
 };

@@ -70,32 +70,6 @@ pub struct PlanformArea {
     pub area_ft2: f64,
 }
 
-/// Handout Eq. 1 for one surface (report item 5):
-/// R_A <= 16 (t/c) sigma_max W_w / (21 W_f b gamma).
-#[derive(Debug, Clone, PartialEq)]
-pub struct StructuralCheck {
-    pub surface: String,
-    /// Thinnest airfoil's t/c.
-    pub thickness: f64,
-    /// Foam maximum stress sigma_max [lbf/ft^2].
-    pub max_stress_lbf_ft2: f64,
-    /// Foam specific weight gamma [lbf/ft^3].
-    pub specific_weight_lbf_ft3: f64,
-    /// The surface's weight W_w [lbf].
-    pub surface_weight_lbf: f64,
-    /// Fuselage weight W_f, tube and ballast [lbf].
-    pub fuselage_weight_lbf: f64,
-    /// Span b [ft].
-    pub span_ft: f64,
-    /// b^2 / S.
-    pub aspect_ratio: f64,
-    /// The right-hand side of Eq. 1: the rule's margin plus the aspect ratio.
-    pub limit: f64,
-    /// `design::check_rules`' margin (limit - R_A).
-    pub margin: f64,
-    pub passed: bool,
-}
-
 /// What a design file adds: geometry, parts, areas, rules (report items 2-5).
 #[derive(Debug, Clone)]
 pub struct DesignData {
@@ -105,7 +79,7 @@ pub struct DesignData {
     pub planform: Vec<PlanformArea>,
     /// Sum of the planform areas [ft^2] against [`design::FOAM_SHEET_AREA`].
     pub total_area_ft2: f64,
-    pub structural: Vec<StructuralCheck>,
+    pub structural: Vec<design::StructuralCheck>,
     /// Tube and ballast [lbf].
     pub fuselage_weight_lbf: f64,
 }
@@ -170,15 +144,18 @@ pub fn build_report(baseline: &Path, new_glider: &Path, opts: &ReportOptions) ->
 
 /// The data of one file.
 pub fn gather_glider(file: &Path, role: Role, opts: &ReportOptions) -> Result<GliderData> {
-    let glider = design::load_any(file)?;
+    // One read and, for a design file, one derivation: its course JSON is the glider.
     let text = std::fs::read_to_string(file).map_err(|source| Error::Io {
         file: file.to_path_buf(),
         source,
     })?;
-    let design = if design::is_design(&text) {
-        Some(design_data(design::parse_design(&text, file)?)?)
+    let (glider, design) = if design::is_design(&text) {
+        let d = design::parse_design(&text, file)?;
+        let derived = design::derive(&d)?;
+        let glider = crate::model::parse(&derived.course_json.to_string(), file)?;
+        (glider, Some(design_data(d, derived)?))
     } else {
-        None
+        (crate::model::parse(&text, file)?, None)
     };
     let density = linear::analysis_density(&glider, None)?;
     let altitude = glider.simulation.ground_altitude + sim::PLATFORM_HEIGHT;
@@ -249,61 +226,33 @@ fn competition_run(
     })
 }
 
-fn design_data(d: Design) -> Result<DesignData> {
-    let derived = design::derive(&d)?;
+/// What a design file adds, from its derivation (`derived`, done once by the caller).
+fn design_data(d: Design, derived: DesignReport) -> Result<DesignData> {
+    let structural = design::structural_checks(&d, &design::mass_properties(&d)?);
     let fuselage_weight_lbf = derived
         .parts
         .iter()
         .filter(|p| p.name == "tube" || p.name == "ballast")
         .map(|p| p.weight_lbf)
         .sum();
-    let span = |s: &design::Surface| {
-        let half: f64 = s.sections.iter().map(|x| x.span).sum();
-        if s.side == Side::Both {
-            2.0 * half
-        } else {
-            half
-        }
-    };
     let planform: Vec<PlanformArea> = d
         .surfaces
         .iter()
-        .map(|s| PlanformArea {
-            surface: s.name.clone(),
-            both_sides: s.side == Side::Both,
-            span_ft: span(s),
-            area_ft2: design::planform_area(s),
+        .map(|s| {
+            let half: f64 = s.sections.iter().map(|x| x.span).sum();
+            PlanformArea {
+                surface: s.name.clone(),
+                both_sides: s.side == Side::Both,
+                span_ft: if s.side == Side::Both {
+                    2.0 * half
+                } else {
+                    half
+                },
+                area_ft2: design::planform_area(s),
+            }
         })
         .collect();
     let total_area_ft2 = planform.iter().map(|p| p.area_ft2).sum();
-    // Eq. 1 is one rule per main wing or horizontal tail, named after the surface.
-    let mut structural = Vec::new();
-    for (i, s) in d.surfaces.iter().enumerate() {
-        let name = format!("{}: aspect-ratio structural limit", s.name);
-        let Some(rule) = derived.rules.iter().find(|r| r.rule.starts_with(&name)) else {
-            continue;
-        };
-        let area = design::planform_area(s);
-        let b = span(s);
-        let aspect_ratio = b * b / area;
-        structural.push(StructuralCheck {
-            surface: s.name.clone(),
-            thickness: s
-                .sections
-                .iter()
-                .map(|x| x.airfoil.data().thickness)
-                .fold(f64::INFINITY, f64::min),
-            max_stress_lbf_ft2: crate::design::rules::FOAM_MAX_STRESS,
-            specific_weight_lbf_ft3: crate::design::rules::FOAM_SPECIFIC_WEIGHT,
-            surface_weight_lbf: derived.parts[i].weight_lbf,
-            fuselage_weight_lbf,
-            span_ft: b,
-            aspect_ratio,
-            limit: aspect_ratio + rule.margin,
-            margin: rule.margin,
-            passed: rule.passed,
-        });
-    }
     Ok(DesignData {
         design: d,
         derived,

@@ -6,8 +6,7 @@
 use std::path::Path;
 
 use glidersim::sim::FlightOptions;
-use glidersim::sim::Method;
-use glidersim::tools::{flight_at, gust_flight, montecarlo, run_seed, sweep, MONTECARLO_TOLERANCE};
+use glidersim::tools::{flight_at, gust_flight, montecarlo, run_seed, sweep, MONTECARLO_METHOD};
 
 fn main() {
     divan::main();
@@ -24,10 +23,7 @@ fn scenario(name: &str) -> glidersim::model::Glider {
 
 fn mc_opts() -> FlightOptions {
     FlightOptions {
-        method: Method::Dop853 {
-            rtol: MONTECARLO_TOLERANCE,
-            atol: MONTECARLO_TOLERANCE,
-        },
+        method: MONTECARLO_METHOD,
         ..Default::default()
     }
 }

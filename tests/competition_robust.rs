@@ -3,10 +3,10 @@
 
 mod common;
 
-use glidersim::sim::{FlightOptions, Method};
+use glidersim::sim::FlightOptions;
 use glidersim::tools::{
     self, flight_at, gust_flight, montecarlo, point, run_seed, sweep_with, Margin, SweepOptions,
-    MONTECARLO_TOLERANCE,
+    MONTECARLO_METHOD,
 };
 use serde_json::Value;
 
@@ -16,10 +16,7 @@ fn scenario(name: &str) -> std::path::PathBuf {
 
 fn mc_opts() -> FlightOptions {
     FlightOptions {
-        method: Method::Dop853 {
-            rtol: MONTECARLO_TOLERANCE,
-            atol: MONTECARLO_TOLERANCE,
-        },
+        method: MONTECARLO_METHOD,
         ..Default::default()
     }
 }

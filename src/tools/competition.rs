@@ -960,6 +960,12 @@ pub const SPIRAL_BANK_LIMIT_DEG: f64 = 60.0;
 /// 1e-6 (whose worst flight is 0.42 ft off); `--rtol` sets it per run.
 pub const MONTECARLO_TOLERANCE: f64 = 1e-5;
 
+/// The Monte Carlo's integration: Dop853 at [`MONTECARLO_TOLERANCE`] (rtol = atol).
+pub const MONTECARLO_METHOD: Method = Method::Dop853 {
+    rtol: MONTECARLO_TOLERANCE,
+    atol: MONTECARLO_TOLERANCE,
+};
+
 /// First horizon of a flight's gust field [s]: the field is drawn this far, and four times as
 /// far again whenever a flight is still airborne at the horizon (then flown again from the
 /// launch with the longer field, which starts with the same events), up to the time limit.

@@ -12,7 +12,7 @@ pub use competition::{
     percentile, point, rule_checks, run_seed, score, score_csv, sweep, sweep_with, Cliff, Entry,
     GustCriterion, GustyBest, Margin, MonteCarlo, RuleCheck, Run, RunFailure, Stats, Status, Sweep,
     SweepFailure, SweepOptions, SweepPoint, GUST_HORIZON, MAX_SWEEP_POINTS, MAX_THREADS_PER_CORE,
-    MIN_SWEEP_TOLERANCE, MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG,
+    MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD, MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG,
 };
 pub use optimizer::{
     better, differential_evolution, energy_search, evaluate_for_report, history_csv, optimize,

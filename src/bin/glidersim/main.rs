@@ -168,10 +168,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     percentile: p,
                     runs: robust_runs,
                     seed,
-                    method: Method::Dop853 {
-                        rtol: tools::MONTECARLO_TOLERANCE,
-                        atol: tools::MONTECARLO_TOLERANCE,
-                    },
+                    method: tools::MONTECARLO_METHOD,
                 }),
             },
             plot,

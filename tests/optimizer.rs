@@ -265,8 +265,8 @@ fn the_optimum_satisfies_every_rule_and_beats_its_start() {
 
 #[test]
 fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
-    // The baseline design has Cn_beta 0.077 (lifting line, README); a floor of 0.09 rules
-    // the baseline itself out, and the optimum must meet it when re-derived independently.
+    // The baseline design has Cn_beta 0.077 (lifting line, README): a floor of 0.09 rules
+    // the baseline itself out, with the margin reported.
     let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
     let mut opts = OptimizeOptions {
         objective: Objective::Range,
@@ -289,12 +289,18 @@ fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
     };
     let (base_value, base_margin) = floor(&r.baseline);
     assert!(base_value < 0.09 && base_margin < 0.0 && !r.baseline.feasible);
-    if r.optimum.feasible {
-        let optimum = parse_design(&r.design_json.to_string(), "o.json".as_ref()).unwrap();
-        // 20 elements here against the search's 10: the derivative moves by about 1%.
-        let cn_beta = derive(&optimum).unwrap().derivatives.cn_beta;
-        assert!(cn_beta >= 0.09 * 0.98, "Cn_beta {cn_beta}");
-    }
+    // A floor the short search can meet (the baseline's 0.077 is above it): its optimum is
+    // feasible, and re-derived independently it meets the floor.
+    let mut met = opts.clone();
+    met.stability.cn_beta_min = 0.05;
+    let r2 = optimize(&d, &met, &|| {}).unwrap();
+    assert!(r2.optimum.feasible);
+    let optimum = parse_design(&r2.design_json.to_string(), "o.json".as_ref()).unwrap();
+    // 20 elements here against the search's 10: the derivative moves by about 1%.
+    let cn_beta = derive(&optimum).unwrap().derivatives.cn_beta;
+    assert!(cn_beta >= 0.05 * 0.98, "Cn_beta {cn_beta}");
+    let (value, margin) = floor(&r2.optimum);
+    assert!(margin >= 0.0 && (margin - (value - 0.05)).abs() < 1e-12);
     for (field, value) in [("cn", f64::NAN), ("max", 0.01), ("spiral", 0.0)] {
         let mut bad = opts.clone();
         match field {

@@ -150,17 +150,11 @@ fn run_bounded(args: &[&str], seconds: u64, memory_kb: u64) -> (bool, bool, Stri
     }
 }
 
-fn temp(tag: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("glidersim-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 /// Hostile numbers are refused quickly and within a modest memory limit (2 GB of address
 /// space: a normal run needs about 200 MB), with the flag or file and the reason.
 #[test]
 fn hostile_numbers_are_bounded_in_time_and_memory() {
-    let dir = temp("bounded");
+    let dir = common::temp_dir("bounded");
     let baseline = common::repo().join("scenarios/baseline.json");
     let b = baseline.to_str().unwrap();
     let tiny = dir.join("tiny-wing.json");
@@ -268,7 +262,7 @@ fn loose_tolerances_are_refused() {
 /// initial state keeps the file's limit.
 #[test]
 fn scored_flights_run_to_touchdown_past_the_files_total_time() {
-    let dir = temp("total-time");
+    let dir = common::temp_dir("total-time");
     let f = dir.join("short-total.json");
     std::fs::write(
         &f,
@@ -309,7 +303,7 @@ fn polar_options_that_leave_nothing_to_fit_are_refused() {
 /// exit non-zero naming the bad file.
 #[test]
 fn one_bad_file_does_not_hide_the_good_ones() {
-    let dir = temp("mixed");
+    let dir = common::temp_dir("mixed");
     let bad = dir.join("bad.json");
     std::fs::write(
         &bad,
@@ -373,7 +367,7 @@ fn max_alpha_is_the_largest_magnitude() {
 /// its range negative and the reason, instead of by |range|.
 #[test]
 fn a_backwards_flight_scores_below_the_forward_ones() {
-    let dir = temp("backwards");
+    let dir = common::temp_dir("backwards");
     // Strongly unstable in pitch and nose-down: it pitches over and flies backwards.
     let back = edited(|v| {
         v["aerodynamics"]["Cm"]["alpha"] = json!(2.0);

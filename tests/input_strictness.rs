@@ -4,7 +4,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use serde_json::{json, Value};
@@ -27,12 +27,6 @@ fn run(args: &[&str]) -> Run {
     }
 }
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("glidersim-strict-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 fn baseline_text() -> String {
     std::fs::read_to_string(common::repo().join("scenarios/baseline.json")).unwrap()
 }
@@ -53,7 +47,7 @@ fn range(path: &Path) -> f64 {
 
 #[test]
 fn malformed_files_are_refused_naming_file_field_and_reason() {
-    let dir = temp_dir("refused");
+    let dir = common::temp_dir("refused");
     let base = baseline_text();
     let trimmed = base.trim_end();
     let cases: Vec<(&str, String, &str, &[&str])> = vec![
@@ -205,7 +199,7 @@ fn the_bounds_themselves_are_accepted() {
 /// At 1e6 ft the density was NaN and the flight failed with "step size underflow".
 #[test]
 fn a_flight_from_the_highest_ground_accepted_is_a_projectile() {
-    let dir = temp_dir("ceiling");
+    let dir = common::temp_dir("ceiling");
     let path = dir.join("ceiling.json");
     std::fs::write(
         &path,
@@ -229,7 +223,7 @@ fn a_flight_from_the_highest_ground_accepted_is_a_projectile() {
 /// The same bytes with and without a UTF-8 byte-order mark fly the same range.
 #[test]
 fn a_byte_order_mark_is_skipped() {
-    let dir = temp_dir("bom");
+    let dir = common::temp_dir("bom");
     let plain = dir.join("plain.json");
     let bom = dir.join("bom.json");
     let text = baseline_text();
@@ -259,7 +253,7 @@ fn a_byte_order_mark_is_skipped() {
 /// without the key (it is ignored, never guessed), and the exit is success.
 #[test]
 fn unknown_keys_in_known_blocks_warn_with_the_closest_key() {
-    let dir = temp_dir("warn");
+    let dir = common::temp_dir("warn");
     let rename = |block: &'static [&'static str], from: &'static str, to: &'static str| {
         move |v: &mut Value| {
             let mut node = &mut *v;

@@ -11,12 +11,6 @@ use glidersim::sim::{fly, FlightOptions};
 use glidersim::sim::{idx, initial_state, State};
 use glidersim::sim::{integrate, Method, Never};
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("glidersim-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn flight(method: Method) -> (glidersim::model::Glider, glidersim::sim::Flight) {
     let g = common::glider(&common::baseline_value());
     let start = competition_start(&g, launch_airspeed(6.0, g.mass.weight, 32.174));
@@ -57,7 +51,7 @@ fn messages(path: &PathBuf) -> Vec<(String, String, u64, serde_json::Value)> {
 #[test]
 fn mcap_reads_back_with_the_right_channels_counts_times_and_values() {
     // RK4 at dt = 0.01 s and a 100 Hz log: every sample but touchdown is a step end.
-    let dir = temp_dir("mcap");
+    let dir = common::temp_dir("mcap");
     let (g, f) = flight(Method::Rk4 { dt: 0.01 });
     let summary = f.summary(&g, None);
     let req = LogRequest {
@@ -138,7 +132,7 @@ fn stamp_seconds(t: &serde_json::Value) -> f64 {
 #[test]
 fn mcap_scene_and_log_channels_match_the_flight() {
     // RK4 at dt = 0.01 s and a 100 Hz log, so the sample count is known in closed form.
-    let dir = temp_dir("scene");
+    let dir = common::temp_dir("scene");
     let v = common::baseline_value();
     let (g, f) = flight(Method::Rk4 { dt: 0.01 });
     let summary = f.summary(&g, None);
@@ -252,7 +246,7 @@ fn mcap_scene_and_log_channels_match_the_flight() {
 fn adaptive_samples_are_the_solution_at_their_times() {
     // Samples between Dop853 steps are the method advanced from the step before: compare
     // with an independent integration from launch straight to each time, at tight tolerance.
-    let dir = temp_dir("adaptive");
+    let dir = common::temp_dir("adaptive");
     let m = Method::Dop853 {
         rtol: 1e-11,
         atol: 1e-11,
@@ -314,7 +308,7 @@ fn glidersim() -> Command {
 fn an_unwritable_output_path_fails_before_flying() {
     let baseline = common::repo().join("scenarios/baseline.json");
     // A folder that cannot exist: its parent is a regular file (root may create any other).
-    let dir = temp_dir("unwritable");
+    let dir = common::temp_dir("unwritable");
     let blocker = dir.join("not-a-folder");
     std::fs::write(&blocker, b"x").unwrap();
     let target = blocker.join("x.mcap");
@@ -340,7 +334,7 @@ fn an_unwritable_output_path_fails_before_flying() {
 
 #[test]
 fn a_missing_output_folder_is_created() {
-    let dir = temp_dir("created");
+    let dir = common::temp_dir("created");
     let target = dir.join("new/deeper/flight.mcap");
     let baseline = common::repo().join("scenarios/baseline.json");
     let out = glidersim()
@@ -364,7 +358,7 @@ fn a_missing_output_folder_is_created() {
 
 #[test]
 fn killing_a_run_mid_write_leaves_no_file_under_the_final_name() {
-    let dir = temp_dir("kill");
+    let dir = common::temp_dir("kill");
     let path = dir.join("big.mcap");
     let baseline = common::repo().join("scenarios/baseline.json");
     // A 6 ft-lbf flight lasts about 83 s: at 5 kHz that is 400,000 samples, so the MCAP
@@ -401,7 +395,7 @@ fn killing_a_run_mid_write_leaves_no_file_under_the_final_name() {
 
 #[test]
 fn a_failed_write_leaves_neither_the_file_nor_its_temporary() {
-    let dir = temp_dir("fail");
+    let dir = common::temp_dir("fail");
     let path = dir.join("x.svg");
     std::fs::write(&path, b"the previous, complete file").unwrap();
     let e = glidersim::io::write_via_temp(&path, |tmp| {
@@ -421,7 +415,7 @@ fn a_failed_write_leaves_neither_the_file_nor_its_temporary() {
 #[cfg(feature = "rerun")]
 #[test]
 fn rrd_is_written_atomically_beside_the_mcap() {
-    let dir = temp_dir("rrd");
+    let dir = common::temp_dir("rrd");
     let (g, f) = flight(Method::Dop853 {
         rtol: 1e-9,
         atol: 1e-9,
@@ -462,7 +456,7 @@ fn rrd_messages(path: &std::path::Path) -> Vec<rerun::log::LogMsg> {
 fn rrd_carries_the_blueprint_and_the_flight_properties() {
     use rerun::log::{Chunk, LogMsg};
     use rerun::StoreKind;
-    let dir = temp_dir("blueprint");
+    let dir = common::temp_dir("blueprint");
     let (g, f) = flight(Method::Dop853 {
         rtol: 1e-9,
         atol: 1e-9,

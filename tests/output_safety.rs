@@ -9,13 +9,6 @@ use std::process::{Command, Output};
 
 const OLD: &[u8] = b"the previous, complete file: must survive a refused or failed run\n";
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("glidersim-os-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 /// A copy of the baseline glider in `dir`, so that overwriting it would show.
 fn glider_in(dir: &Path) -> (PathBuf, Vec<u8>) {
     let bytes = std::fs::read(common::repo().join("scenarios/baseline.json")).unwrap();
@@ -64,7 +57,7 @@ fn temporary_of(dir: &Path, pid: u32) -> Option<PathBuf> {
 #[test]
 fn a_device_node_is_refused_and_left_as_it_is() {
     use std::os::unix::fs::FileTypeExt;
-    let dir = temp_dir("device");
+    let dir = common::temp_dir("device");
     let (g, _) = glider_in(&dir);
     let node = dir.join("null");
     // The /dev/null device (char 1:3) as root; a FIFO, also not a regular file, otherwise.
@@ -92,7 +85,7 @@ fn a_device_node_is_refused_and_left_as_it_is() {
 
 #[test]
 fn a_directory_target_fails_before_flying_and_the_other_output_is_kept() {
-    let dir = temp_dir("directory");
+    let dir = common::temp_dir("directory");
     let (g, _) = glider_in(&dir);
     std::fs::write(dir.join("a.mcap"), OLD).unwrap();
     std::fs::create_dir(dir.join("b.rrd")).unwrap();
@@ -121,7 +114,7 @@ fn a_directory_target_fails_before_flying_and_the_other_output_is_kept() {
 
 #[test]
 fn a_symbolic_link_is_refused_and_neither_it_nor_its_target_changes() {
-    let dir = temp_dir("symlink");
+    let dir = common::temp_dir("symlink");
     let (g, _) = glider_in(&dir);
     std::fs::write(dir.join("real.mcap"), OLD).unwrap();
     std::os::unix::fs::symlink("real.mcap", dir.join("link.mcap")).unwrap();
@@ -137,7 +130,7 @@ fn a_symbolic_link_is_refused_and_neither_it_nor_its_target_changes() {
 
 #[test]
 fn an_output_that_is_an_input_is_refused_in_every_command() {
-    let dir = temp_dir("input");
+    let dir = common::temp_dir("input");
     let (_, glider) = glider_in(&dir);
     std::fs::create_dir(dir.join("sub")).unwrap();
     let design = std::fs::read(common::repo().join("scenarios/baseline-design.json")).unwrap();
@@ -208,7 +201,7 @@ fn an_output_that_is_an_input_is_refused_in_every_command() {
 
 #[test]
 fn two_outputs_on_one_file_are_refused() {
-    let dir = temp_dir("twice");
+    let dir = common::temp_dir("twice");
     let (g, _) = glider_in(&dir);
     std::fs::write(dir.join("x"), OLD).unwrap();
     let out = glidersim(
@@ -224,7 +217,7 @@ fn two_outputs_on_one_file_are_refused() {
 
 #[test]
 fn crosscheck_writes_every_plot_or_none() {
-    let dir = temp_dir("crosscheck");
+    let dir = common::temp_dir("crosscheck");
     let (g, _) = glider_in(&dir);
     // A first run names the plots; then one of them becomes a folder.
     let out = glidersim(
@@ -258,7 +251,7 @@ fn crosscheck_writes_every_plot_or_none() {
 
 #[test]
 fn a_failed_write_in_a_batch_leaves_every_previous_file() {
-    let dir = temp_dir("batch");
+    let dir = common::temp_dir("batch");
     let (a, b) = (dir.join("a.svg"), dir.join("b.svg"));
     std::fs::write(&a, OLD).unwrap();
     let mut batch = glidersim::io::OutputBatch::new();
@@ -276,7 +269,7 @@ fn a_failed_write_in_a_batch_leaves_every_previous_file() {
 
 #[test]
 fn a_failed_rename_undoes_the_renames_already_done() {
-    let dir = temp_dir("rollback");
+    let dir = common::temp_dir("rollback");
     let (a, b, c) = (dir.join("a.svg"), dir.join("b.svg"), dir.join("c.svg"));
     std::fs::write(&a, OLD).unwrap();
     let mut batch = glidersim::io::OutputBatch::new();
@@ -297,7 +290,7 @@ fn a_failed_rename_undoes_the_renames_already_done() {
 
 /// Start a long logging flight, wait until its temporary holds data, send `signal`.
 fn interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>) {
-    let dir = temp_dir(tag);
+    let dir = common::temp_dir(tag);
     glider_in(&dir);
     let path = dir.join("big.mcap");
     if let Some(bytes) = previous {
@@ -353,7 +346,7 @@ fn sigint_mid_write_removes_the_temporary_and_keeps_the_previous_file() {
 
 #[test]
 fn stale_temporaries_of_a_target_are_removed_on_its_next_write() {
-    let dir = temp_dir("stale");
+    let dir = common::temp_dir("stale");
     // A pid that has just exited (and been reaped) is not running.
     let mut done = Command::new("true").spawn().unwrap();
     let dead = done.id();
@@ -381,7 +374,7 @@ fn stale_temporaries_of_a_target_are_removed_on_its_next_write() {
 
 #[test]
 fn a_250_character_file_name_is_written() {
-    let dir = temp_dir("long");
+    let dir = common::temp_dir("long");
     let (g, _) = glider_in(&dir);
     let name = format!("{}.mcap", "n".repeat(245));
     assert_eq!(name.len(), 250);

@@ -41,13 +41,6 @@ const SECTIONS: [&str; 15] = [
     "Energy sweep",
 ];
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("glidersim-report-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 /// The report of the shipped pair, gathered and written once for the tests of this file.
 fn shared() -> &'static (Report, PathBuf) {
     static CELL: OnceLock<(Report, PathBuf)> = OnceLock::new();
@@ -55,7 +48,7 @@ fn shared() -> &'static (Report, PathBuf) {
         let repo = common::repo();
         let (b, d) = (repo.join(BASELINE), repo.join(DESIGN));
         let r = tools::build_report(&b, &d, &ReportOptions::default()).unwrap();
-        let dir = temp_dir("library").join("out");
+        let dir = common::temp_dir("library").join("out");
         let written = glidersim::io::write_report(&r, &dir, &[&b, &d]).unwrap();
         assert_eq!(written[0], dir.join("report.md"));
         assert_eq!(written[1], dir.join("report.html"));
@@ -707,7 +700,7 @@ fn the_command_writes_the_report_and_replaces_only_its_own_files() {
             .output()
             .unwrap()
     };
-    let root = temp_dir("cli");
+    let root = common::temp_dir("cli");
 
     // A new folder (created), then the same folder again: the second run replaces the first
     // run's files, byte for byte the same (the analyses are deterministic).

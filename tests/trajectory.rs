@@ -8,13 +8,6 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("glidersim-traj-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn glidersim(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_glidersim"))
         .args(args)
@@ -82,7 +75,7 @@ const FIELDS: [(&str, &[&str]); 24] = [
 
 #[test]
 fn csv_holds_the_mcap_samples_of_the_same_flight_bit_for_bit() {
-    let dir = temp_dir("mcap");
+    let dir = common::temp_dir("mcap");
     let (csv, mcap) = (dir.join("flight.csv"), dir.join("flight.mcap"));
     // The 20 ft-lbf loop (stall, negative velocities and rates, large angles) at 40 Hz.
     ok(&[
@@ -139,7 +132,7 @@ fn body_to_earth(phi: f64, theta: f64, psi: f64) -> [[f64; 3]; 3] {
 
 #[test]
 fn wind_columns_are_the_gust_field_and_ground_minus_air_velocity() {
-    let dir = temp_dir("gusts");
+    let dir = common::temp_dir("gusts");
     let csv = dir.join("gusty.csv");
     let seed = 5u64;
     ok(&[
@@ -218,7 +211,7 @@ fn wind_columns_are_the_gust_field_and_ground_minus_air_velocity() {
 
 #[test]
 fn two_files_and_two_energies_give_labelled_series_csvs_and_a_json_array() {
-    let dir = temp_dir("several");
+    let dir = common::temp_dir("several");
     let design = dir.join("design.json");
     std::fs::copy(common::repo().join("scenarios/optimized.json"), &design).unwrap();
     let csv = dir.join("t.csv");
@@ -333,7 +326,7 @@ fn one_flight_keeps_its_json_object_and_text_and_says_what_to_do_after_a_stall()
 #[test]
 fn several_flights_refuse_one_log_path_and_write_one_log_each_with_log() {
     let b = baseline();
-    let dir = temp_dir("logs");
+    let dir = common::temp_dir("logs");
     let out = glidersim(&[
         "fly",
         &b,

@@ -15,6 +15,14 @@ pub fn nesc_dir() -> PathBuf {
     repo().join("tests/data/nesc")
 }
 
+/// A fresh, empty scratch folder `glidersim-TAG-PID` in the system's temporary folder.
+pub fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("glidersim-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
 /// Run the glidersim binary, require success, and parse its standard output as JSON.
 pub fn run_json(args: &[&str]) -> Value {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_glidersim"))

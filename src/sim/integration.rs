@@ -468,8 +468,9 @@ impl Event for Never {
     }
 }
 
-/// Bridges our right-hand side and event into `ode_solvers`' `System`: records every
-/// accepted step and stops at the first step whose end is past the event.
+/// Bridges our right-hand side and event into the adaptive integrators (`ode_solvers`'
+/// `System` for Dopri5, [`Recorder::accept`] for our Dop853): records every accepted step
+/// and stops at the first step whose end is past the event.
 struct Recorder<'a, F, E> {
     f: &'a F,
     event: &'a E,
@@ -483,12 +484,13 @@ struct Recorder<'a, F, E> {
     window: (f64, f64),
 }
 
-/// The state handed to `ode_solvers`: ours plus time as a 14th component with t' = 1.
+/// The state handed to `ode_solvers` (only its Dopri5 now): ours plus time as a 14th
+/// component with t' = 1.
 ///
-/// ode_solvers 0.6.2's Dop853 tableau has c12 = 0 instead of 1, so it evaluates its 12th
-/// stage at the wrong time: harmless for an autonomous system, wrong (and a flood of tiny
-/// steps) for one that depends on t, such as a flight through gusts. Carrying t in the state
-/// makes the system autonomous for the solver, so its own time argument is never used.
+/// It was introduced because ode_solvers 0.6.2's Dop853 tableau has c12 = 0 instead of 1
+/// (its 12th stage at the wrong time in a flight through gusts); Dop853 is now our own
+/// (`dop853.rs`), which needs none of this. Dopri5 keeps it so that its steps, whose error
+/// norm counts the 14th component, stay those of the published figures.
 type Augmented = nalgebra::SVector<f64, 14>;
 
 fn augment(y: &State, t: f64) -> Augmented {

@@ -9,7 +9,8 @@
 //! stage loop looked every coefficient up through a match and built nalgebra temporaries: 12%
 //! of a gusty Monte Carlo flight; and whose 12th stage sits at c12 = 0 instead of 1, which we
 //! had to work around by carrying time in the state. Same algorithm and controller, so the
-//! same steps to rounding (tests in `integration.rs` check order and event location).
+//! same steps to rounding (the tableau's order is tested below; `integration.rs` tests event
+//! location and time-dependent systems).
 
 #![allow(clippy::excessive_precision)] // the tableau as published (Hairer), digits beyond f64 included
 
@@ -407,4 +408,44 @@ fn initial_step(
         (0.01 / d1.sqrt().max(d2)).powf(0.125)
     };
     (100.0 * h0).min(h1.min(h_max))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One step of y' = (y, cos t) from t = 0.3 over h, accepted at a loose tolerance: the
+    /// local errors of y = e^t and of sin t.
+    fn one_step_errors(h: f64) -> (f64, f64) {
+        let mut f = |t: f64, y: &State| {
+            let mut d = State::zeros();
+            d[0] = y[0];
+            d[1] = t.cos();
+            d
+        };
+        let t0: f64 = 0.3;
+        let mut y0 = State::zeros();
+        y0[0] = t0.exp();
+        y0[1] = t0.sin();
+        let mut end = (0.0, State::zeros());
+        let stats = integrate(&mut f, t0, t0 + h, y0, 1.0, 1.0, h, 10, &mut |t, y| {
+            end = (t, *y);
+            false
+        })
+        .unwrap();
+        assert_eq!(stats.accepted, 1);
+        let (t, y) = end;
+        ((y[0] - t.exp()).abs(), (y[1] - t.sin()).abs())
+    }
+
+    #[test]
+    fn the_tableau_has_order_eight() {
+        // Local error O(h^9): halving h divides it by 2^9 = 512 (the e^t and the explicit
+        // time dependence through the stage times c_i).
+        let (a1, b1) = one_step_errors(0.8);
+        let (a2, b2) = one_step_errors(0.4);
+        for (name, ratio) in [("exp", a1 / a2), ("sin", b1 / b2)] {
+            assert!((350.0..800.0).contains(&ratio), "{name}: ratio {ratio}");
+        }
+    }
 }

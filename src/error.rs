@@ -34,7 +34,7 @@ pub enum Error {
         allowed: String,
     },
     /// An output file could not be written.
-    #[error("{file}: cannot write: {reason}")]
+    #[error("cannot write {file}: {reason}")]
     Write { file: PathBuf, reason: String },
     /// The state became non-finite during a flight.
     #[error("flight diverged at t = {time:.6} s: {what}")]
@@ -45,6 +45,14 @@ pub enum Error {
     /// The integrator gave up.
     #[error("integrator failed: {0}")]
     Integrator(String),
+    /// An output of a command cannot be written: which output, then why. The faces name
+    /// the role in their own spelling (a flag, a keyword).
+    #[error("{source}")]
+    Output {
+        role: OutputRole,
+        #[source]
+        source: Box<Error>,
+    },
     /// A flight of a glider file failed: which file and which flight, then why.
     #[error("{file}: {flight}: {source}")]
     Flight {
@@ -54,6 +62,35 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
+}
+
+/// What an output file of a command is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum OutputRole {
+    /// A flight's trajectory table.
+    TrajectoryCsv,
+    /// A folder of figures.
+    FigureFolder,
+    /// One figure.
+    Figure,
+    /// The logs/ folder of `--log`.
+    LogFolder,
+    /// An MCAP log at a given path.
+    Mcap,
+    /// A rerun log at a given path.
+    Rrd,
+    /// A course JSON file.
+    CourseFile,
+    /// A design file.
+    DesignFile,
+    /// A design file placed by the design steps.
+    PlacedDesign,
+    /// The optimizer's history table.
+    History,
+    /// The folder of a report.
+    ReportFolder,
+    /// A man page.
+    ManPage,
 }
 
 /// A run option of the library, by the physical quantity or setting it is.
@@ -105,6 +142,26 @@ pub enum Parameter {
     SpiralDoublingMin,
     /// Smallest yaw stability Cn_beta of the optimizer's stability constraints [1/rad].
     CnBetaMin,
+    /// Bank angle past which a gusty flight counts as spiralled [deg].
+    BankLimit,
+    /// Candidates per generation of the optimizer.
+    Population,
+    /// Generations of the optimizer.
+    Generations,
+    /// Candidates of a whole search: population x (generations + 1).
+    Candidates,
+    /// Energy back-off below the stall cliff [ft-lbf].
+    Backoff,
+    /// Gust flights per optimizer candidate.
+    GustRuns,
+    /// Lifting-line elements per semispan.
+    Elements,
+    /// Static-margin target of the design steps.
+    TargetMargin,
+    /// Cn_beta target of the design steps [1/rad].
+    TargetCnBeta,
+    /// Cl_beta target of the design steps [1/rad].
+    TargetClBeta,
 }
 
 impl std::fmt::Display for Parameter {
@@ -133,6 +190,16 @@ impl std::fmt::Display for Parameter {
             Parameter::StaticMarginMax => "largest static margin",
             Parameter::SpiralDoublingMin => "shortest spiral doubling time [s]",
             Parameter::CnBetaMin => "smallest Cn_beta [1/rad]",
+            Parameter::BankLimit => "spiral bank limit [deg]",
+            Parameter::Population => "population",
+            Parameter::Generations => "generations",
+            Parameter::Candidates => "candidates (population x (generations + 1))",
+            Parameter::Backoff => "energy back-off [ft-lbf]",
+            Parameter::GustRuns => "gust flights per candidate",
+            Parameter::Elements => "elements per semispan",
+            Parameter::TargetMargin => "static-margin target",
+            Parameter::TargetCnBeta => "Cn_beta target [1/rad]",
+            Parameter::TargetClBeta => "Cl_beta target [1/rad]",
         })
     }
 }

@@ -30,7 +30,9 @@
 //! ```
 
 pub mod aero;
+pub mod app;
 pub mod design;
+pub mod domain;
 pub mod error;
 pub mod io;
 pub mod linear;
@@ -39,6 +41,6 @@ pub mod numeric;
 pub mod sim;
 pub mod tools;
 
-pub use error::{Error, Parameter, Result};
+pub use error::{Error, OutputRole, Parameter, Result};
 pub use model::{load, parse, Glider, InitialState, G_STANDARD};
 pub use sim::{competition_flight, fly, Flight, FlightOptions, FlightSummary, Method};

@@ -191,7 +191,7 @@ fn hostile_numbers_are_bounded_in_time_and_memory() {
                 "--mcap",
                 "/tmp/glidersim-never.mcap",
             ],
-            vec!["--log-rate", "samples"],
+            vec!["--log-rate", "(0, 1000]"],
         ),
     ];
     for (args, expect) in &cases {
@@ -251,7 +251,7 @@ fn loose_tolerances_are_refused() {
     ] {
         let (ok, err) = run(&["fly", b.to_str().unwrap(), flag, v]);
         assert!(
-            !ok && err.contains(flag) && err.contains("must be in (0, 1e-3]"),
+            !ok && err.contains(flag) && err.contains("[1e-14, 0.001]"),
             "{flag} {v}: {err}"
         );
     }
@@ -284,10 +284,12 @@ fn scored_flights_run_to_touchdown_past_the_files_total_time() {
 fn polar_options_that_leave_nothing_to_fit_are_refused() {
     let b = common::repo().join("scenarios/baseline.json");
     for (args, expect) in [
-        (vec!["--fit-cl", "5:6"], "needs 3"),
+        // In the CL domain, but beyond what the glider reaches.
+        (vec!["--fit-cl", "4:5"], "needs 3"),
+        (vec!["--fit-cl", "5:6"], "-5 <= MIN < MAX <= 5"),
         (vec!["--fit-cl", "1:0"], "MIN < MAX"),
         (vec!["--fit-cl", "nan:1"], "MIN < MAX"),
-        (vec!["--cl-max", "0"], "must be positive"),
+        (vec!["--cl-max", "0"], "(0, 5]"),
     ] {
         let mut a = vec!["polar", b.to_str().unwrap()];
         a.extend(args.iter());

@@ -58,6 +58,7 @@ fn mcap_reads_back_with_the_right_channels_counts_times_and_values() {
         mcap: Some(dir.join("flight.mcap")),
         rrd: None,
         rate: 100.0,
+        folder: None,
     };
     write_flight_logs(&req, &g, &f, &summary).unwrap();
     let msgs = messages(req.mcap.as_ref().unwrap());
@@ -140,6 +141,7 @@ fn mcap_scene_and_log_channels_match_the_flight() {
         mcap: Some(dir.join("flight.mcap")),
         rrd: None,
         rate: 100.0,
+        folder: None,
     };
     write_flight_logs(&req, &g, &f, &summary).unwrap();
     let msgs = messages(req.mcap.as_ref().unwrap());
@@ -257,6 +259,7 @@ fn adaptive_samples_are_the_solution_at_their_times() {
         mcap: Some(dir.join("a.mcap")),
         rrd: None,
         rate: 7.0,
+        folder: None,
     };
     write_flight_logs(&req, &g, &f, &summary).unwrap();
     let rhs = |t: f64, y: &State| f.model.derivative(t, y);
@@ -425,6 +428,7 @@ fn rrd_is_written_atomically_beside_the_mcap() {
         mcap: None,
         rrd: Some(dir.join("f.rrd")),
         rate: 50.0,
+        folder: None,
     };
     let written = write_flight_logs(&req, &g, &f, &summary).unwrap();
     assert_eq!(written, vec![dir.join("f.rrd")]);
@@ -466,6 +470,7 @@ fn rrd_carries_the_blueprint_and_the_flight_properties() {
         mcap: None,
         rrd: Some(dir.join("f.rrd")),
         rate: 50.0,
+        folder: None,
     };
     write_flight_logs(&req, &g, &f, &summary).unwrap();
     let msgs = rrd_messages(req.rrd.as_ref().unwrap());

@@ -149,11 +149,7 @@ pub struct Design {
 
 /// Read a design file.
 pub fn load_design(path: &Path) -> Result<Design> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-        file: path.to_path_buf(),
-        source,
-    })?;
-    parse_design(&text, path)
+    parse_design(&crate::model::read_input(path)?, path)
 }
 
 /// Whether a JSON text is a design file (it has a top-level `surfaces` list) rather than a

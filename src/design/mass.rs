@@ -35,8 +35,8 @@ use thiserror::Error;
 
 use super::geometry::{Section, Side, Surface};
 
-/// Standard gravity used by the course \[ft/s^2\] (handout: W = m g, g = 32.174 ft/s^2).
-pub const G_STANDARD: f64 = 32.174;
+/// Standard gravity used by the course \[ft/s^2\] (handout: W = m g), the model's one value.
+pub use crate::model::G_STANDARD;
 /// EPS foam (and glue) density \[slug/ft^3\] (handout).
 pub const FOAM_DENSITY: f64 = 0.025;
 /// Carbon-fiber tube density \[slug/ft^3\] (handout).

@@ -32,10 +32,7 @@ pub use steps::{
 
 /// Read a glider from a course file or a design file (converted in memory).
 pub fn load_any(path: &std::path::Path) -> crate::Result<crate::Glider> {
-    let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
-        file: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::model::read_input(path)?;
     if is_design(&text) {
         to_glider(&parse_design(&text, path)?)
     } else {

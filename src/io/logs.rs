@@ -92,6 +92,9 @@ pub struct LogRequest {
     pub rrd: Option<PathBuf>,
     /// Sample rate [Hz].
     pub rate: f64,
+    /// The output folder (`logs/`) whose files glidersim names: a path in it replaces an
+    /// existing file only when that file is recorded as ours ([`crate::io::check_owned`]).
+    pub folder: Option<PathBuf>,
 }
 
 impl LogRequest {
@@ -101,7 +104,16 @@ impl LogRequest {
             mcap: Some(dir.join(format!("{name}.mcap"))),
             rrd: RERUN_AVAILABLE.then(|| dir.join(format!("{name}.rrd"))),
             rate,
+            folder: Some(dir.to_path_buf()),
         }
+    }
+
+    /// The requested files that glidersim names in its output folder.
+    pub fn folder_paths(&self) -> Vec<&Path> {
+        self.paths()
+            .into_iter()
+            .filter(|p| self.folder.as_deref().is_some_and(|d| p.parent() == Some(d)))
+            .collect()
     }
 
     /// The requested log files.
@@ -174,6 +186,9 @@ pub fn stage_flight_logs(
     if let Some(p) = &req.rrd {
         super::rrd_sink::write(batch, p, glider, &samples, &events, summary)?;
         staged.push(p.clone());
+    }
+    for p in req.folder_paths() {
+        batch.own(p);
     }
     Ok(staged)
 }

@@ -546,7 +546,7 @@ pub fn log_message(e: &FlightEvent, input_file: &str) -> Value {
 fn mcap_err(path: &Path) -> impl Fn(mcap::McapError) -> Error + '_ {
     move |e| Error::Write {
         file: path.to_path_buf(),
-        reason: e.to_string(),
+        reason: crate::io::output::error_reason(&e),
     }
 }
 
@@ -562,7 +562,7 @@ pub fn write(
     batch.write(path, |tmp| {
         let file = File::create(tmp).map_err(|source| Error::Write {
             file: path.to_path_buf(),
-            reason: source.to_string(),
+            reason: crate::io::output::io_reason(&source),
         })?;
         write_to(BufWriter::new(file), path, glider, samples, events, summary)
     })
@@ -720,11 +720,11 @@ fn write_to(
     use std::io::Write;
     inner.flush().map_err(|source| Error::Write {
         file: path.to_path_buf(),
-        reason: source.to_string(),
+        reason: crate::io::output::io_reason(&source),
     })?;
     inner.get_ref().sync_all().map_err(|source| Error::Write {
         file: path.to_path_buf(),
-        reason: source.to_string(),
+        reason: crate::io::output::io_reason(&source),
     })?;
     Ok(())
 }

@@ -13,11 +13,11 @@ pub(crate) mod trajectory;
 
 pub use logs::{stage_flight_logs, write_flight_logs, LogRequest, RERUN_AVAILABLE};
 pub use output::{
-    check_outputs, check_writable, create_dir, temp_path, write_atomic, write_via_temp, OutputBatch,
+    abandon_outputs, check_outputs, check_owned, OWNED_RECORD, error_reason, io_reason, check_writable, AbandonedOutputs, create_dir, temp_path, write_atomic, write_via_temp, OutputBatch,
 };
 pub use plot::{
     aero_center_plot_svg, eigenvalue_plot_svg, histogram_svg, history_plot_svg, polar_plot_svg,
-    polar_quantities, response_plot_svg, sweep_plot_svg, trajectory_plots_svg, PolarAxis,
+    polar_quantities, response_plot_svg, sweep_plot_svg, trajectory_plots_svg, TRAJECTORY_FIGURES, PolarAxis,
     PolarMark, PolarQuantity, TrajectoryRun,
 };
 pub use report::{

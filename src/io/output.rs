@@ -6,9 +6,10 @@
 //! - Files are written under a short temporary name beside the target,
 //!   `.glidersim-<hash of the target's name>-<pid>.part`, and an [`OutputBatch`] renames them
 //!   all only when every one is complete: a failed run leaves every previous file untouched.
-//! - Live temporaries are listed process-wide; on SIGINT or SIGTERM they are removed and the
-//!   process exits with 128 + the signal number (130, 143). Temporaries of a target left by a
-//!   process that no longer runs (SIGKILL, power loss) are removed on its next write.
+//! - Live temporaries are listed process-wide; [`abandon_outputs`] removes them (the binary's
+//!   handler of SIGINT, SIGTERM, SIGHUP and SIGQUIT calls it, then exits with 128 + the signal
+//!   number). Temporaries of a target left by a process that no longer runs (SIGKILL, power
+//!   loss) are removed on its next write.
 
 use std::ffi::OsStr;
 use std::fs;
@@ -26,8 +27,6 @@ fn live() -> MutexGuard<'static, Vec<PathBuf>> {
 }
 
 fn register(path: &Path) {
-    #[cfg(target_os = "linux")]
-    signals::install();
     live().push(path.to_path_buf());
 }
 
@@ -42,6 +41,32 @@ fn discard(path: &Path) {
     let mut live = live();
     let _ = fs::remove_file(path);
     unregister_locked(&mut live, path);
+}
+
+/// An I/O error as a person reads it: "no space left on device", "permission denied".
+pub fn io_reason(e: &std::io::Error) -> String {
+    use std::io::ErrorKind as K;
+    match e.kind() {
+        K::StorageFull => "no space left on device".into(),
+        K::PermissionDenied => "permission denied".into(),
+        K::QuotaExceeded => "disk quota exceeded".into(),
+        K::FileTooLarge => "file too large for the file system".into(),
+        K::ReadOnlyFilesystem => "read-only file system".into(),
+        _ => e.to_string(),
+    }
+}
+
+/// The reason of a writer's error: the I/O error at the root of its chain when there is one
+/// (a log writer's "I/O error from writing" says nothing of the disk being full).
+pub fn error_reason(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut cause: Option<&(dyn std::error::Error + 'static)> = Some(e);
+    while let Some(c) = cause {
+        if let Some(io) = c.downcast_ref::<std::io::Error>() {
+            return io_reason(io);
+        }
+        cause = c.source();
+    }
+    e.to_string()
 }
 
 fn write_err(file: &Path, reason: impl Into<String>) -> Error {
@@ -191,7 +216,7 @@ fn probe(path: &Path) -> Result<()> {
         .create_new(true)
         .open(&probe);
     discard(&probe);
-    made.map(drop).map_err(|e| write_err(path, e.to_string()))
+    made.map(drop).map_err(|e| write_err(path, io_reason(&e)))
 }
 
 /// Check the output files of a run before any work is done.
@@ -242,6 +267,75 @@ struct Staged {
     target: PathBuf,
     id: PathBuf,
     tmp: PathBuf,
+    /// A file of an output folder, recorded as ours in the folder's [`OWNED_RECORD`].
+    owned: bool,
+}
+
+/// The record, in every output folder that glidersim names files in (`fly --plot DIR`,
+/// `logs/`, `polar --plot-dir`, ...), of the files it wrote there: one line per file,
+/// `<FNV-1a 64 of the content, 16 hex digits> <size in bytes> <name>`. A file of such a
+/// folder is replaced only when the record lists it with its present size and content; any
+/// other file (the user's, or ours changed since) is refused by name.
+pub const OWNED_RECORD: &str = ".glidersim-outputs";
+
+/// FNV-1a 64 of a file's content, and its size.
+fn content_hash(path: &Path) -> std::io::Result<(u64, u64)> {
+    use std::io::Read;
+    let mut f = fs::File::open(path)?;
+    let mut buf = vec![0u8; 1 << 16];
+    let (mut h, mut n) = (0xcbf2_9ce4_8422_2325u64, 0u64);
+    loop {
+        let k = f.read(&mut buf)?;
+        if k == 0 {
+            return Ok((h, n));
+        }
+        n += k as u64;
+        for &b in &buf[..k] {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+}
+
+/// The record of `dir`: name -> (hash, size). A missing or unreadable record is empty.
+fn read_record(dir: &Path) -> Vec<(String, u64, u64)> {
+    let Ok(text) = fs::read_to_string(dir.join(OWNED_RECORD)) else {
+        return Vec::new();
+    };
+    text.lines()
+        .filter_map(|l| {
+            let mut it = l.splitn(3, ' ');
+            let h = u64::from_str_radix(it.next()?, 16).ok()?;
+            let n = it.next()?.parse().ok()?;
+            Some((it.next()?.to_string(), h, n))
+        })
+        .collect()
+}
+
+/// Refuse any of `paths` (files that glidersim names in an output folder) that exists and is
+/// not recorded as ours, unchanged, in its folder's [`OWNED_RECORD`]. Called before any work.
+pub fn check_owned(paths: &[&Path]) -> Result<()> {
+    for &p in paths {
+        if fs::symlink_metadata(p).is_err() {
+            continue;
+        }
+        check_target(p)?;
+        let name = p.file_name().unwrap_or_default().to_string_lossy();
+        let recorded = read_record(folder(p))
+            .into_iter()
+            .find(|(n, _, _)| *n == name)
+            .map(|(_, h, n)| (h, n));
+        let now = content_hash(p).ok();
+        if recorded.is_none() || recorded != now {
+            return Err(write_err(
+                p,
+                format!(
+                    "exists and was not written by glidersim{} (its folder's {OWNED_RECORD} does not list it as it is); move it away or choose another folder",
+                    if recorded.is_some() { ", or was changed since" } else { "" }
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Files written together: each to its temporary, then all renamed by [`Self::commit`].
@@ -281,17 +375,64 @@ impl OutputBatch {
             target: path.to_path_buf(),
             id,
             tmp,
+            owned: false,
         });
+        Ok(())
+    }
+
+    /// Record the staged `path`, a file glidersim names in an output folder, in the folder's
+    /// [`OWNED_RECORD`] on commit (checked before any work by [`check_owned`]).
+    pub fn own(&mut self, path: &Path) {
+        for s in self.staged.iter_mut().filter(|s| s.target == path) {
+            s.owned = true;
+        }
+    }
+
+    /// [`Self::write_bytes`] of a file glidersim names in an output folder.
+    pub fn write_owned_bytes(&mut self, path: &Path, bytes: &[u8]) -> Result<()> {
+        self.write_bytes(path, bytes)?;
+        if let Some(s) = self.staged.last_mut() {
+            s.owned = true;
+        }
+        Ok(())
+    }
+
+    /// Stage the updated [`OWNED_RECORD`] of every folder with owned files.
+    fn stage_records(&mut self) -> Result<()> {
+        let mut folders: Vec<PathBuf> = Vec::new();
+        for s in self.staged.iter().filter(|s| s.owned) {
+            let dir = folder(&s.target).to_path_buf();
+            if !folders.contains(&dir) {
+                folders.push(dir);
+            }
+        }
+        for dir in folders {
+            let mut record = read_record(&dir);
+            for s in self.staged.iter().filter(|s| s.owned && folder(&s.target) == dir) {
+                let name = s.target.file_name().unwrap_or_default().to_string_lossy().into_owned();
+                let (h, n) = content_hash(&s.tmp).map_err(|e| write_err(&s.target, io_reason(&e)))?;
+                record.retain(|(r, _, _)| *r != name);
+                record.push((name, h, n));
+            }
+            // Entries of files that are gone say nothing.
+            record.retain(|(r, _, _)| dir.join(r).exists() || self.staged.iter().any(|s| s.target == dir.join(r)));
+            record.sort();
+            let text: String = record
+                .iter()
+                .map(|(r, h, n)| format!("{h:016x} {n} {r}\n"))
+                .collect();
+            self.write_bytes(&dir.join(OWNED_RECORD), text.as_bytes())?;
+        }
         Ok(())
     }
 
     /// Write `bytes` to `path`, synced to disk before the rename.
     pub fn write_bytes(&mut self, path: &Path, bytes: &[u8]) -> Result<()> {
         self.write(path, |tmp| {
-            let mut f = fs::File::create(tmp).map_err(|e| write_err(path, e.to_string()))?;
+            let mut f = fs::File::create(tmp).map_err(|e| write_err(path, io_reason(&e)))?;
             f.write_all(bytes)
                 .and_then(|()| f.sync_all())
-                .map_err(|e| write_err(path, e.to_string()))
+                .map_err(|e| write_err(path, io_reason(&e)))
         })
     }
 
@@ -299,6 +440,7 @@ impl OutputBatch {
     /// ones already done are undone (the previous files were kept as hard links) and the
     /// error names the file that failed.
     pub fn commit(mut self) -> Result<Vec<PathBuf>> {
+        self.stage_records()?;
         // Holding the list keeps a signal from cleaning up half-way through the renames.
         let mut live = live();
         let staged = std::mem::take(&mut self.staged);
@@ -307,7 +449,13 @@ impl OutputBatch {
             let _ = fs::remove_file(&s.tmp);
             unregister_locked(&mut live, &s.tmp);
         }
-        result.map(|()| staged.into_iter().map(|s| s.target).collect())
+        result.map(|()| {
+            staged
+                .into_iter()
+                .map(|s| s.target)
+                .filter(|t| t.file_name() != Some(OsStr::new(OWNED_RECORD)))
+                .collect()
+        })
     }
 }
 
@@ -364,7 +512,7 @@ fn commit_locked(staged: &[Staged]) -> Result<()> {
                 let _ = fs::remove_file(b);
             }
             undo(&before);
-            return Err(write_err(&s.target, e.to_string()));
+            return Err(write_err(&s.target, io_reason(&e)));
         }
         before.push(b);
     }
@@ -402,79 +550,16 @@ pub fn create_dir(dir: &Path) -> Result<()> {
     })
 }
 
-/// SIGINT/SIGTERM: a handler that only writes the signal number to a pipe (all it may do
-/// safely), and a thread that reads it, removes the live temporaries and exits.
-#[cfg(target_os = "linux")]
-mod signals {
-    use std::io::Read;
-    use std::os::fd::FromRawFd;
-    use std::sync::atomic::{AtomicI32, Ordering};
-
-    static PIPE: AtomicI32 = AtomicI32::new(-1);
-
-    extern "C" fn on_signal(sig: libc::c_int) {
-        let fd = PIPE.load(Ordering::Relaxed);
-        let byte = sig as u8;
-        // SAFETY: write(2) and errno are async-signal-safe; errno is restored for the
-        // interrupted code.
-        unsafe {
-            let errno = *libc::__errno_location();
-            libc::write(fd, (&byte as *const u8).cast(), 1);
-            *libc::__errno_location() = errno;
-        }
+/// Every live temporary of this process, removed; while the returned guard lives no
+/// temporary is created or renamed. A program's signal handler calls this and exits (the
+/// library installs no handler: process policy belongs to the binary or to Python).
+pub fn abandon_outputs() -> AbandonedOutputs {
+    let live = live();
+    for p in live.iter() {
+        let _ = fs::remove_file(p);
     }
-
-    pub(super) fn install() {
-        static ONCE: std::sync::Once = std::sync::Once::new();
-        ONCE.call_once(|| {
-            let mut fds = [0; 2];
-            // SAFETY: plain libc calls on valid pointers; the handler only uses the pipe.
-            unsafe {
-                if libc::pipe(fds.as_mut_ptr()) != 0 {
-                    return;
-                }
-                libc::fcntl(fds[0], libc::F_SETFD, libc::FD_CLOEXEC);
-                libc::fcntl(fds[1], libc::F_SETFD, libc::FD_CLOEXEC);
-            }
-            PIPE.store(fds[1], Ordering::Relaxed);
-            // SAFETY: fds[0] is a new descriptor owned by nothing else.
-            let mut reader = unsafe { std::fs::File::from_raw_fd(fds[0]) };
-            let spawned = std::thread::Builder::new()
-                .name("glidersim-signals".into())
-                .spawn(move || {
-                    let mut sig = [0u8];
-                    if reader.read_exact(&mut sig).is_err() {
-                        return;
-                    }
-                    // Held until exit: no temporary is created or renamed after this.
-                    let live = super::live();
-                    for p in live.iter() {
-                        let _ = std::fs::remove_file(p);
-                    }
-                    std::process::exit(128 + i32::from(sig[0]));
-                });
-            if spawned.is_err() {
-                return;
-            }
-            for sig in [libc::SIGINT, libc::SIGTERM] {
-                // SAFETY: sigaction with a zeroed struct, an empty mask and a handler that is
-                // async-signal-safe. A signal ignored on entry (`nohup`, background jobs)
-                // stays ignored.
-                unsafe {
-                    let mut old: libc::sigaction = std::mem::zeroed();
-                    if libc::sigaction(sig, std::ptr::null(), &mut old) != 0
-                        || old.sa_sigaction == libc::SIG_IGN
-                    {
-                        continue;
-                    }
-                    let mut act: libc::sigaction = std::mem::zeroed();
-                    act.sa_sigaction =
-                        on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
-                    act.sa_flags = libc::SA_RESTART;
-                    libc::sigemptyset(&mut act.sa_mask);
-                    libc::sigaction(sig, &act, std::ptr::null_mut());
-                }
-            }
-        });
-    }
+    AbandonedOutputs(live)
 }
+
+/// Held by [`abandon_outputs`]' caller until it exits.
+pub struct AbandonedOutputs(#[allow(dead_code)] MutexGuard<'static, Vec<PathBuf>>);

@@ -785,6 +785,16 @@ fn ground_track(samples: &[crate::sim::Sample]) -> Vec<(f64, f64)> {
 /// against downrange, seen from above: right of the launch heading downward), and
 /// `airspeed.svg`, `alpha.svg`, `theta.svg`, `phi.svg` against time. Downrange and crossrange
 /// are measured from the first sample along and across its heading.
+/// The files of [`trajectory_plots_svg`], in its order.
+pub const TRAJECTORY_FIGURES: [&str; 6] = [
+    "height_downrange.svg",
+    "top_view.svg",
+    "airspeed.svg",
+    "alpha.svg",
+    "theta.svg",
+    "phi.svg",
+];
+
 pub fn trajectory_plots_svg(runs: &[TrajectoryRun]) -> Result<Vec<(String, String)>> {
     if runs.is_empty() || runs.iter().any(|r| r.samples.is_empty()) {
         return Err(Error::Invalid(
@@ -894,6 +904,7 @@ pub fn trajectory_plots_svg(runs: &[TrajectoryRun]) -> Result<Vec<(String, Strin
             ),
         ));
     }
+    debug_assert!(out.iter().map(|(n, _)| n.as_str()).eq(TRAJECTORY_FIGURES));
     Ok(out)
 }
 

@@ -1172,7 +1172,7 @@ fn flights(doc: &mut Doc, r: &Report) -> Result<()> {
                 &f(|c| match c.energy.source {
                     crate::sim::EnergySource::File => "the file".into(),
                     crate::sim::EnergySource::RuleMaximum => "the 20 ft-lbf rule maximum".into(),
-                    crate::sim::EnergySource::CommandLine => "given".into(),
+                    crate::sim::EnergySource::Given => "given".into(),
                 }),
             ),
             (

@@ -220,7 +220,7 @@ fn write_to(
 ) -> Result<()> {
     let err = rr_err(path);
     let e =
-        |r: std::result::Result<(), rerun::RecordingStreamError>| r.map_err(|e| err(e.to_string()));
+        |r: std::result::Result<(), rerun::RecordingStreamError>| r.map_err(|e| err(crate::io::output::error_reason(&e)));
     let energy = summary
         .launch_energy_ft_lbf
         .map(|e| format!(" at {e:.2} ft-lbf"))
@@ -231,7 +231,7 @@ fn write_to(
             glider.name, summary.range_ft, summary.flight_time_s
         ))
         .save(tmp)
-        .map_err(|e| err(e.to_string()))?;
+        .map_err(|e| err(crate::io::output::error_reason(&e)))?;
     let ground = glider.simulation.ground_altitude;
     let groups = groups(ground);
     let flat = |s: &Series| samples.iter().all(|x| (s.value)(x).abs() <= FLAT);
@@ -275,7 +275,7 @@ fn write_to(
         side_title: side.title(),
         t_end: summary.flight_time_s,
     };
-    send_blueprint(&rec, &layout).map_err(|e| err(e.to_string()))?;
+    send_blueprint(&rec, &layout).map_err(|e| err(crate::io::output::error_reason(&e)))?;
 
     e(rec.send_property(
         "flight",
@@ -293,9 +293,9 @@ fn write_to(
             ),
     ))?;
 
-    world(&rec, glider, samples, summary, ground).map_err(|e| err(e.to_string()))?;
+    world(&rec, glider, samples, summary, ground).map_err(|e| err(crate::io::output::error_reason(&e)))?;
     side.log(&rec, samples, ground)
-        .map_err(|e| err(e.to_string()))?;
+        .map_err(|e| err(crate::io::output::error_reason(&e)))?;
 
     rec.set_duration_secs("sim_time", samples.first().map(|s| s.time).unwrap_or(0.0));
     if !flat_names.is_empty() {
@@ -341,7 +341,7 @@ fn write_to(
             let values: Vec<f64> = samples.iter().map(&s.value).collect();
             let cols = rerun::Scalars::new(values)
                 .columns_of_unit_batches()
-                .map_err(|e| err(e.to_string()))?;
+                .map_err(|e| err(crate::io::output::error_reason(&e)))?;
             e(rec.send_columns(
                 entity.as_str(),
                 [rerun::TimeColumn::new_duration_secs(
@@ -352,7 +352,7 @@ fn write_to(
             ))?;
         }
     }
-    rec.flush_blocking().map_err(|e| err(e.to_string()))?;
+    rec.flush_blocking().map_err(|e| err(crate::io::output::error_reason(&e)))?;
     drop(rec);
     Ok(())
 }

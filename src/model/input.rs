@@ -262,13 +262,61 @@ struct RawCn {
     dr: f64,
 }
 
-/// Read and validate a glider file.
-pub fn load(path: &Path) -> Result<Glider> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+/// Largest input file read [bytes]: a course or design file is a few kB; 16 MiB bounds the
+/// memory of a mistaken path (a log, an image) while leaving room for any real glider.
+pub const MAX_INPUT_BYTES: u64 = 16 << 20;
+
+/// The text of an input file, read with a bound. Only a regular file is read: a FIFO, a
+/// device or a folder is refused by name (opened without blocking, so a FIFO with no writer
+/// cannot hang the run, and checked on the opened descriptor, so nothing is swapped in
+/// between). The one reader of every input file kind.
+pub fn read_input(path: &Path) -> Result<String> {
+    use std::io::Read;
+    let io = |source| Error::Io {
         file: path.to_path_buf(),
         source,
-    })?;
-    parse(&text, path)
+    };
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = options.open(path).map_err(io)?;
+    let meta = file.metadata().map_err(io)?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() {
+            "a folder"
+        } else {
+            "not a regular file (a FIFO, device or socket)"
+        };
+        return Err(Error::Field {
+            file: path.to_path_buf(),
+            path: ".".into(),
+            reason: format!("is {what}; give a glider or design JSON file"),
+        });
+    }
+    if meta.len() > MAX_INPUT_BYTES {
+        return Err(Error::Field {
+            file: path.to_path_buf(),
+            path: ".".into(),
+            reason: format!(
+                "is {} bytes; a glider or design file is at most {MAX_INPUT_BYTES} bytes",
+                meta.len()
+            ),
+        });
+    }
+    let mut text = String::new();
+    file.take(MAX_INPUT_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(io)?;
+    Ok(text)
+}
+
+/// Read and validate a glider file.
+pub fn load(path: &Path) -> Result<Glider> {
+    parse(&read_input(path)?, path)
 }
 
 /// Parse and validate a glider from JSON text; `file` is used in error messages.

@@ -19,7 +19,7 @@ pub use aerodynamics::{
 pub use aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
 pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_DENSITY_5000FT};
 pub use ground_effect::{GroundEffectTable, MAX_HEIGHT_OVER_SPAN, MIN_HEIGHT_OVER_SPAN};
-pub use input::{load, parse};
+pub use input::{load, parse, read_input, MAX_INPUT_BYTES};
 pub use steady::steady_airspeed;
 pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};
 

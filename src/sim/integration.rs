@@ -396,7 +396,7 @@ fn explain_adaptive(message: &str, time: f64, rtol: f64) -> String {
     } else if message.contains("steps") {
         "more than a million steps: the flight does not come down within the time limit, or the model is stiff at this tolerance"
     } else if message.contains("stiff") {
-        "the problem became stiff: try --integrator rk4 with a small step, or check the inertias"
+        "the problem became stiff: try the RK4 integrator with a small step, or check the inertias"
     } else {
         "see the integrator's message"
     };

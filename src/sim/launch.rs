@@ -11,8 +11,10 @@ pub const MAX_LAUNCH_ENERGY: f64 = 20.0;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EnergySource {
-    /// Given by the caller (on the command line: `--energy`).
-    CommandLine,
+    /// Given by the caller (a flag, an argument). Serialized as before the rename, so JSON
+    /// results keep their spelling.
+    #[serde(rename = "command_line")]
+    Given,
     /// `aircraft.launch_kinetic_energy[ft-lbf]` in the file.
     File,
     /// Neither was given: the rule maximum.
@@ -28,11 +30,11 @@ pub struct LaunchEnergy {
 }
 
 impl From<f64> for LaunchEnergy {
-    /// An energy given by the caller ([`EnergySource::CommandLine`]).
+    /// An energy given by the caller ([`EnergySource::Given`]).
     fn from(energy: f64) -> Self {
         LaunchEnergy {
             energy,
-            source: EnergySource::CommandLine,
+            source: EnergySource::Given,
         }
     }
 }
@@ -41,7 +43,7 @@ impl From<f64> for LaunchEnergy {
 /// refuse one that is not positive or above the 20 ft-lbf rule limit.
 pub fn resolve_energy(given: Option<f64>, glider: &Glider) -> Result<LaunchEnergy> {
     let (energy, source) = match (given, glider.launch_energy) {
-        (Some(e), _) => (e, EnergySource::CommandLine),
+        (Some(e), _) => (e, EnergySource::Given),
         (None, Some(e)) => (e, EnergySource::File),
         (None, None) => (MAX_LAUNCH_ENERGY, EnergySource::RuleMaximum),
     };

@@ -175,7 +175,7 @@ fn score_one(path: &Path, opts: &FlightOptions) -> Entry {
     };
     // A design file is converted in memory, and its geometry decides the rules a course file
     // leaves unchecked.
-    let design = std::fs::read_to_string(path)
+    let design = crate::model::read_input(path)
         .ok()
         .filter(|t| crate::design::is_design(t))
         .map(|t| crate::design::parse_design(&t, path));

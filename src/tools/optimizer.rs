@@ -82,8 +82,9 @@ pub struct DeOptions {
 impl Default for DeOptions {
     fn default() -> Self {
         DeOptions {
-            population: 32,
-            generations: 60,
+            // The search the shipped optimum was made with (the CLI's defaults read these).
+            population: 40,
+            generations: 80,
             f: 0.6,
             cr: 0.9,
             p_best: 0.2,

@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::design::{self, Design, DesignReport, Side};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::linear::{self, DensitySource, ModalAnalysis, ModesOptions};
 use crate::model::Glider;
 use crate::sim::{self, DensityChoice, FlightOptions, FlightSummary, LaunchEnergy, Sample, Trim};
@@ -145,10 +145,7 @@ pub fn build_report(baseline: &Path, new_glider: &Path, opts: &ReportOptions) ->
 /// The data of one file.
 pub fn gather_glider(file: &Path, role: Role, opts: &ReportOptions) -> Result<GliderData> {
     // One read and, for a design file, one derivation: its course JSON is the glider.
-    let text = std::fs::read_to_string(file).map_err(|source| Error::Io {
-        file: file.to_path_buf(),
-        source,
-    })?;
+    let text = crate::model::read_input(file)?;
     let (glider, design) = if design::is_design(&text) {
         let d = design::parse_design(&text, file)?;
         let derived = design::derive(&d)?;

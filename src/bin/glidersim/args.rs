@@ -5,8 +5,12 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use glidersim::app::{
+    DesignRequest, MontecarloRequest, DEFAULT_BACKOFF, DEFAULT_GUST_PERCENTILE, DEFAULT_GUST_RUNS,
+};
+use glidersim::design::StepTargets;
 use glidersim::sim::DEFAULT_LOG_RATE;
-use glidersim::tools::{MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG};
+use glidersim::tools::{DeOptions, OptimizeOptions, Stability};
 use glidersim::G_STANDARD;
 
 #[derive(Parser)]
@@ -192,10 +196,10 @@ pub enum Command {
         #[arg(required = true)]
         files: Vec<PathBuf>,
         /// Number of flights.
-        #[arg(short = 'n', long, default_value_t = 1000)]
+        #[arg(short = 'n', long, default_value_t = MontecarloRequest::default().runs)]
         runs: usize,
         /// Seed of the gust fields (same seed, same numbers, on any thread count).
-        #[arg(short, long, default_value_t = 1)]
+        #[arg(short, long, default_value_t = MontecarloRequest::default().seed)]
         seed: u64,
         /// Launch energy [ft-lbf] [default: the file's, else 20].
         #[arg(short, long)]
@@ -205,10 +209,10 @@ pub enum Command {
         threads: Option<usize>,
         /// Relative and absolute tolerance of the Dop853 integrator (at this default the range
         /// is within 0.1 ft of a 1e-10 solution, against a spread of about 110 ft).
-        #[arg(long, default_value_t = Num(MONTECARLO_TOLERANCE))]
+        #[arg(long, default_value_t = Num(MontecarloRequest::default().rtol))]
         rtol: Num,
         /// Bank angle past which a flight counts as spiralled [deg].
-        #[arg(long, default_value_t = SPIRAL_BANK_LIMIT_DEG)]
+        #[arg(long, default_value_t = MontecarloRequest::default().bank_limit_deg)]
         bank_limit: f64,
         /// Write a histogram of the ranges as SVG (one file only).
         #[arg(short = 'o', long)]
@@ -226,7 +230,7 @@ pub enum Command {
         #[arg(short = 'o', long)]
         output: Option<PathBuf>,
         /// Elements per semispan of every surface in the lifting line.
-        #[arg(long, default_value_t = 20)]
+        #[arg(long, default_value_t = DesignRequest::default().elements)]
         elements: usize,
         /// Print JSON (the report, with the course JSON inside).
         #[arg(short, long)]
@@ -263,6 +267,26 @@ pub enum Command {
         #[arg(short = 'o', long)]
         output: Option<PathBuf>,
     },
+}
+
+impl Command {
+    /// The subcommand's name on the command line.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Command::Fly(_) => "fly",
+            Command::Modes { .. } => "modes",
+            Command::Polar(_) => "polar",
+            Command::Score { .. } => "score",
+            Command::Sweep { .. } => "sweep",
+            Command::Crosscheck { .. } => "crosscheck",
+            Command::Montecarlo { .. } => "montecarlo",
+            Command::Design { .. } => "design",
+            Command::Optimize(_) => "optimize",
+            Command::Report { .. } => "report",
+            Command::Completions { .. } => "completions",
+            Command::Man { .. } => "man",
+        }
+    }
 }
 
 #[derive(Args)]
@@ -385,13 +409,13 @@ pub struct StepsArgs {
     #[arg(long)]
     pub steps: bool,
     /// Static margin target of step A8.
-    #[arg(long, default_value_t = 0.20, requires = "steps")]
+    #[arg(long, default_value_t = StepTargets::default().static_margin, requires = "steps")]
     pub target_margin: f64,
     /// Cn_beta target of step A9 [1/rad].
-    #[arg(long, default_value_t = 0.10, requires = "steps")]
+    #[arg(long, default_value_t = StepTargets::default().cn_beta, requires = "steps")]
     pub target_cn_beta: f64,
     /// Cl_beta target of step A10 [1/rad].
-    #[arg(long, default_value_t = -0.15, requires = "steps", allow_hyphen_values = true)]
+    #[arg(long, default_value_t = StepTargets::default().cl_beta, requires = "steps", allow_hyphen_values = true)]
     pub target_cl_beta: f64,
 }
 
@@ -421,43 +445,43 @@ pub struct OptimizeArgs {
     #[arg(long, value_enum, ignore_case = true, default_value = "range")]
     pub objective: ObjectiveArg,
     /// Energy back-off from the stall cliff of `--objective backoff` [ft-lbf].
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = DEFAULT_BACKOFF)]
     pub backoff: f64,
     /// Gust flights per candidate of `--objective gusts`.
-    #[arg(long, default_value_t = 16)]
+    #[arg(long, default_value_t = DEFAULT_GUST_RUNS)]
     pub gust_runs: usize,
     /// Percentile of the gust ranges of `--objective gusts`.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = DEFAULT_GUST_PERCENTILE)]
     pub percentile: f64,
     /// Candidates per generation.
-    #[arg(short = 'p', long, default_value_t = 40)]
+    #[arg(short = 'p', long, default_value_t = DeOptions::default().population)]
     pub population: usize,
     /// Generations.
-    #[arg(short = 'g', long, default_value_t = 80)]
+    #[arg(short = 'g', long, default_value_t = DeOptions::default().generations)]
     pub generations: usize,
     /// Seed (same seed, same result on any thread count).
-    #[arg(short, long, default_value_t = 1)]
+    #[arg(short, long, default_value_t = DeOptions::default().seed)]
     pub seed: u64,
     /// Worker threads [default: all cores].
     #[arg(short, long)]
     pub threads: Option<usize>,
     /// Smallest static margin allowed.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = Stability::default().static_margin_min)]
     pub margin_min: f64,
     /// Largest static margin allowed.
-    #[arg(long, default_value_t = 0.40)]
+    #[arg(long, default_value_t = Stability::default().static_margin_max)]
     pub margin_max: f64,
     /// Shortest spiral doubling time allowed [s].
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = Stability::default().spiral_doubling_min_s)]
     pub spiral_doubling: f64,
     /// Smallest yaw stability derivative Cn_beta allowed [1/rad].
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = Stability::default().cn_beta_min, allow_negative_numbers = true)]
     pub cn_beta_min: f64,
     /// Allow divergent short period, phugoid, Dutch roll or roll modes.
     #[arg(long)]
     pub allow_divergent: bool,
     /// Lifting-line elements per semispan during the search (the result uses 20).
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = OptimizeOptions::default().elements)]
     pub elements: usize,
     /// Write the optimum as a design file here.
     #[arg(short = 'o', long)]

@@ -8,7 +8,7 @@ use glidersim::tools::{Entry, MonteCarlo, Status, Sweep};
 /// Where a launch energy came from, in the command line's words.
 pub fn energy_source(source: EnergySource) -> &'static str {
     match source {
-        EnergySource::CommandLine => "from --energy",
+        EnergySource::Given => "from --energy",
         EnergySource::File => "from aircraft.launch_kinetic_energy[ft-lbf]",
         EnergySource::RuleMaximum => "rule maximum (no energy given)",
     }
@@ -86,58 +86,58 @@ pub fn flight_summary(s: &FlightSummary, c: &FlyContext) {
     } else {
         "free flight from the file's initial state (not scored)"
     };
-    println!("glidersim fly: {} ({title})", s.name);
+    outln!("glidersim fly: {} ({title})", s.name);
     if let (Some(e), Some(src)) = (s.launch_energy_ft_lbf, s.launch_energy_source) {
-        println!("  launch energy     {e:.4} ft-lbf ({})", energy_source(src));
+        outln!("  launch energy     {e:.4} ft-lbf ({})", energy_source(src));
     }
-    println!("  launch airspeed   {:.4} ft/s", s.launch_airspeed_ft_s);
-    println!("  range             {:.2} ft", s.range_ft);
-    println!("    downrange       {:.2} ft", s.downrange_ft);
-    println!("    crossrange      {:.2} ft", s.crossrange_ft);
-    println!("  flight time       {:.4} s", s.flight_time_s);
-    println!("  max height AGL    {:.4} ft", s.max_height_agl_ft);
-    println!("  min airspeed      {:.4} ft/s", s.min_airspeed_ft_s);
-    println!("  max alpha         {:.4} deg", s.max_alpha_deg);
-    println!(
+    outln!("  launch airspeed   {:.4} ft/s", s.launch_airspeed_ft_s);
+    outln!("  range             {:.2} ft", s.range_ft);
+    outln!("    downrange       {:.2} ft", s.downrange_ft);
+    outln!("    crossrange      {:.2} ft", s.crossrange_ft);
+    outln!("  flight time       {:.4} s", s.flight_time_s);
+    outln!("  max height AGL    {:.4} ft", s.max_height_agl_ft);
+    outln!("  min airspeed      {:.4} ft/s", s.min_airspeed_ft_s);
+    outln!("  max alpha         {:.4} deg", s.max_alpha_deg);
+    outln!(
         "  stalled           {}",
         if s.stalled { "yes" } else { "no" }
     );
-    println!("  touchdown speed   {:.4} ft/s", s.touchdown_airspeed_ft_s);
-    println!("  density           {}", s.density_model);
-    println!(
+    outln!("  touchdown speed   {:.4} ft/s", s.touchdown_airspeed_ft_s);
+    outln!("  density           {}", s.density_model);
+    outln!(
         "  stall model       {}",
         if s.stall_model { "on" } else { "off" }
     );
-    println!(
+    outln!(
         "  integrator        {}: {} steps, {} rhs evaluations",
         s.integrator, s.steps, s.rhs_evaluations
     );
     if c.verbose {
         for n in &s.notes {
-            println!("  note: {n}");
+            outln!("  note: {n}");
         }
     } else {
-        println!("  models            {}", models_line(s, c));
+        outln!("  models            {}", models_line(s, c));
         for n in s.notes.iter().filter(|n| !is_model_note(n)) {
-            println!("  note: {n}");
+            outln!("  note: {n}");
         }
     }
     if let Some(step) = next_step(s, c) {
-        println!("  next step: {step}");
+        outln!("  next step: {step}");
     }
 }
 
 /// Several flights of `fly` side by side: (label, summary, looped).
 pub fn fly_comparison(rows: &[(&str, &FlightSummary, bool)]) {
-    println!("glidersim fly: {} flights side by side", rows.len());
+    outln!("glidersim fly: {} flights side by side", rows.len());
     let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(6).max(6);
-    println!(
+    outln!(
         "  {:<w$}  {:>10}  {:>9}  {:>14}  {:>12}  {:>7}  {:>6}",
         "flight", "range [ft]", "time [s]", "max AGL [ft]", "min V [ft/s]", "stalled", "looped"
     );
     let yn = |b: bool| if b { "yes" } else { "no" };
     for (label, s, looped) in rows {
-        println!(
+        outln!(
             "  {label:<w$}  {:>10.2}  {:>9.3}  {:>14.3}  {:>12.3}  {:>7}  {:>6}",
             s.range_ft,
             s.flight_time_s,
@@ -150,13 +150,13 @@ pub fn fly_comparison(rows: &[(&str, &FlightSummary, bool)]) {
 }
 
 pub fn score_table(entries: &[Entry]) {
-    println!("glidersim score: {} entries (launch 50 ft, 0 deg alpha and elevation, energy <= 20 ft-lbf)", entries.len());
-    println!(
+    outln!("glidersim score: {} entries (launch 50 ft, 0 deg alpha and elevation, energy <= 20 ft-lbf)", entries.len());
+    outln!(
         "  rank  name                      range [ft]  time [s]  energy [ft-lbf]  V [ft/s]  file"
     );
     for e in entries {
         match (e.rank, e.range_ft) {
-            (Some(r), Some(x)) => println!(
+            (Some(r), Some(x)) => outln!(
                 "  {r:>4}  {:<24} {x:>11.3} {:>9.3} {:>16.3} {:>9.3}  {}",
                 e.name,
                 e.flight_time_s.unwrap_or(f64::NAN),
@@ -164,7 +164,7 @@ pub fn score_table(entries: &[Entry]) {
                 e.launch_airspeed_ft_s.unwrap_or(f64::NAN),
                 e.file
             ),
-            _ => println!(
+            _ => outln!(
                 "    DQ  {:<24} {} ({})",
                 e.name,
                 e.reason.as_deref().unwrap_or(""),
@@ -172,7 +172,7 @@ pub fn score_table(entries: &[Entry]) {
             ),
         }
     }
-    println!("  rule checks:");
+    outln!("  rule checks:");
     for e in entries {
         let count = |s: Status| e.rules.iter().filter(|r| r.status == s).count();
         let unchecked: Vec<&str> = e
@@ -181,7 +181,7 @@ pub fn score_table(entries: &[Entry]) {
             .filter(|r| r.status == Status::Unchecked)
             .map(|r| r.rule.as_str())
             .collect();
-        println!(
+        outln!(
             "    {} ({}): {} passed, {} failed, unchecked (data not in the file): {}",
             e.name,
             e.file,
@@ -197,11 +197,11 @@ pub fn score_table(entries: &[Entry]) {
 }
 
 pub fn sweep(sw: &Sweep) {
-    println!("glidersim sweep: {} ({} flights)", sw.name, sw.flights);
-    println!("  energy [ft-lbf]  range [ft]  time [s]  stalled  looped");
+    outln!("glidersim sweep: {} ({} flights)", sw.name, sw.flights);
+    outln!("  energy [ft-lbf]  range [ft]  time [s]  stalled  looped");
     let yn = |b: bool| if b { "yes" } else { "no" };
     for p in &sw.points {
-        println!(
+        outln!(
             "  {:>15.4} {:>11.3} {:>9.3}  {:<7}  {}",
             p.energy_ft_lbf,
             p.range_ft,
@@ -211,17 +211,17 @@ pub fn sweep(sw: &Sweep) {
         );
     }
     let b = sw.best;
-    println!(
+    outln!(
         "  longest range {:.4} ft at {:.5} ft-lbf (flight time {:.3} s), refined to {} ft-lbf",
         b.range_ft, b.energy_ft_lbf, b.flight_time_s, sw.tol
     );
     match (sw.cliff, sw.margin_ft_lbf) {
         (Some(c), Some(m)) => {
-            println!(
+            outln!(
                 "  cliff: clean at {:.5} ft-lbf ({:.3} ft), stalls or loops at {:.5} ft-lbf ({:.3} ft)",
                 c.last_clean_ft_lbf, c.range_before_ft, c.energy_ft_lbf, c.range_after_ft
             );
-            println!(
+            outln!(
                 "  robust energy {:.5} ft-lbf: {:.3} ft, {:.4} ft-lbf below the cliff (margin {})",
                 sw.robust.energy_ft_lbf,
                 sw.robust.range_ft,
@@ -229,10 +229,10 @@ pub fn sweep(sw: &Sweep) {
                 margin(&sw.margin, m)
             );
         }
-        _ => println!("  cliff: no grid energy stalls or loops; the robust energy is the best one"),
+        _ => outln!("  cliff: no grid energy stalls or loops; the robust energy is the best one"),
     }
     if let Some(g) = &sw.gusty {
-        println!(
+        outln!(
             "  gusty: p{} of the range is largest at {:.4} ft-lbf: {:.3} ft (mean {:.3} ft, stalled {:.1}%, {} runs, seed {}, {} failed)",
             g.percentile,
             g.energy_ft_lbf,
@@ -245,10 +245,10 @@ pub fn sweep(sw: &Sweep) {
         );
     }
     if let Some(w) = &sw.warning {
-        println!("  warning: {w}");
+        outln!("  warning: {w}");
     }
     for f in &sw.failures {
-        println!("  failed at {} ft-lbf: {}", f.energy_ft_lbf, f.error);
+        outln!("  failed at {} ft-lbf: {}", f.energy_ft_lbf, f.error);
     }
 }
 
@@ -261,13 +261,13 @@ fn margin(m: &glidersim::tools::Margin, ft_lbf: f64) -> String {
 
 /// Several files' sweeps side by side.
 pub fn sweep_comparison(all: &[Sweep]) {
-    println!("glidersim sweep: {} files side by side", all.len());
-    println!(
+    outln!("glidersim sweep: {} files side by side", all.len());
+    outln!(
         "  {:<24} {:>12} {:>11} {:>12} {:>13} {:>11}",
         "name", "best [ft-lbf]", "range [ft]", "cliff", "robust", "range [ft]"
     );
     for sw in all {
-        println!(
+        outln!(
             "  {:<24} {:>12.4} {:>11.3} {:>12} {:>13.4} {:>11.3}",
             sw.name,
             sw.best.energy_ft_lbf,
@@ -282,7 +282,7 @@ pub fn sweep_comparison(all: &[Sweep]) {
 }
 
 pub fn montecarlo(mc: &MonteCarlo, file: &std::path::Path, rtol: f64) {
-    println!(
+    outln!(
         "glidersim montecarlo: {} ({} flights, seed {}, gusts {} ft/s, launch {} ft-lbf)",
         mc.name, mc.flights, mc.seed, mc.gust_magnitude_ft_s, mc.launch_energy_ft_lbf
     );
@@ -292,12 +292,12 @@ pub fn montecarlo(mc: &MonteCarlo, file: &std::path::Path, rtol: f64) {
         ("heading [deg]", &mc.final_heading_deg),
         ("flight time [s]", &mc.flight_time_s),
     ] {
-        println!(
+        outln!(
             "  {what:<16} mean {:.3}  std {:.3}  p5 {:.3}  p10 {:.3}  p50 {:.3}  p95 {:.3}  min {:.3}  max {:.3}",
             s.mean, s.std_dev, s.p5, s.p10, s.p50, s.p95, s.min, s.max
         );
     }
-    println!(
+    outln!(
         "  stalled {:.1}%, spiralled (|bank| > {} deg) {:.1}%, landed behind the launch point {:.1}%",
         100.0 * mc.stall_share,
         mc.spiral_bank_limit_deg,
@@ -317,41 +317,41 @@ pub fn montecarlo(mc: &MonteCarlo, file: &std::path::Path, rtol: f64) {
         mc.runs.iter().min_by(by_range),
         mc.runs.iter().max_by(by_range),
     ) {
-        println!(
+        outln!(
             "  shortest: run {} (gust seed {}) {:.3} ft; replay: {}",
             lo.index,
             lo.seed,
             lo.range_ft,
             replay(lo.seed)
         );
-        println!(
+        outln!(
             "  longest:  run {} (gust seed {}) {:.3} ft",
             hi.index, hi.seed, hi.range_ft
         );
     }
     if !mc.failures.is_empty() {
-        println!(
+        outln!(
             "  {} of {} flights failed (the statistics are of the other {}):",
             mc.failures.len(),
             mc.flights,
             mc.runs.len()
         );
         for f in &mc.failures {
-            println!("    run {} (gust seed {}): {}", f.index, f.seed, f.error);
+            outln!("    run {} (gust seed {}): {}", f.index, f.seed, f.error);
         }
     }
 }
 
 /// Several files' Monte Carlo statistics side by side.
-pub fn montecarlo_comparison(all: &[MonteCarlo]) {
-    println!("glidersim montecarlo: {} files side by side", all.len());
-    println!(
+pub fn montecarlo_comparison(all: &[&MonteCarlo]) {
+    outln!("glidersim montecarlo: {} files side by side", all.len());
+    outln!(
         "  {:<24} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>8} {:>8} {:>7}",
         "name", "mean [ft]", "p5", "p10", "p50", "p95", "cross std", "stalled", "spiral", "failed"
     );
     for mc in all {
         let r = &mc.range_ft;
-        println!(
+        outln!(
             "  {:<24} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>11.2} {:>7.1}% {:>7.1}% {:>7}",
             mc.name,
             r.mean,
@@ -368,19 +368,19 @@ pub fn montecarlo_comparison(all: &[MonteCarlo]) {
 }
 
 pub fn design(r: &glidersim::design::DesignReport) {
-    println!("glidersim design: {} ({})", r.name, r.file);
-    println!("  mass properties (about each part's CG; total about the aircraft CG; course sign of products)");
-    println!("    part                  weight [lbf]   CG x, y, z [ft]              Ixx        Iyy        Izz        Ixz [slug ft^2]");
+    outln!("glidersim design: {} ({})", r.name, r.file);
+    outln!("  mass properties (about each part's CG; total about the aircraft CG; course sign of products)");
+    outln!("    part                  weight [lbf]   CG x, y, z [ft]              Ixx        Iyy        Izz        Ixz [slug ft^2]");
     for p in r.parts.iter().chain(std::iter::once(&r.total)) {
-        println!(
+        outln!(
             "    {:<20} {:>12.6}   ({:>8.4}, {:>7.4}, {:>7.4})   {:>10.6} {:>10.6} {:>10.6} {:>10.6}",
             p.name, p.weight_lbf, p.cg_ft[0], p.cg_ft[1], p.cg_ft[2], p.ixx_slug_ft2, p.iyy_slug_ft2,
             p.izz_slug_ft2, p.ixz_slug_ft2
         );
     }
-    println!("  rules");
+    outln!("  rules");
     for x in &r.rules {
-        println!(
+        outln!(
             "    {} {}: {} (margin {:.4} {})",
             if x.passed { "pass" } else { "FAIL" },
             x.rule,
@@ -389,23 +389,23 @@ pub fn design(r: &glidersim::design::DesignReport) {
             x.unit
         );
     }
-    println!(
+    outln!(
         "  design state: alpha 0, V {:.4} ft/s, CL {:.5}, density {} slug/ft^3; reference S {} ft^2, b {} ft, c {:.4} ft",
         r.design_airspeed_ft_s, r.design_cl, r.density_slug_ft3, r.reference_area_ft2, r.reference_span_ft, r.reference_chord_ft
     );
     match (r.trim_alpha_deg, r.trim_cl, r.trim_airspeed_ft_s) {
-        (Some(a), Some(c), Some(v)) => println!(
+        (Some(a), Some(c), Some(v)) => outln!(
             "  trim (Cm = 0): alpha {a:.4} deg, CL {c:.5}, V {v:.4} ft/s at {} slug/ft^3",
             r.density_slug_ft3
         ),
-        _ => println!("  trim (Cm = 0): none (Cm_alpha is zero or the trim CL is not positive)"),
+        _ => outln!("  trim (Cm = 0): none (Cm_alpha is zero or the trim CL is not positive)"),
     }
-    println!(
+    outln!(
         "  lifting line: {} horseshoe elements (cosine-clustered), constrained wake",
         r.elements
     );
     let d = &r.derivatives;
-    println!("  derivatives (per rad; rates per pbar, qbar, rbar)");
+    outln!("  derivatives (per rad; rates per pbar, qbar, rbar)");
     for (k, v) in [
         ("CL0", d.cl0),
         ("CL_alpha", d.cl_alpha),
@@ -438,18 +438,18 @@ pub fn design(r: &glidersim::design::DesignReport) {
         ("stall blend angle [deg]", d.alpha_blend_deg),
         ("static margin", d.static_margin),
     ] {
-        println!("    {k:<24} {v:>12.6}");
+        outln!("    {k:<24} {v:>12.6}");
     }
 }
 
 pub fn design_steps(r: &glidersim::design::StepsReport) {
     let t = &r.targets;
-    println!(
+    outln!(
         "glidersim design --steps: handout II.A A4-A13 (targets: static margin {}, Cn_beta {}, Cl_beta {}; tolerance {:e} on each)",
         t.static_margin, t.cn_beta, t.cl_beta, t.tolerance
     );
     for s in &r.steps {
-        println!(
+        outln!(
             "  {:<4} {:<32} {:>12.6} {:<4}  {} {:.6} (target {:.6}, {} evaluations) [{}]",
             s.step,
             s.variable,
@@ -466,15 +466,15 @@ pub fn design_steps(r: &glidersim::design::StepsReport) {
 
 pub fn optimize(r: &glidersim::tools::OptimizeReport) {
     let o = &r.options;
-    println!(
+    outln!(
         "glidersim optimize: {} candidates ({} x {} generations + initial), seed {}, objective {:?}",
         r.evaluations, o.de.population, o.de.generations, o.de.seed, o.objective
     );
-    println!("  variables (* at a bound)");
+    outln!("  variables (* at a bound)");
     for (v, x) in r.variables.iter().zip(&r.best_x) {
         let at = (x - v.lower).abs() < 1e-6 * (v.upper - v.lower)
             || (v.upper - x).abs() < 1e-6 * (v.upper - v.lower);
-        println!(
+        outln!(
             "   {} {:<48} {:>10.4} {:<6} [{}, {}]",
             if at { "*" } else { " " },
             v.name,
@@ -485,25 +485,25 @@ pub fn optimize(r: &glidersim::tools::OptimizeReport) {
         );
     }
     for e in [&r.baseline, &r.optimum] {
-        println!(
+        outln!(
             "  {}: weight {:.4} lbf, static margin {:.4}, feasible {}",
             e.name,
             e.weight_lbf,
             e.static_margin,
             if e.feasible { "yes" } else { "no" }
         );
-        println!(
+        outln!(
             "    objective ({} elements, rtol {:e}; a design without an energy flies at 20 ft-lbf) {:.3}",
             o.elements, o.rtol, e.objective
         );
         if let Some(b) = e.best_energy {
-            println!(
+            outln!(
                 "    best energy below the cliff: {:.3} ft at {:.4} ft-lbf (cliff {:.4} ft-lbf, {} flights)",
                 b.range_ft, b.energy_ft_lbf, b.cliff_ft_lbf, b.flights
             );
         }
         if let Some(b) = e.at_launch_energy {
-            println!(
+            outln!(
                 "    at its launch energy {:.4} ft-lbf: {:.3} ft{}",
                 b.energy_ft_lbf,
                 b.range_ft,
@@ -511,18 +511,18 @@ pub fn optimize(r: &glidersim::tools::OptimizeReport) {
             );
         }
         if let Some(err) = &e.error {
-            println!("    error: {err}");
+            outln!("    error: {err}");
         }
     }
     if let Some(ee) = r.design.launch_energy {
-        println!("  written launch energy {ee:.4} ft-lbf");
+        outln!("  written launch energy {ee:.4} ft-lbf");
     }
-    println!(
+    outln!(
         "  rules and constraints of the optimum (margin: positive inside; * active, within 2%)"
     );
     for x in &r.optimum.rules {
         let active = x.margin.abs() <= 0.02 * x.margin.abs().max(1.0) && !x.unit.is_empty();
-        println!(
+        outln!(
             "   {}{} {}: {} (margin {:.4} {})",
             if active { "*" } else { " " },
             if x.passed { "pass" } else { "FAIL" },
@@ -534,24 +534,32 @@ pub fn optimize(r: &glidersim::tools::OptimizeReport) {
     }
     for c in &r.optimum.constraints {
         let active = c.margin.abs() <= 0.02 * c.limit.abs().max(0.05);
-        println!(
-            "   {}{} {}: {:.4} against {:.4} (margin {:.4})",
+        // A convergent mode has no doubling time: its value and margin are unbounded.
+        let number = |x: f64| {
+            if x.is_finite() {
+                format!("{x:.4}")
+            } else {
+                "unbounded".to_string()
+            }
+        };
+        outln!(
+            "   {}{} {}: {} against {:.4} (margin {})",
             if active { "*" } else { " " },
             if c.margin >= 0.0 { "pass" } else { "FAIL" },
             c.constraint,
-            c.value,
+            number(c.value),
             c.limit,
-            c.margin
+            number(c.margin)
         );
     }
-    println!("  modes of the optimum");
+    outln!("  modes of the optimum");
     for m in &r.optimum.modes {
         let t = match (m.time_to_99_percent_s, m.doubling_time_s) {
             (Some(t), _) => format!("99% damping {t:.3} s"),
             (_, Some(t)) => format!("doubling {t:.3} s"),
             _ => "neutral".into(),
         };
-        println!(
+        outln!(
             "    {:<14} sigma {:>9.4} 1/s  {t:<22} period {:<10} zeta {:<8} level {}",
             m.mode,
             m.damping_rate_per_s,

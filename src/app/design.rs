@@ -1,0 +1,120 @@
+//! `design`: a glider from geometry and materials (optionally placed by the design steps),
+//! its course JSON and the placed design file.
+
+use std::path::PathBuf;
+
+use crate::app::outputs::{check_outputs, Written};
+use crate::design::{DesignReport, LiftingLineOptions, StepTargets, StepsReport};
+use crate::error::{OutputRole, Result};
+
+/// What `design` is asked to do; set `file`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignRequest {
+    /// The design file.
+    pub file: PathBuf,
+    /// Lifting-line elements per semispan of every surface.
+    pub elements: usize,
+    /// Place and trim the surfaces by the handout's design steps A4-A13 first.
+    pub steps: Option<StepTargets>,
+    /// Write the course JSON here.
+    pub course_output: Option<PathBuf>,
+    /// Write the placed design (of the steps) here.
+    pub design_output: Option<PathBuf>,
+}
+
+impl Default for DesignRequest {
+    fn default() -> Self {
+        DesignRequest {
+            file: PathBuf::new(),
+            elements: LiftingLineOptions::default().elements_per_semispan,
+            steps: None,
+            course_output: None,
+            design_output: None,
+        }
+    }
+}
+
+/// What `design` did.
+#[derive(Debug, Clone)]
+pub struct DesignOutcome {
+    /// The design steps, when asked for.
+    pub steps: Option<StepsReport>,
+    pub report: DesignReport,
+    pub written: Vec<Written>,
+}
+
+impl DesignOutcome {
+    /// The rules the design breaks (empty: it qualifies).
+    pub fn broken_rules(&self) -> Vec<&str> {
+        self.report
+            .rules
+            .iter()
+            .filter(|r| !r.passed)
+            .map(|r| r.rule.as_str())
+            .collect()
+    }
+}
+
+impl DesignRequest {
+    pub fn validate(&self) -> Result<()> {
+        crate::app::validate::design(self.elements, self.steps.as_ref())
+    }
+}
+
+/// Derive the design; both outputs are checked against the input and each other before any
+/// work and written together (all or none).
+pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
+    req.validate()?;
+    let outputs: Vec<(OutputRole, &std::path::Path)> = [
+        (OutputRole::CourseFile, req.course_output.as_deref()),
+        (OutputRole::PlacedDesign, req.design_output.as_deref().filter(|_| req.steps.is_some())),
+    ]
+    .into_iter()
+    .filter_map(|(r, p)| p.map(|p| (r, p)))
+    .collect();
+    check_outputs(&[req.file.as_path()], &outputs, &[])?;
+    let mut d = crate::design::load_design(&req.file)?;
+    let options = LiftingLineOptions {
+        elements_per_semispan: req.elements,
+        ..Default::default()
+    };
+    let steps = match &req.steps {
+        Some(t) => {
+            let r = crate::design::design_steps(&d, t, &options)?;
+            d = r.design.clone();
+            Some(r)
+        }
+        None => None,
+    };
+    let report = crate::design::derive_with(&d, options)?;
+    let mut batch = crate::io::OutputBatch::new();
+    let mut written = Vec::new();
+    if let (Some(p), Some(r)) = (&req.design_output, &steps) {
+        batch.write_bytes(p, pretty_json(&crate::design::design_json(&r.design)).as_bytes())?;
+        written.push(Written {
+            role: OutputRole::PlacedDesign,
+            path: p.clone(),
+        });
+    }
+    if let Some(p) = &req.course_output {
+        batch.write_bytes(p, pretty_json(&report.course_json).as_bytes())?;
+        written.push(Written {
+            role: OutputRole::CourseFile,
+            path: p.clone(),
+        });
+    }
+    batch.commit()?;
+    Ok(DesignOutcome {
+        steps,
+        report,
+        written,
+    })
+}
+
+/// Pretty JSON with a final newline, as every JSON file is written.
+pub(crate) fn pretty_json(v: &serde_json::Value) -> String {
+    format!(
+        "{}\n",
+        serde_json::to_string_pretty(v).expect("a JSON value serializes")
+    )
+}

@@ -364,8 +364,9 @@ fn killing_a_run_mid_write_leaves_no_file_under_the_final_name() {
     let dir = common::temp_dir("kill");
     let path = dir.join("big.mcap");
     let baseline = common::repo().join("scenarios/baseline.json");
-    // A 6 ft-lbf flight lasts about 83 s: at 5 kHz that is 400,000 samples, so the MCAP
-    // takes a while to write. Wait until its temporary file appears, then kill the run.
+    // A 6 ft-lbf flight lasts about 83 s: at 1 kHz (the largest rate) that is 83,000
+    // samples, so the MCAP and the rerun log take seconds to write. Wait until the MCAP's
+    // temporary file appears, then kill the run.
     let mut child = glidersim()
         .args([
             "fly",
@@ -373,10 +374,12 @@ fn killing_a_run_mid_write_leaves_no_file_under_the_final_name() {
             "--energy",
             "6",
             "--log-rate",
-            "5000",
+            "1000",
         ])
         .arg("--mcap")
         .arg(&path)
+        .arg("--rrd")
+        .arg(dir.join("big.rrd"))
         .spawn()
         .unwrap();
     let partial = glidersim::io::temp_path(&path, child.id());

@@ -212,6 +212,16 @@ fn two_outputs_on_one_file_are_refused() {
     assert!(!String::from_utf8_lossy(&out.stdout).contains("written"));
     assert_eq!(std::fs::read(dir.join("x")).unwrap(), OLD);
     assert_eq!(names(&dir), ["g.json", "x"]);
+    // design's two outputs, checked against each other before the steps run.
+    let design = common::repo().join("scenarios/baseline-design.json");
+    let d = design.to_str().unwrap();
+    let out = glidersim(&dir, &["design", d, "--steps", "-o", "x", "--design-output", "x"]);
+    assert_refused(&out, &["--design-output", "same file as the output x"]);
+    assert_eq!(std::fs::read(dir.join("x")).unwrap(), OLD);
+    // optimize's four, likewise.
+    let out = glidersim(&dir, &["optimize", d, "-p", "4", "-g", "0", "-o", "x", "--history", "./x"]);
+    assert_refused(&out, &["--history", "same file as the output x"]);
+    assert_eq!(names(&dir), ["g.json", "x"]);
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -296,11 +306,12 @@ fn interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>
     if let Some(bytes) = previous {
         std::fs::write(&path, bytes).unwrap();
     }
-    // A 6 ft-lbf flight lasts about 83 s: at 5 kHz the MCAP takes seconds to write.
+    // A 6 ft-lbf flight lasts about 83 s: at 1 kHz the MCAP and the rerun log take seconds
+    // to write.
     let mut child = Command::new(env!("CARGO_BIN_EXE_glidersim"))
         .current_dir(&dir)
-        .args(["fly", "g.json", "--energy", "6", "--log-rate", "5000"])
-        .args(["--mcap", "big.mcap"])
+        .args(["fly", "g.json", "--energy", "6", "--log-rate", "1000"])
+        .args(["--mcap", "big.mcap", "--rrd", "big.rrd"])
         .stdout(std::process::Stdio::null())
         .spawn()
         .unwrap();
@@ -342,6 +353,12 @@ fn sigterm_mid_write_removes_the_temporary_and_exits_143() {
 #[test]
 fn sigint_mid_write_removes_the_temporary_and_keeps_the_previous_file() {
     interrupt_a_write("sigint", "-INT", 130, Some(OLD));
+}
+
+#[test]
+fn sighup_and_sigquit_mid_write_remove_the_temporaries() {
+    interrupt_a_write("sighup", "-HUP", 129, Some(OLD));
+    interrupt_a_write("sigquit", "-QUIT", 131, None);
 }
 
 #[test]
@@ -391,5 +408,71 @@ fn a_250_character_file_name_is_written() {
     // The temporary name stays short whatever the target's length.
     let tmp = glidersim::io::temp_path(&dir.join(&name), u32::MAX);
     assert!(tmp.file_name().unwrap().len() <= 43, "{}", tmp.display());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Files glidersim names in an output folder replace only files it wrote there (recorded
+/// in the folder's `.glidersim-outputs`): a user's `theta.svg` or `logs/g.mcap` is refused
+/// by name before any flight, ours are replaced, ours edited since are refused again.
+#[test]
+fn folder_outputs_replace_only_our_own_files() {
+    let dir = common::temp_dir("owned");
+    glider_in(&dir);
+    let figures = dir.join("figs");
+    std::fs::create_dir_all(&figures).unwrap();
+    std::fs::write(figures.join("theta.svg"), OLD).unwrap();
+    let fly_plot = ["fly", "g.json", "-e", "8", "--no-ground-effect", "--plot", "figs"];
+    let out = glidersim(&dir, &fly_plot);
+    assert_refused(&out, &["--plot", "theta.svg", "not written by glidersim"]);
+    assert_eq!(std::fs::read(figures.join("theta.svg")).unwrap(), OLD);
+    assert_eq!(names(&figures), ["theta.svg"], "a refused run wrote figures");
+    // Without the user's file the run writes, and a second run replaces its own figures.
+    std::fs::remove_file(figures.join("theta.svg")).unwrap();
+    for _ in 0..2 {
+        let out = glidersim(&dir, &fly_plot);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    }
+    assert_eq!(names(&figures).len(), 7, "{:?}", names(&figures));
+    // One of ours edited since: refused, as a user's file is.
+    let mut edited = std::fs::read(figures.join("alpha.svg")).unwrap();
+    edited.extend_from_slice(b"<!-- my note -->");
+    std::fs::write(figures.join("alpha.svg"), &edited).unwrap();
+    let out = glidersim(&dir, &fly_plot);
+    assert_refused(&out, &["--plot", "alpha.svg", "changed since"]);
+    assert_eq!(std::fs::read(figures.join("alpha.svg")).unwrap(), edited);
+    // The logs folder follows the same rule.
+    std::fs::create_dir_all(dir.join("logs")).unwrap();
+    std::fs::write(dir.join("logs/g.mcap"), OLD).unwrap();
+    let out = glidersim(&dir, &["fly", "g.json", "-e", "8", "--no-ground-effect", "--log"]);
+    assert_refused(&out, &["--log", "g.mcap"]);
+    assert_eq!(std::fs::read(dir.join("logs/g.mcap")).unwrap(), OLD);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A full disk is said as such, naming the file, and leaves nothing behind: a 64 KiB tmpfs
+/// (mounting needs root, as here and in CI; elsewhere the test says it did not run).
+#[test]
+fn a_full_disk_is_reported_by_file_and_leaves_nothing() {
+    let dir = common::temp_dir("enospc");
+    glider_in(&dir);
+    let mnt = dir.join("tiny");
+    std::fs::create_dir_all(&mnt).unwrap();
+    let mounted = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
+        .arg(&mnt)
+        .status()
+        .is_ok_and(|s| s.success());
+    if !mounted {
+        eprintln!("a_full_disk_is_reported_by_file_and_leaves_nothing: cannot mount a tmpfs here; not run");
+        return;
+    }
+    let out = glidersim(
+        &dir,
+        &["fly", "g.json", "-e", "8", "--no-ground-effect", "--log-rate", "1000", "--csv", "tiny/t.csv"],
+    );
+    let listed = names(&mnt);
+    let _ = Command::new("umount").arg(&mnt).status();
+    assert_refused(&out, &["cannot write tiny/t.csv: no space left on device"]);
+    assert!(listed.is_empty(), "left on the full disk: {listed:?}");
     std::fs::remove_dir_all(&dir).ok();
 }

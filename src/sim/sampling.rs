@@ -7,9 +7,14 @@ use crate::sim::dynamics::{idx, quaternion_to_euler, unit_quaternion, Evaluation
 use crate::sim::flight::Flight;
 use crate::sim::integration::state_at;
 
-/// Most samples of one log: each holds the state and its evaluation (a few hundred bytes)
-/// and the sinks hold their encoded messages too, so this keeps a log within about 2 GB.
-pub const MAX_SAMPLES: usize = 2_000_000;
+/// Most samples of one log, CSV or figure set. A logged sample costs about
+/// [`BYTES_PER_LOGGED_SAMPLE`] at the peak (the sample, and the sinks' encoded messages
+/// staged until the file is complete), so this keeps a log within about 1 GB.
+pub const MAX_SAMPLES: usize = 250_000;
+
+/// Peak memory of a logged sample [bytes], measured: `fly scenarios/optimized.json
+/// --log-rate 1000 --mcap` holds 218,000 samples at a 906 MB peak resident size.
+pub const BYTES_PER_LOGGED_SAMPLE: usize = 4_200;
 
 /// Default log rate [Hz].
 pub const DEFAULT_LOG_RATE: f64 = 100.0;
@@ -69,8 +74,8 @@ pub fn sample(flight: &Flight, rate: f64) -> Result<Vec<Sample>> {
             Parameter::LogRate,
             rate,
             format!(
-                "over a {t_end:.1} s flight gives more than {MAX_SAMPLES} samples (about {} MB in memory); lower the rate",
-                MAX_SAMPLES * std::mem::size_of::<Sample>() / 1_000_000
+                "over a {t_end:.1} s flight gives more than {MAX_SAMPLES} samples (about {} MB in memory with the logs); lower the rate",
+                MAX_SAMPLES * BYTES_PER_LOGGED_SAMPLE / 1_000_000
             ),
         ));
     }

@@ -24,10 +24,12 @@ pub fn check_outputs(
         let Error::Write { file, .. } = &e else {
             return e;
         };
-        // The output itself, else the output in a folder that failed.
+        // The output itself (the later of two spellings of one file: the duplicate is
+        // reported for it), else the output in a folder that failed.
         let all = || outputs.iter().chain(owned);
         let role = all()
-            .find(|(_, p)| *p == file.as_path())
+            .filter(|(_, p)| *p == file.as_path())
+            .last()
             .or_else(|| all().find(|(_, p)| p.starts_with(file)));
         match role {
             Some((role, _)) => Error::Output {

@@ -395,10 +395,10 @@ fn fly_one(
             let (flight, mut summary) =
                 crate::tools::gust_flight(glider, energy.energy, seed, opts)?;
             summary.launch_energy_source = Some(energy.source);
-            summary.notes.push(format!(
+            summary.notes.push(sim::Note::new(sim::NoteKind::Gusts, format!(
                 "gusts: the file's {} ft/s gust model drawn from gust seed {seed} (a montecarlo run seed; same energy and tolerance replay that run)",
                 glider.aero.gust_magnitude
-            ));
+            )));
             Ok((flight, summary))
         }
         (Some(energy), None) => sim::competition_flight(glider, energy, opts),

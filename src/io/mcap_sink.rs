@@ -15,7 +15,7 @@ use std::path::Path;
 
 use serde_json::{json, Value};
 
-use super::logs::{nanos, z_up};
+use super::log_scene::{nanos, z_up};
 use crate::error::{Error, Result};
 use crate::model::aircraft::Glider;
 use crate::sim::dynamics::{idx, unit_quaternion};
@@ -466,7 +466,7 @@ fn world_z_up(s: &Sample, ground: f64) -> [f64; 3] {
 /// one point per sample, with the touchdown labelled).
 pub fn scene_update_message(glider: &Glider, samples: &[Sample], summary: &FlightSummary) -> Value {
     let ground = glider.simulation.ground_altitude;
-    let f = super::logs::field(samples);
+    let f = super::log_scene::field(samples);
     // World z-up is (north, west, up): east bounds change sign.
     let ground_cube = cube(
         [
@@ -484,7 +484,7 @@ pub fn scene_update_message(glider: &Glider, samples: &[Sample], summary: &Fligh
         rgba(0.59, 0.47, 0.35, 1.0),
     );
     // Body (x forward, y right, z down) to the glider frame (forward, left, up).
-    let parts: Vec<Value> = super::logs::glider_parts(glider.wing_span, glider.mean_chord())
+    let parts: Vec<Value> = super::log_scene::glider_parts(glider.wing_span, glider.mean_chord())
         .iter()
         .map(|p| {
             cube(

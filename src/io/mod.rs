@@ -2,6 +2,7 @@
 //! course report (Markdown and HTML), and the MCAP and rerun flight logs. Depends on every layer below; nothing below depends on it.
 
 pub(crate) mod figure;
+pub(crate) mod log_scene;
 pub(crate) mod logs;
 pub(crate) mod mcap_sink;
 pub(crate) mod output;

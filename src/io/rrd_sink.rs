@@ -245,10 +245,10 @@ fn write_to(
     let layout = Layout {
         glider: glider.name.clone(),
         range_ft: summary.range_ft,
-        field: super::logs::field(samples),
+        field: super::log_scene::field(samples),
         launch_height: crate::sim::launch::PLATFORM_HEIGHT,
         body_box: {
-            let parts = super::logs::glider_parts(glider.wing_span, glider.mean_chord());
+            let parts = super::log_scene::glider_parts(glider.wing_span, glider.mean_chord());
             let mut lo = [f64::INFINITY; 3];
             let mut hi = [f64::NEG_INFINITY; 3];
             for p in &parts {
@@ -366,7 +366,7 @@ fn world(
     ground: f64,
 ) -> std::result::Result<(), rerun::RecordingStreamError> {
     let b = glider.wing_span as f32;
-    let f = super::logs::field(samples);
+    let f = super::log_scene::field(samples);
     rec.log_static("world", &rerun::ViewCoordinates::RIGHT_HAND_Z_DOWN())?;
     // Ground at ground altitude (world z = 0), under the whole flight.
     rec.log_static(
@@ -403,7 +403,7 @@ fn world(
             .with_radii([rerun::Radius::new_ui_points(0.1)])
             .with_labels([format!("launch platform ({h} ft)")]),
     )?;
-    let parts = super::logs::glider_parts(glider.wing_span, glider.mean_chord());
+    let parts = super::log_scene::glider_parts(glider.wing_span, glider.mean_chord());
     rec.log_static(
         "world/glider/body",
         &rerun::Boxes3D::from_centers_and_half_sizes(
@@ -637,7 +637,7 @@ impl SideView {
 struct Layout {
     glider: String,
     range_ft: f64,
-    field: super::logs::Field,
+    field: super::log_scene::Field,
     launch_height: f64,
     /// Bounding box of the glider drawing in body axes [ft].
     body_box: ([f64; 3], [f64; 3]),

@@ -160,6 +160,54 @@ impl Event for GroundContact {
     }
 }
 
+/// What a flight note is about: the faces decide by this, never by the text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NoteKind {
+    /// The ground-effect model applied, or that it was switched off.
+    GroundEffect,
+    /// The file's gusts, applied or not.
+    Gusts,
+    /// The file's total time, not applied to a scored flight.
+    Time,
+    /// Where the glider landed (behind the launch point).
+    Landing,
+}
+
+/// A note for the user about a flight; serialized as its text (the JSON layout of `notes`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Note {
+    pub kind: NoteKind,
+    pub text: String,
+}
+
+impl Note {
+    pub fn new(kind: NoteKind, text: impl Into<String>) -> Self {
+        Note {
+            kind,
+            text: text.into(),
+        }
+    }
+
+    /// A note about the models applied (ground effect, gusts, time), as opposed to the
+    /// flight itself.
+    pub fn is_model_note(&self) -> bool {
+        matches!(self.kind, NoteKind::GroundEffect | NoteKind::Gusts | NoteKind::Time)
+    }
+}
+
+impl std::fmt::Display for Note {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+impl Serialize for Note {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(&self.text)
+    }
+}
+
 /// A finished flight.
 #[derive(Debug, Clone)]
 pub struct Flight {
@@ -169,7 +217,7 @@ pub struct Flight {
     /// The integrator that flew it.
     pub method: Method,
     /// Notes for the user about the models applied (ground effect source, gusts).
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
 }
 
 /// Scored result of a flight (the `--json` output of `fly`).
@@ -197,12 +245,15 @@ pub struct FlightSummary {
     pub density_model: String,
     pub stall_model: bool,
     pub ground_effect: Option<String>,
+    /// The ground-effect model applied, typed (`ground_effect` is its description).
+    #[serde(skip)]
+    pub ground_effect_model: Option<crate::model::GroundEffectModel>,
     pub gust_magnitude_ft_s: f64,
     pub gusts_applied: bool,
     pub scored: bool,
     /// Whether the touchdown point is behind the launch point (negative downrange).
     pub landed_behind_launch: bool,
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
 }
 
 /// The time limit of a flight [s]: the options', else the file's `total_time[sec]`, else
@@ -235,10 +286,10 @@ pub fn competition_flight(
         e => e,
     })?;
     if let Some(t) = glider.simulation.total_time {
-        flight.notes.push(format!(
+        flight.notes.push(Note::new(NoteKind::Time, format!(
             "time: the file's total_time[sec] of {t} s is not applied to a scored flight, which runs to touchdown (safety cap {} s)",
             opts.time_limit.unwrap_or(SCORED_TIME_CAP)
-        ));
+        )));
     }
     let summary = flight.summary(glider, Some(energy));
     Ok((flight, summary))
@@ -312,17 +363,20 @@ fn fly_unnamed(
     }
     let mut notes = Vec::new();
     if glider.aero.ground_effect.is_some() {
-        notes.push(if opts.ground_effect {
-            format!("ground effect: {}", opts.ground_model.describe())
-        } else {
-            "ground effect: requested by the file, switched off for this run".into()
-        });
+        notes.push(Note::new(
+            NoteKind::GroundEffect,
+            if opts.ground_effect {
+                format!("ground effect: {}", opts.ground_model.describe())
+            } else {
+                "ground effect: requested by the file, switched off for this run".into()
+            },
+        ));
     }
     if glider.aero.gust_magnitude > 0.0 && !gusty {
-        notes.push(format!(
+        notes.push(Note::new(NoteKind::Gusts, format!(
             "gusts: the file's gust_magnitude of {} ft/s is not applied (calm air, so the scored flight is reproducible)",
             glider.aero.gust_magnitude
-        ));
+        )));
     }
     Ok(Flight {
         solution,
@@ -424,10 +478,10 @@ impl Flight {
         } = self.solution.stats;
         let mut notes = self.notes.clone();
         if down < 0.0 {
-            notes.push(format!(
+            notes.push(Note::new(NoteKind::Landing, format!(
                 "landed {:.3} ft behind the launch point (downrange {down:.3} ft): the glider flew backwards",
                 -down
-            ));
+            )));
         }
         FlightSummary {
             name: glider.name.clone(),
@@ -454,6 +508,9 @@ impl Flight {
             ground_effect: (self.model.switches.ground_effect
                 && glider.aero.ground_effect.is_some())
             .then(|| self.model.switches.ground_model.describe().to_string()),
+            ground_effect_model: (self.model.switches.ground_effect
+                && glider.aero.ground_effect.is_some())
+            .then_some(self.model.switches.ground_model),
             gust_magnitude_ft_s: glider.aero.gust_magnitude,
             gusts_applied: self.model.wind.is_some(),
             scored: energy.is_some(),

@@ -16,7 +16,8 @@ pub use dynamics::{
 };
 pub use flight::{
     atmosphere_for, competition_flight, describe_method, fly, fly_in_wind, rigid_body, time_limit,
-    DensityChoice, Flight, FlightOptions, FlightSummary, GroundContact, DEFAULT_TIME_LIMIT,
+    DensityChoice, Flight, FlightOptions, FlightSummary, GroundContact, Note, NoteKind,
+    DEFAULT_TIME_LIMIT,
     DEFAULT_TOLERANCE, SCORED_TIME_CAP,
 };
 pub use integration::{

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use glidersim::sim::{EnergySource, FlightSummary};
+use glidersim::sim::{EnergySource, FlightSummary, NoteKind};
 use glidersim::tools::{Entry, MonteCarlo, Status, Sweep};
 
 /// Where a launch energy came from, in the command line's words.
@@ -25,22 +25,17 @@ pub struct FlyContext<'a> {
     pub gust_seed: Option<u64>,
 }
 
-/// Notes about the models (printed in full with `--verbose`, else summed up in one line).
-fn is_model_note(n: &str) -> bool {
-    ["ground effect:", "gusts:", "time:"]
-        .iter()
-        .any(|p| n.starts_with(p))
-}
-
 /// The model notes in one short line.
 fn models_line(s: &FlightSummary, c: &FlyContext) -> String {
     let mut parts = Vec::new();
-    match s.ground_effect.as_deref() {
-        Some(d) if d == glidersim::model::LIFTING_LINE_GROUND_EFFECT_SOURCE => {
+    match s.ground_effect_model {
+        Some(glidersim::model::GroundEffectModel::LiftingLine) => {
             parts.push("lifting-line ground effect".to_string())
         }
-        Some(_) => parts.push("McCormick ground effect".to_string()),
-        None if s.notes.iter().any(|n| n.starts_with("ground effect:")) => {
+        Some(glidersim::model::GroundEffectModel::McCormick) => {
+            parts.push("McCormick ground effect".to_string())
+        }
+        None if s.notes.iter().any(|n| n.kind == NoteKind::GroundEffect) => {
             parts.push("ground effect off".to_string())
         }
         None => {}
@@ -53,7 +48,7 @@ fn models_line(s: &FlightSummary, c: &FlyContext) -> String {
         }
         (false, _) => "calm air".to_string(),
     });
-    if s.notes.iter().any(|n| n.starts_with("time:")) {
+    if s.notes.iter().any(|n| n.kind == NoteKind::Time) {
         parts.push("total_time ignored".to_string());
     }
     format!("{} (--verbose for details)", parts.join(", "))
@@ -118,7 +113,7 @@ pub fn flight_summary(s: &FlightSummary, c: &FlyContext) {
         }
     } else {
         outln!("  models            {}", models_line(s, c));
-        for n in s.notes.iter().filter(|n| !is_model_note(n)) {
+        for n in s.notes.iter().filter(|n| !n.is_model_note()) {
             outln!("  note: {n}");
         }
     }

@@ -54,6 +54,30 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
+    // Issue 20, library side: keep this block together.
+    /// The optimizer found no candidate that meets every rule and constraint: which
+    /// constraints blocked how many candidates (a candidate counts once per broken
+    /// constraint), most first.
+    #[error("{}", infeasible_message(*evaluations, blocked))]
+    NoFeasibleDesign {
+        evaluations: usize,
+        blocked: Vec<(String, usize)>,
+    },
+}
+
+fn infeasible_message(evaluations: usize, blocked: &[(String, usize)]) -> String {
+    let list: Vec<String> = blocked
+        .iter()
+        .map(|(c, n)| format!("{c}: {n} of {evaluations}"))
+        .collect();
+    format!(
+        "no feasible design among {evaluations} candidates, so there is no optimum; the constraints that blocked them: {}",
+        if list.is_empty() {
+            "none recorded".to_string()
+        } else {
+            list.join("; ")
+        }
+    )
 }
 
 /// A run option of the library, by the physical quantity or setting it is.
@@ -105,6 +129,27 @@ pub enum Parameter {
     SpiralDoublingMin,
     /// Smallest yaw stability Cn_beta of the optimizer's stability constraints [1/rad].
     CnBetaMin,
+    // Issue 20, library side (design, optimizer, Monte Carlo, polar): keep this block together.
+    /// Lifting-line elements per semispan (and their total over a design).
+    Elements,
+    /// Percentile of the gusty range the optimizer's `Gusts` objective maximizes.
+    ObjectivePercentile,
+    /// Gust flights per candidate of the optimizer's `Gusts` objective.
+    GustRuns,
+    /// Energy back-off below the stall cliff of the optimizer's `Backoff` objective [ft-lbf].
+    Backoff,
+    /// Candidates per generation of the differential evolution.
+    Population,
+    /// Generations of the differential evolution.
+    Generations,
+    /// Bank angle past which a Monte Carlo flight counts as spiralled [deg].
+    SpiralBankLimit,
+    /// Target static margin of the design steps.
+    TargetStaticMargin,
+    /// Target Cn_beta of the design steps [1/rad].
+    TargetCnBeta,
+    /// Target Cl_beta of the design steps [1/rad].
+    TargetClBeta,
 }
 
 impl std::fmt::Display for Parameter {
@@ -133,6 +178,17 @@ impl std::fmt::Display for Parameter {
             Parameter::StaticMarginMax => "largest static margin",
             Parameter::SpiralDoublingMin => "shortest spiral doubling time [s]",
             Parameter::CnBetaMin => "smallest Cn_beta [1/rad]",
+            // Issue 20, library side: keep this block together.
+            Parameter::Elements => "lifting-line elements per semispan",
+            Parameter::ObjectivePercentile => "percentile of the gusty range (objective)",
+            Parameter::GustRuns => "gust flights per candidate",
+            Parameter::Backoff => "energy back-off below the cliff [ft-lbf]",
+            Parameter::Population => "population",
+            Parameter::Generations => "generations",
+            Parameter::SpiralBankLimit => "spiral bank limit [deg]",
+            Parameter::TargetStaticMargin => "target static margin",
+            Parameter::TargetCnBeta => "target Cn_beta [1/rad]",
+            Parameter::TargetClBeta => "target Cl_beta [1/rad]",
         })
     }
 }

@@ -75,24 +75,25 @@ fn the_robust_energy_keeps_the_margin_below_the_cliff() {
         .unwrap();
         let cliff = sw.cliff.unwrap();
         let m = sw.margin_ft_lbf.unwrap();
+        let robust = sw.robust.expect("the baseline flies clean below its cliff");
         assert_eq!(m, margin.ft_lbf(cliff.last_clean_ft_lbf));
         assert!(
-            sw.robust.energy_ft_lbf <= cliff.last_clean_ft_lbf - m + 1e-12,
+            robust.energy_ft_lbf <= cliff.last_clean_ft_lbf - m + 1e-12,
             "{margin:?}: {} vs cliff {} - {m}",
-            sw.robust.energy_ft_lbf,
+            robust.energy_ft_lbf,
             cliff.last_clean_ft_lbf
         );
-        assert!(sw.robust.clean());
+        assert!(robust.clean());
         // The reported range is the flight's.
-        let again = flight_at(&g, sw.robust.energy_ft_lbf, &opts).unwrap();
-        assert_eq!(again.range_ft, sw.robust.range_ft);
+        let again = flight_at(&g, robust.energy_ft_lbf, &opts).unwrap();
+        assert_eq!(again.range_ft, robust.range_ft);
         // No grid energy under the limit flies further than the robust one.
         for p in sw
             .points
             .iter()
             .filter(|p| p.energy_ft_lbf <= cliff.last_clean_ft_lbf - m)
         {
-            assert!(p.range_ft <= sw.robust.range_ft + 1e-9);
+            assert!(p.range_ft <= robust.range_ft + 1e-9);
         }
         // The best calm energy is within 0.5 ft-lbf of the cliff: a margin of that size warns.
         assert_eq!(

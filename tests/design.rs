@@ -204,7 +204,7 @@ fn impossible_designs_name_the_field_and_the_reason() {
         (
             Box::new(|v: &mut Value| v["surfaces"][1]["sections"][0]["span[ft]"] = 0.0.into()),
             "surfaces[1].sections[0].span[ft]",
-            "must be positive",
+            "0 ft is outside the allowed 0.01..=900 ft",
         ),
         (
             Box::new(|v: &mut Value| v["tube"]["lenght[ft]"] = 6.0.into()),

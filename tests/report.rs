@@ -410,7 +410,10 @@ fn the_report_prints_the_librarys_results() {
         &opts,
     )
     .unwrap();
-    let e = sw.robust.energy_ft_lbf;
+    let e = sw
+        .robust
+        .expect("the baseline has a robust energy")
+        .energy_ft_lbf;
     let (_, s) = glidersim::competition_flight(
         &gliders[0],
         glidersim::sim::resolve_energy(Some(e), &gliders[0]).unwrap(),
@@ -679,7 +682,7 @@ fn the_report_prints_the_librarys_results() {
         );
         assert_printed(
             &row(sweep, "robust energy [ft-lbf]")[k],
-            s.robust.energy_ft_lbf,
+            s.robust.expect("a robust energy").energy_ft_lbf,
             "robust E",
         );
     }

@@ -18,9 +18,15 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::design::domains::*;
 use crate::design::geometry::{Airfoil, Section, Side, Surface};
 use crate::design::mass::{Ballast, Tube};
 use crate::error::{Error, Result};
+use crate::model::atmosphere::{
+    MAX_AIR_DENSITY, MAX_AIR_VISCOSITY, MAX_GROUND_ALTITUDE, MIN_AIR_DENSITY, MIN_AIR_VISCOSITY,
+    MIN_GROUND_ALTITUDE,
+};
+use crate::model::MAX_LAUNCH_ENERGY;
 
 /// The handout's density at the 5,000 ft launch site [slug/ft^3] (Section I.D.3).
 pub const HANDOUT_DENSITY: f64 = 0.0020482;
@@ -179,37 +185,21 @@ pub fn parse_design(text: &str, file: &Path) -> Result<Design> {
         .map_err(|e| field(e.path().to_string(), e.into_inner().to_string()))?;
     de.end()
         .map_err(|e| field(".".into(), format!("trailing data after the design: {e}")))?;
-    let positive = |path: String, x: f64| -> Result<f64> {
-        if x.is_finite() && x > 0.0 {
-            Ok(x)
-        } else {
-            Err(field(path, format!("must be positive, got {x}")))
-        }
-    };
-    let finite = |path: String, x: f64| -> Result<f64> {
-        if x.is_finite() {
-            Ok(x)
-        } else {
-            Err(field(path, format!("must be finite, got {x}")))
-        }
-    };
-    if raw.surfaces.is_empty() {
-        return Err(field(
-            "surfaces".into(),
-            "at least one surface is needed".into(),
-        ));
-    }
+    let f = Fields { file };
+    check_counts(
+        &f,
+        raw.surfaces.len(),
+        &raw.surfaces
+            .iter()
+            .map(|s| s.sections.len())
+            .collect::<Vec<_>>(),
+    )?;
+    let twist_why = "the airfoils stall at 12-16 deg; past 30 deg the handout's linear section properties do not hold";
     let mut surfaces = Vec::new();
     for (i, s) in raw.surfaces.iter().enumerate() {
         let at = |k: &str| format!("surfaces[{i}].{k}");
-        if s.sections.is_empty() {
-            return Err(field(
-                at("sections"),
-                "at least one section is needed".into(),
-            ));
-        }
         for (k, x) in s.root_quarter_chord.iter().enumerate() {
-            finite(format!("surfaces[{i}].root_quarter_chord[ft][{k}]"), *x)?;
+            f.position(&format!("surfaces[{i}].root_quarter_chord[ft][{k}]"), *x)?;
         }
         let mut sections = Vec::new();
         for (j, sec) in s.sections.iter().enumerate() {
@@ -223,7 +213,7 @@ pub fn parse_design(text: &str, file: &Path) -> Result<Design> {
                 "NACA2412" => Airfoil::Naca2412,
                 "NACA0012" => Airfoil::Naca0012,
                 _ => {
-                    return Err(field(
+                    return Err(f.error(
                         at("airfoil"),
                         format!(
                             "`{}` is not allowed: the rules allow NACA 2412 and NACA 0012 only",
@@ -232,21 +222,32 @@ pub fn parse_design(text: &str, file: &Path) -> Result<Design> {
                     ))
                 }
             };
-            let sweep = finite(at("sweep[deg]"), sec.sweep)?;
-            if sweep.abs() >= 80.0 {
-                return Err(field(
-                    at("sweep[deg]"),
-                    format!("must be within +-80 deg, got {sweep}"),
-                ));
-            }
             sections.push(Section {
-                span: positive(at("span[ft]"), sec.span)?,
-                root_chord: positive(at("root_chord[ft]"), sec.root_chord)?,
-                tip_chord: positive(at("tip_chord[ft]"), sec.tip_chord)?,
-                sweep: sweep.to_radians(),
-                dihedral: finite(at("dihedral[deg]"), sec.dihedral)?.to_radians(),
-                root_twist: finite(at("root_twist[deg]"), sec.root_twist)?.to_radians(),
-                tip_twist: finite(at("tip_twist[deg]"), sec.tip_twist)?.to_radians(),
+                span: f.length(&at("span[ft]"), sec.span)?,
+                root_chord: f.length(&at("root_chord[ft]"), sec.root_chord)?,
+                tip_chord: f.length(&at("tip_chord[ft]"), sec.tip_chord)?,
+                sweep: f
+                    .angle(
+                        &at("sweep[deg]"),
+                        sec.sweep,
+                        MAX_SWEEP_DEG,
+                        "towards 90 deg the span turns into the flow and the lifting line degenerates",
+                    )?
+                    .to_radians(),
+                dihedral: f
+                    .angle(
+                        &at("dihedral[deg]"),
+                        sec.dihedral,
+                        MAX_DIHEDRAL_DEG,
+                        "90 deg is a fin standing straight up; beyond it the section folds back over the other half",
+                    )?
+                    .to_radians(),
+                root_twist: f
+                    .angle(&at("root_twist[deg]"), sec.root_twist, MAX_TWIST_DEG, twist_why)?
+                    .to_radians(),
+                tip_twist: f
+                    .angle(&at("tip_twist[deg]"), sec.tip_twist, MAX_TWIST_DEG, twist_why)?
+                    .to_radians(),
                 airfoil,
             });
         }
@@ -257,7 +258,14 @@ pub fn parse_design(text: &str, file: &Path) -> Result<Design> {
                 RawSide::One => Side::Right,
             },
             root_quarter_chord: s.root_quarter_chord,
-            mounting_angle: finite(at("mounting_angle[deg]"), s.mounting_angle)?.to_radians(),
+            mounting_angle: f
+                .angle(
+                    &at("mounting_angle[deg]"),
+                    s.mounting_angle,
+                    MAX_TWIST_DEG,
+                    twist_why,
+                )?
+                .to_radians(),
             sections,
             is_main: s.main,
         });
@@ -269,8 +277,8 @@ pub fn parse_design(text: &str, file: &Path) -> Result<Design> {
         .map(|(i, _)| i)
         .collect();
     if mains.len() != 1 {
-        return Err(field(
-            "surfaces".into(),
+        return Err(f.error(
+            "surfaces",
             format!(
                 "exactly one surface must be `\"main\": true` (the main wing), found {}",
                 mains.len()
@@ -278,60 +286,162 @@ pub fn parse_design(text: &str, file: &Path) -> Result<Design> {
         ));
     }
     if surfaces[mains[0]].side != Side::Both {
-        return Err(field(
+        return Err(f.error(
             format!("surfaces[{}].side", mains[0]),
-            "the main wing must have both sides".into(),
+            "the main wing must have both sides",
         ));
     }
+    let speed_why = "from walking pace to Mach 0.27 (the model is incompressible)";
     let design_point = match (raw.design.airspeed, raw.design.cl) {
-        (Some(v), None) => DesignPoint::Airspeed(positive("design.airspeed[ft/s]".into(), v)?),
-        (None, Some(cl)) => DesignPoint::LiftCoefficient(positive("design.CL".into(), cl)?),
-        _ => {
-            return Err(field(
-                "design".into(),
-                "give exactly one of `airspeed[ft/s]` and `CL`".into(),
-            ))
-        }
+        (Some(v), None) => DesignPoint::Airspeed(f.within(
+            "design.airspeed[ft/s]",
+            v,
+            MIN_DESIGN_AIRSPEED,
+            MAX_DESIGN_AIRSPEED,
+            "ft/s",
+            speed_why,
+        )?),
+        (None, Some(cl)) => DesignPoint::LiftCoefficient(f.above(
+            "design.CL",
+            cl,
+            0.0,
+            MAX_DESIGN_CL,
+            "",
+            "lift must hold the weight at a positive airspeed, below the airfoils' stall",
+        )?),
+        _ => return Err(f.error("design", "give exactly one of `airspeed[ft/s]` and `CL`")),
     };
     let bore = crate::design::mass::BALLAST_INNER_DIAMETER;
-    if !(raw.ballast.outer_diameter > bore) {
-        return Err(field(
-            "ballast.outer_diameter[ft]".into(),
-            format!(
-                "{} ft is not larger than the washer's 3/4 in ({bore:.5} ft) bore",
-                raw.ballast.outer_diameter
-            ),
-        ));
-    }
-    Ok(Design {
+    let tube = Tube {
+        length: f.within(
+            "tube.length[ft]",
+            raw.tube.length,
+            MIN_LENGTH,
+            MAX_TUBE_DOMAIN,
+            "ft",
+            "the kit's tube is 6 ft (longer breaks the rule, reported with its margin; beyond 12 ft it is not the kit's)",
+        )?,
+        aft_end_x: f.position("tube.aft_end_x[ft]", raw.tube.aft_end_x)?,
+    };
+    let ballast = Ballast {
+        outer_diameter: f.above(
+            "ballast.outer_diameter[ft]",
+            raw.ballast.outer_diameter,
+            bore,
+            MAX_BALLAST_DIAMETER,
+            "ft",
+            "the washer sits on the tube (its 3/4 in bore), and a 12 in tungsten washer already weighs about 10 lbf",
+        )?,
+        thickness: f.within(
+            "ballast.thickness[ft]",
+            raw.ballast.thickness,
+            MIN_BALLAST_THICKNESS,
+            MAX_TUBE_DOMAIN,
+            "ft",
+            "a washer at least as thick as two sheets of paper and no longer than the tube it sits on",
+        )?,
+        aft_face_x: f.position("ballast.aft_face_x[ft]", raw.ballast.aft_face_x)?,
+    };
+    let density = match raw.density {
+        Some(r) => f.within(
+            "density[slugs/ft^3]",
+            r,
+            MIN_AIR_DENSITY,
+            MAX_AIR_DENSITY,
+            "slug/ft^3",
+            "air a glider flies in: the standard atmosphere at 54,000 ft to twice its sea-level density",
+        )?,
+        None => HANDOUT_DENSITY,
+    };
+    let viscosity = match raw.viscosity {
+        Some(m) => f.within(
+            "viscosity[slugs/ft/s]",
+            m,
+            MIN_AIR_VISCOSITY,
+            MAX_AIR_VISCOSITY,
+            "slug/(ft s)",
+            "Sutherland's law for air from 150 K to 400 K",
+        )?,
+        None => HANDOUT_VISCOSITY,
+    };
+    let ground_altitude = match raw.ground_altitude {
+        Some(h) => f.within(
+            "ground_altitude[ft]",
+            h,
+            MIN_GROUND_ALTITUDE,
+            MAX_GROUND_ALTITUDE,
+            "ft",
+            "the ground on Earth, from below the Dead Sea to above Everest, with the launch and its climb inside the density table",
+        )?,
+        None => LOGAN_GROUND_ALTITUDE,
+    };
+    let launch_energy = match raw.launch_energy {
+        Some(e) => Some(f.above(
+            "launch_kinetic_energy[ft-lbf]",
+            e,
+            0.0,
+            MAX_LAUNCH_ENERGY,
+            "ft-lbf",
+            "the rules allow a launch of at most 20 ft-lbf (I.C)",
+        )?),
+        None => None,
+    };
+    let d = Design {
         name: raw.name,
         file: file.to_path_buf(),
         surfaces,
-        tube: Tube {
-            length: positive("tube.length[ft]".into(), raw.tube.length)?,
-            aft_end_x: finite("tube.aft_end_x[ft]".into(), raw.tube.aft_end_x)?,
-        },
-        ballast: Ballast {
-            outer_diameter: positive(
-                "ballast.outer_diameter[ft]".into(),
-                raw.ballast.outer_diameter,
-            )?,
-            thickness: positive("ballast.thickness[ft]".into(), raw.ballast.thickness)?,
-            aft_face_x: finite("ballast.aft_face_x[ft]".into(), raw.ballast.aft_face_x)?,
-        },
+        tube,
+        ballast,
         design_point,
-        density: match raw.density {
-            Some(r) => positive("density[slugs/ft^3]".into(), r)?,
-            None => HANDOUT_DENSITY,
-        },
-        viscosity: match raw.viscosity {
-            Some(m) => positive("viscosity[slugs/ft/s]".into(), m)?,
-            None => HANDOUT_VISCOSITY,
-        },
-        ground_altitude: match raw.ground_altitude {
-            Some(h) => finite("ground_altitude[ft]".into(), h)?,
-            None => LOGAN_GROUND_ALTITUDE,
-        },
-        launch_energy: raw.launch_energy,
-    })
+        density,
+        viscosity,
+        ground_altitude,
+        launch_energy,
+    };
+    check_design_point(&f, &d)?;
+    if let Some(&(i, j, c)) = crate::design::rules::surface_overlaps(&d.surfaces)
+        .0
+        .first()
+    {
+        return Err(f.error(
+            format!("surfaces[{j}]"),
+            format!(
+                "`{}` overlaps `{}` (surfaces[{i}]) by {:.4} ft beyond their joint at the tube: each surface is a separate foam part joined to the tube (rules I.A-I.B)",
+                d.surfaces[j].name, d.surfaces[i].name, -c
+            ),
+        ));
+    }
+    Ok(d)
+}
+
+/// The design point a `CL` gives: V = sqrt(2 W / (rho S CL)) must be a design airspeed.
+fn check_design_point(f: &Fields, d: &Design) -> Result<()> {
+    let DesignPoint::LiftCoefficient(cl) = d.design_point else {
+        return Ok(());
+    };
+    // The mass and the reference area of a design inside the domains are finite; should they
+    // fail anyway, the derivation reports it.
+    let (Ok(mass), Ok(reference)) = (
+        crate::design::mass::aircraft_mass_properties(
+            &d.surfaces,
+            &d.tube,
+            &d.ballast,
+            &crate::design::mass::Materials::default(),
+        ),
+        crate::aero::lifting_line::Reference::from_main_wing(&d.surfaces),
+    ) else {
+        return Ok(());
+    };
+    let weight = mass.total.weight(crate::model::G_STANDARD);
+    let v = crate::model::steady_airspeed(weight, d.density, reference.area, cl);
+    if v.is_finite() && (MIN_DESIGN_AIRSPEED..=MAX_DESIGN_AIRSPEED).contains(&v) {
+        return Ok(());
+    }
+    Err(f.error(
+        "design.CL",
+        format!(
+            "CL {cl} gives a design airspeed of {v} ft/s for {weight:.4} lbf on {:.4} ft^2 at {} slug/ft^3, outside the allowed {MIN_DESIGN_AIRSPEED}..={MAX_DESIGN_AIRSPEED} ft/s (from walking pace to Mach 0.27)",
+            reference.area, d.density
+        ),
+    ))
 }

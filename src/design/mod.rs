@@ -4,6 +4,7 @@
 //! [`crate::aero`] and [`crate::model`] only: what it produces is a [`crate::Glider`] like any read from a file.
 
 pub(crate) mod derive;
+pub mod domains;
 pub(crate) mod file;
 pub use crate::aero::geometry;
 pub use crate::aero::lifting_line;
@@ -15,6 +16,7 @@ pub use derive::{
     cylinder_drag, derive, derive_with, mass_properties, to_glider, DerivativeSet, DesignReport,
     PartReport,
 };
+pub use domains::check_elements;
 pub use file::{is_design, load_design, parse_design, Design, DesignPoint};
 pub use geometry::{Airfoil, AirfoilData, Section, Side, Surface};
 pub use lifting_line::{
@@ -23,11 +25,12 @@ pub use lifting_line::{
 };
 pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};
 pub use rules::{
-    check_rules, planform_area, structural_checks, DesignRule, StructuralCheck, FOAM_SHEET_AREA,
-    MAX_TUBE_LENGTH,
+    check_rules, planform_area, structural_checks, surface_overlaps, DesignRule, StructuralCheck,
+    FOAM_SHEET_AREA, MAX_TUBE_LENGTH,
 };
 pub use steps::{
-    bracketed_root, design_json, design_steps, tail_indices, StepResult, StepTargets, StepsReport,
+    bracketed_root, check_targets, design_json, design_steps, tail_indices, StepResult,
+    StepTargets, StepsReport,
 };
 
 /// Read a glider from a course file or a design file (converted in memory).

@@ -27,7 +27,7 @@ use crate::design::geometry::{Side, Surface};
 use crate::design::lifting_line::{
     Coefficients, FlightCondition, LiftingLine, LiftingLineOptions, Reference,
 };
-use crate::error::{Error, Result};
+use crate::error::{Error, Parameter, Result};
 use crate::model::G_STANDARD;
 
 /// Central-difference step of the stability derivatives [rad] (0.5 deg).
@@ -61,6 +61,59 @@ impl Default for StepTargets {
             tolerance: 1e-9,
         }
     }
+}
+
+/// Largest target static margin of A8: the neutral point a whole mean chord behind the CG;
+/// the handout's target is 0.20 and the optimizer's default band 0.05-0.40.
+pub const MAX_TARGET_STATIC_MARGIN: f64 = 1.0;
+/// Largest target |Cn_beta| and |Cl_beta| of A9 and A10 [1/rad]: five times the handout's
+/// 0.10 and -0.15 targets; a fin or dihedral giving more does not fit the kit's tube and sheet.
+pub const MAX_TARGET_STABILITY_DERIVATIVE: f64 = 0.75;
+
+/// Check the targets of the steps before any root finding: a static margin in (0, 1], a
+/// positive Cn_beta (weathercock stability) and a negative Cl_beta (dihedral effect), each of
+/// magnitude at most [`MAX_TARGET_STABILITY_DERIVATIVE`], and A4's Oswald efficiency in (0, 1],
+/// CD0 in (0, 0.1] and the tolerance in (0, 1e-3].
+pub fn check_targets(t: &StepTargets) -> Result<()> {
+    let inside = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
+    if !inside(t.static_margin, 0.0, MAX_TARGET_STATIC_MARGIN) {
+        return Err(Error::out_of_range(
+            Parameter::TargetStaticMargin,
+            t.static_margin,
+            format!(
+                "must be in (0, {MAX_TARGET_STATIC_MARGIN}] (a stable glider; the handout's target is 0.20)"
+            ),
+        ));
+    }
+    let m = MAX_TARGET_STABILITY_DERIVATIVE;
+    if !inside(t.cn_beta, 0.0, m) {
+        return Err(Error::out_of_range(
+            Parameter::TargetCnBeta,
+            t.cn_beta,
+            format!(
+                "must be in (0, {m}] 1/rad (weathercock stability; the handout's target is 0.10)"
+            ),
+        ));
+    }
+    if !inside(-t.cl_beta, 0.0, m) {
+        return Err(Error::out_of_range(
+            Parameter::TargetClBeta,
+            t.cl_beta,
+            format!("must be in [-{m}, 0) 1/rad (a stabilizing dihedral effect; the handout's target is -0.15)"),
+        ));
+    }
+    for (what, x, hi) in [
+        ("Oswald efficiency", t.oswald, 1.0),
+        ("zero-lift drag coefficient CD0", t.cd0, 0.1),
+        ("step tolerance", t.tolerance, 1e-3),
+    ] {
+        if !inside(x, 0.0, hi) {
+            return Err(Error::Invalid(format!(
+                "design steps: {what} {x} must be in (0, {hi}]"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// One step's result.
@@ -240,6 +293,8 @@ pub fn design_steps(
     targets: &StepTargets,
     options: &LiftingLineOptions,
 ) -> Result<StepsReport> {
+    check_targets(targets)?;
+    crate::design::domains::check_elements(&template.surfaces, options)?;
     let fail = |step: &str, why: String| Error::Field {
         file: template.file.clone(),
         path: "surfaces".into(),

@@ -527,8 +527,11 @@ pub fn sweep_plot_svg(sweep: &crate::tools::competition::Sweep) -> Result<String
             color: color(6),
             star: true,
         });
-        let r = sweep.robust;
-        if (r.energy_ft_lbf - b.energy_ft_lbf).abs() > 1e-9 {
+        // No mark when no energy flies clean: none is recommended.
+        if let Some(r) = sweep
+            .robust
+            .filter(|r| (r.energy_ft_lbf - b.energy_ft_lbf).abs() > 1e-9)
+        {
             p.marks.push(Mark {
                 at: (r.energy_ft_lbf, f(&r)),
                 label: format!("robust {:.3}", r.energy_ft_lbf),

@@ -1244,7 +1244,14 @@ fn flights(doc: &mut Doc, r: &Report) -> Result<()> {
                         "{}: the flight at the sweep's robust energy failed: {e}",
                         g.role.label()
                     )),
-                    None => {}
+                    None => {
+                        if matches!(&g.sweep, Ok(sw) if sw.robust.is_none()) {
+                            doc.para(format!(
+                                "{}: no energy of the sweep flies clean (every one stalls or loops), so no robust energy is recommended.",
+                                g.role.label()
+                            ));
+                        }
+                    }
                 }
             }
             Err(e) => doc.para(format!(
@@ -1302,9 +1309,15 @@ fn sweeps(doc: &mut Doc, r: &Report) -> Result<()> {
             ),
             (
                 "robust energy [ft-lbf]",
-                &w(|s| fixed(s.robust.energy_ft_lbf, 4)),
+                &w(|s| match s.robust {
+                    Some(p) => fixed(p.energy_ft_lbf, 4),
+                    None => "none: no energy flies clean".into(),
+                }),
             ),
-            ("robust range [ft]", &w(|s| fixed(s.robust.range_ft, 2))),
+            (
+                "robust range [ft]",
+                &w(|s| opt(s.robust.map(|p| p.range_ft), |x| fixed(x, 2))),
+            ),
             ("flights flown", &w(|s| s.flights.to_string())),
             ("failed flights", &w(|s| s.failures.len().to_string())),
         ],

@@ -18,6 +18,37 @@ const P_SL: f64 = 101_325.0 * 0.3048 * 0.3048 / 4.448_221_615_260_5;
 /// Ratio of specific heats.
 const GAMMA: f64 = 1.4;
 
+/// Lowest altitude of the 1976 standard atmosphere's tables, -5 km [ft].
+pub const ATMOSPHERE_BOTTOM: f64 = -5_000.0 / 0.3048;
+/// Top of its seven layers, 86 km geometric [ft] (this module extends the last layer above,
+/// where it reaches 0 K a few hundred thousand ft higher).
+pub const ATMOSPHERE_TOP: f64 = 86_000.0 / 0.3048;
+/// Height a launch may climb above its start [ft]: a 20 ft-lbf launch turned wholly into
+/// height lifts a glider of W lbf by 20/W ft, so 950 ft covers any glider above 0.021 lbf.
+pub const CLIMB_ALLOWANCE: f64 = 950.0;
+
+/// Lowest ground altitude of a design file [ft]: below the shore of the Dead Sea (-1,412 ft),
+/// the lowest land on Earth. (A course file may go down to [`ATMOSPHERE_BOTTOM`].)
+pub const MIN_GROUND_ALTITUDE: f64 = -1_500.0;
+/// Highest ground altitude of a design file [ft]: above Everest (29,032 ft), and with the
+/// 50 ft launch and [`CLIMB_ALLOWANCE`] still inside the density table ([`TABLE_TOP`],
+/// 36,000 ft), so a standard-atmosphere flight never leaves it.
+pub const MAX_GROUND_ALTITUDE: f64 = 35_000.0;
+/// Lowest air density a design or a polar accepts [slug/ft^3]: the standard atmosphere at
+/// about 54,000 ft, far above the highest ground ([`MAX_GROUND_ALTITUDE`] is 7.4e-4). Below it
+/// the speeds of a foam glider (V ~ 1/sqrt(rho)) leave every model's range: at 1e-300 a
+/// polar printed speeds of 1e150 ft/s.
+pub const MIN_AIR_DENSITY: f64 = 3.0e-4;
+/// Highest air density a design or a polar accepts [slug/ft^3]: twice the standard sea-level
+/// 2.3769e-3; the densest surface air (-89 C at the Dead Sea's pressure) is about 3.9e-3.
+pub const MAX_AIR_DENSITY: f64 = 5.0e-3;
+/// Lowest dynamic viscosity of air a design accepts [slug/(ft s)]: Sutherland's law at 150 K
+/// (-123 C, colder than any air a glider flies in) gives 2.15e-7.
+pub const MIN_AIR_VISCOSITY: f64 = 2.0e-7;
+/// Highest dynamic viscosity of air a design accepts [slug/(ft s)]: Sutherland's law at 400 K
+/// (127 C, hotter than any air a glider flies in) gives 4.8e-7; the handout's is 3.6366e-7.
+pub const MAX_AIR_VISCOSITY: f64 = 5.0e-7;
+
 /// Layer bases (geopotential km) and lapse rates (K/km), from the 1976 standard.
 const LAYERS_KM: [(f64, f64); 7] = [
     (0.0, -6.5),

@@ -21,14 +21,7 @@ use crate::model::aerodynamics::{
 use crate::model::aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
 use crate::model::PLATFORM_HEIGHT;
 
-/// Lowest altitude of the 1976 standard atmosphere's tables, -5 km [ft].
-const ATMOSPHERE_BOTTOM: f64 = -5_000.0 / 0.3048;
-/// Top of its seven layers, 86 km geometric [ft] (`atmosphere.rs` extends the last layer
-/// above, where it reaches 0 K a few hundred thousand ft higher).
-const ATMOSPHERE_TOP: f64 = 86_000.0 / 0.3048;
-/// Height a launch may climb above its start [ft]: a 20 ft-lbf launch turned wholly into
-/// height lifts a glider of W lbf by 20/W ft, so 950 ft covers any glider above 0.021 lbf.
-const CLIMB_ALLOWANCE: f64 = 950.0;
+use crate::model::atmosphere::{ATMOSPHERE_BOTTOM, ATMOSPHERE_TOP, CLIMB_ALLOWANCE};
 
 #[derive(Debug, Deserialize)]
 struct RawFile {

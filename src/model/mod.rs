@@ -25,6 +25,8 @@ pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};
 
 /// Launch platform height above the ground [ft] (handout Section I.C).
 pub const PLATFORM_HEIGHT: f64 = 50.0;
+/// Rule maximum of the launch kinetic energy [ft lbf] (I.C).
+pub const MAX_LAUNCH_ENERGY: f64 = 20.0;
 
 /// Standard gravity used by the course handout (Eq. 2) [ft/s^2].
 pub const G_STANDARD: f64 = 32.174;

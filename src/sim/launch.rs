@@ -3,9 +3,7 @@
 use crate::error::{Error, Parameter, Result};
 use crate::model::aircraft::{Glider, InitialState};
 
-pub use crate::model::PLATFORM_HEIGHT;
-/// Rule maximum of the launch kinetic energy [ft lbf].
-pub const MAX_LAUNCH_ENERGY: f64 = 20.0;
+pub use crate::model::{MAX_LAUNCH_ENERGY, PLATFORM_HEIGHT};
 
 /// Where the launch energy came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]

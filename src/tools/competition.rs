@@ -450,9 +450,10 @@ pub struct Sweep {
     /// The margin asked for, and its value in ft-lbf below the cliff.
     pub margin: Margin,
     pub margin_ft_lbf: Option<f64>,
-    /// The longest range at or below the cliff minus the margin (the best point itself when
-    /// there is no cliff).
-    pub robust: SweepPoint,
+    /// The longest clean range at or below the cliff minus the margin (the best point itself
+    /// when there is no cliff); none when no energy flown flies clean (every one stalls or
+    /// loops): then no energy is recommended.
+    pub robust: Option<SweepPoint>,
     /// The energy maximizing a low percentile of the gusty range, when asked for.
     pub gusty: Option<GustyBest>,
     /// Set when the best energy lies within the margin of the cliff (or on a flight that
@@ -473,15 +474,32 @@ pub fn flight_at(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<F
 
 /// The calm competition flight at one energy as a sweep point.
 pub fn point(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<SweepPoint> {
-    let (f, s) = competition_flight(glider, energy, opts)?;
-    Ok(SweepPoint {
-        energy_ft_lbf: energy,
-        range_ft: s.range_ft,
-        flight_time_s: s.flight_time_s,
-        stalled: s.stalled,
-        looped: f.flew_backwards(),
-    })
+    Ok(costed_point(glider, energy, opts)?.0)
 }
+
+/// [`point`] and the right-hand-side evaluations its flight took.
+fn costed_point(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<(SweepPoint, u64)> {
+    let (f, s) = competition_flight(glider, energy, opts)?;
+    Ok((
+        SweepPoint {
+            energy_ft_lbf: energy,
+            range_ft: s.range_ft,
+            flight_time_s: s.flight_time_s,
+            stalled: s.stalled,
+            looped: f.flew_backwards(),
+        },
+        f.solution.stats.rhs_evaluations,
+    ))
+}
+
+/// Budget of a sweep's calm flights, in right-hand-side evaluations of the equations of
+/// motion (the gusty criterion's Monte Carlo flights are not counted). The baseline's whole
+/// default sweep (about 70 flights) takes about 2.5 million; a stiff glider whose every flight
+/// needs hundreds of thousands of tiny steps took 397 s for one sweep. At 60 million (about
+/// 25 times the baseline's sweep, roughly a minute on two cores) the sweep stops, with an
+/// error that says so, instead of running for many minutes. One flight is bounded on its own
+/// by the integrator's step limit (`MAX_STEPS`, a million steps).
+pub const SWEEP_EVALUATION_BUDGET: u64 = 60_000_000;
 
 /// Check a sweep's grid and tolerance: 0 < MIN <= MAX <= 20, STEP > 0, at most
 /// [`MAX_SWEEP_POINTS`] energies; the tolerance finite and at least [`MIN_SWEEP_TOLERANCE`].
@@ -557,6 +575,18 @@ pub fn sweep(
 ///
 /// A flight that fails is reported in `failures` with its energy and error, and left out.
 pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> Result<Sweep> {
+    sweep_with_budget(glider, so, opts, SWEEP_EVALUATION_BUDGET)
+}
+
+/// [`sweep_with`] with the budget of its calm flights in right-hand-side evaluations
+/// (default [`SWEEP_EVALUATION_BUDGET`]): once the flights flown have spent it, no more fly
+/// and the sweep is an error that says so.
+pub fn sweep_with_budget(
+    glider: &Glider,
+    so: &SweepOptions,
+    opts: &FlightOptions,
+    budget: u64,
+) -> Result<Sweep> {
     let energies = check_sweep(so.grid, so.tol)?;
     {
         let (Margin::FtLbf(m) | Margin::Percent(m)) = so.margin;
@@ -573,14 +603,25 @@ pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> R
             ));
         }
     }
+    if let Some(gc) = &so.gust {
+        check_gust_criterion(gc)?;
+    }
     let tol = so.tol;
     let failures = std::sync::Mutex::new(Vec::new());
     let flights = std::sync::atomic::AtomicUsize::new(0);
-    // One flight; a failure is recorded and yields None.
+    let spent = std::sync::atomic::AtomicU64::new(0);
+    let over_budget = || spent.load(std::sync::atomic::Ordering::Relaxed) >= budget;
+    // One flight; a failure is recorded and yields None. Past the budget nothing more flies.
     let fly = |e: f64| -> Option<SweepPoint> {
+        if over_budget() {
+            return None;
+        }
         flights.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        match point(glider, e, opts) {
-            Ok(p) => Some(p),
+        match costed_point(glider, e, opts) {
+            Ok((p, cost)) => {
+                spent.fetch_add(cost, std::sync::atomic::Ordering::Relaxed);
+                Some(p)
+            }
             Err(err) => {
                 failures
                     .lock()
@@ -594,6 +635,17 @@ pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> R
         }
     };
     let grid: Vec<Option<SweepPoint>> = energies.par_iter().map(|&e| fly(e)).collect();
+    let budget_error = || {
+        let n = flights.load(std::sync::atomic::Ordering::Relaxed);
+        let used = spent.load(std::sync::atomic::Ordering::Relaxed);
+        Error::Invalid(format!(
+            "the sweep stopped after {n} flights: they took {used} evaluations of the equations of motion ({} per flight), past the sweep's budget of {budget} (the default {SWEEP_EVALUATION_BUDGET} is about 25 baseline sweeps); the glider is stiff (its flights need very small steps). Sweep fewer energies (a coarser energy grid) or fly single energies",
+            used / n.max(1) as u64
+        ))
+    };
+    if over_budget() {
+        return Err(budget_error());
+    }
     let points: Vec<SweepPoint> = grid.iter().flatten().copied().collect();
     let Some(k) = (0..grid.len())
         .filter(|&i| grid[i].is_some())
@@ -694,7 +746,7 @@ pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> R
     // A cliff below the best point (the best flight stalls or loops) still bounds the robust
     // energy: it is the energy where clean flight ends.
     let margin_ft_lbf = cliff.map(|c| so.margin.ft_lbf(c.last_clean_ft_lbf));
-    let robust = match (cliff, margin_ft_lbf) {
+    let robust_or_best = match (cliff, margin_ft_lbf) {
         (Some(c), Some(m)) => {
             let limit = c.last_clean_ft_lbf - m;
             if best.energy_ft_lbf <= limit && best.clean() {
@@ -726,8 +778,22 @@ pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> R
         }
         _ => best,
     };
-    let warning = match (cliff, margin_ft_lbf) {
-        (Some(c), Some(m)) if best.energy_ft_lbf > c.last_clean_ft_lbf - m || !best.clean() => {
+    // Only a clean flight is recommended: when every energy stalls or loops there is none.
+    let robust = Some(robust_or_best).filter(|p| p.clean());
+    let warning = match (cliff, margin_ft_lbf, robust) {
+        (_, _, None) if points.iter().all(|p| !p.clean()) => Some(format!(
+            "no energy flies clean: every one of the {} grid energies from {} to {} ft-lbf that flew stalls or loops, so no robust energy is recommended",
+            points.len(),
+            so.grid.0,
+            so.grid.1
+        )),
+        (_, _, None) => Some(
+            "no clean flight keeps the margin below the cliff, so no robust energy is recommended"
+                .into(),
+        ),
+        (Some(c), Some(m), Some(robust))
+            if best.energy_ft_lbf > c.last_clean_ft_lbf - m || !best.clean() =>
+        {
             Some(format!(
                 "the best calm energy {:.4} ft-lbf lies within the margin of {:.4} ft-lbf of the cliff at {:.4} ft-lbf (where the flight starts to stall or loop): a faster launch or a gust puts it over the edge; {:.4} ft-lbf keeps the margin ({:.2} ft against {:.2} ft)",
                 best.energy_ft_lbf,
@@ -740,6 +806,9 @@ pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> R
         }
         _ => None,
     };
+    if over_budget() {
+        return Err(budget_error());
+    }
     let gusty = match &so.gust {
         Some(gc) => Some(gusty_best(glider, &points, best, cliff, gc, tol, opts)?),
         None => None,
@@ -762,6 +831,25 @@ pub fn sweep_with(glider: &Glider, so: &SweepOptions, opts: &FlightOptions) -> R
     })
 }
 
+/// Check a sweep's gusty criterion: a percentile in [0, 100] and 1..=[`MAX_RUNS`] flights.
+fn check_gust_criterion(gc: &GustCriterion) -> Result<()> {
+    if !(gc.percentile.is_finite() && (0.0..=100.0).contains(&gc.percentile)) {
+        return Err(Error::out_of_range(
+            Parameter::Percentile,
+            gc.percentile,
+            "must be in [0, 100]",
+        ));
+    }
+    if gc.runs == 0 || gc.runs > MAX_RUNS {
+        return Err(Error::out_of_range(
+            Parameter::Runs,
+            gc.runs,
+            format!("must be 1..={MAX_RUNS}"),
+        ));
+    }
+    Ok(())
+}
+
 /// The energy that maximizes the `percentile` of the gusty range: the grid energies up to the
 /// cliff (or the best energy), then a golden-section search (to 0.01 ft-lbf or `tol`) on the
 /// intervals beside the best of them. Every energy flies the same seeds.
@@ -774,13 +862,7 @@ fn gusty_best(
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<GustyBest> {
-    if !(gc.percentile.is_finite() && (0.0..=100.0).contains(&gc.percentile)) {
-        return Err(Error::out_of_range(
-            Parameter::Percentile,
-            gc.percentile,
-            "must be in [0, 100]",
-        ));
-    }
+    check_gust_criterion(gc)?;
     let top = cliff.map(|c| c.energy_ft_lbf).unwrap_or(best.energy_ft_lbf);
     let gust_opts = FlightOptions {
         method: gc.method,
@@ -856,9 +938,14 @@ pub struct Stats {
     pub max: f64,
 }
 
-/// Percentile p (0-100) of sorted data, linear between order statistics.
+/// Percentile p (0-100) of sorted data, linear between order statistics. A p outside
+/// [0, 100] is clamped to it and NaN data or p give NaN (callers check p); no
+/// data gives NaN.
 pub fn percentile(sorted: &[f64], p: f64) -> f64 {
-    let x = p / 100.0 * (sorted.len() - 1) as f64;
+    if sorted.is_empty() || p.is_nan() {
+        return f64::NAN;
+    }
+    let x = p.clamp(0.0, 100.0) / 100.0 * (sorted.len() - 1) as f64;
     let i = x.floor() as usize;
     let f = x - i as f64;
     if i + 1 < sorted.len() {
@@ -951,6 +1038,11 @@ pub struct MonteCarlo {
 /// Default bank angle past which a Monte Carlo flight counts as spiralled [deg].
 pub const SPIRAL_BANK_LIMIT_DEG: f64 = 60.0;
 
+/// Most flights of one Monte Carlo run: a flight through gusts takes about 5-20 ms, so
+/// 100,000 take a few minutes to a quarter of an hour on two cores, and their results (about
+/// 100 bytes each) 10 MB.
+pub const MAX_RUNS: usize = 100_000;
+
 /// The Monte Carlo default tolerance of Dop853 (rtol = atol). On 5,000 flights of
 /// `baseline-10ftlbf.json` in 2 ft/s gusts, against the rtol 1e-10 solution: median range
 /// error 6.5e-5 ft, 99% within 0.013 ft, 8 flights beyond 0.1 ft and one beyond 1 ft (21 ft:
@@ -1014,11 +1106,23 @@ fn gusty(glider: &Glider, energy: f64, gust_seed: u64, opts: &FlightOptions) -> 
         };
         let wind = Arc::new(field);
         match fly_in_wind(glider, &start, &o, Some(wind.clone() as Arc<dyn Wind>)) {
-            Err(Error::TimeLimit { .. }) if horizon < limit => {
+            // The field's horizon, not the flight's limit, stopped it: draw further and fly
+            // again. The flight's error is wrapped with the file's name, so look inside.
+            Err(e) if horizon < limit && stopped_by_time_limit(&e) => {
                 field = wind.extended((4.0 * horizon).min(limit));
             }
             other => return other,
         }
+    }
+}
+
+/// Whether a flight ended at its time limit, directly or as the source of a
+/// [`Error::Flight`].
+fn stopped_by_time_limit(e: &Error) -> bool {
+    match e {
+        Error::TimeLimit { .. } => true,
+        Error::Flight { source, .. } => stopped_by_time_limit(source),
+        _ => false,
     }
 }
 
@@ -1056,11 +1160,18 @@ pub fn montecarlo_with(
     opts: &FlightOptions,
     progress: &(dyn Fn() + Sync),
 ) -> Result<MonteCarlo> {
-    if runs == 0 {
+    if runs == 0 || runs > MAX_RUNS {
         return Err(Error::out_of_range(
             Parameter::Runs,
             runs,
-            "must be at least 1",
+            format!("must be 1..={MAX_RUNS} (about 15 minutes of flights on two cores)"),
+        ));
+    }
+    if !(spiral_bank_limit_deg > 0.0 && spiral_bank_limit_deg < 180.0) {
+        return Err(Error::out_of_range(
+            Parameter::SpiralBankLimit,
+            spiral_bank_limit_deg,
+            "must be a bank angle in (0, 180) deg (|bank| is at most 180 deg, and 0 counts every flight)",
         ));
     }
     check_energy(energy)

@@ -9,16 +9,18 @@ pub(crate) mod report;
 
 pub use competition::{
     check_sweep, check_threads, collect_files, flight_at, gust_flight, montecarlo, montecarlo_with,
-    percentile, point, rule_checks, run_seed, score, score_csv, sweep, sweep_with, Cliff, Entry,
-    GustCriterion, GustyBest, Margin, MonteCarlo, RuleCheck, Run, RunFailure, Stats, Status, Sweep,
-    SweepFailure, SweepOptions, SweepPoint, GUST_HORIZON, MAX_SWEEP_POINTS, MAX_THREADS_PER_CORE,
-    MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD, MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG,
+    percentile, point, rule_checks, run_seed, score, score_csv, sweep, sweep_with,
+    sweep_with_budget, Cliff, Entry, GustCriterion, GustyBest, Margin, MonteCarlo, RuleCheck, Run,
+    RunFailure, Stats, Status, Sweep, SweepFailure, SweepOptions, SweepPoint, GUST_HORIZON,
+    MAX_RUNS, MAX_SWEEP_POINTS, MAX_THREADS_PER_CORE, MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD,
+    MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG, SWEEP_EVALUATION_BUDGET,
 };
 pub use optimizer::{
-    better, differential_evolution, energy_search, evaluate_for_report, history_csv, optimize,
-    Assessment, ConstraintMargin, DeOptions, DeResult, EnergyChoice, Evaluated, Generation,
-    GliderProblem, ModeSummary, Objective, OptimizeOptions, OptimizeReport, Outcome, Problem,
-    Scored, Stability, Stage, Variable, ENERGY_VARIABLE, MIN_SEARCH_ENERGY, VARIABLES,
+    better, check_objective, check_search, differential_evolution, energy_search,
+    evaluate_for_report, history_csv, optimize, Assessment, ConstraintMargin, DeOptions, DeResult,
+    EnergyChoice, Evaluated, Generation, GliderProblem, ModeSummary, Objective, OptimizeOptions,
+    OptimizeReport, Outcome, Problem, Scored, Stability, Stage, Variable, ENERGY_VARIABLE,
+    MAX_EVALUATIONS, MAX_GENERATIONS, MAX_GUST_RUNS, MAX_POPULATION, MIN_SEARCH_ENERGY, VARIABLES,
 };
 pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,

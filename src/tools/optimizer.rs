@@ -186,7 +186,8 @@ pub fn differential_evolution<P: Problem>(
     };
     let mut scores = eval(&pop);
     let mut evaluations = np;
-    let mut history = Vec::with_capacity(opts.generations + 1);
+    // Grown as the generations run: a huge count must not allocate up front.
+    let mut history = Vec::with_capacity(opts.generations.saturating_add(1).min(1025));
     let record = |g: usize, evals: usize, scores: &[Scored<P::Detail>]| -> Generation {
         let b = best_index(scores);
         let mut feas: Vec<f64> = scores
@@ -318,6 +319,7 @@ pub fn energy_search(
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
+    check_backoff(backoff)?;
     let mut flights = 0;
     let mut seen: Vec<(f64, f64, bool)> = Vec::new();
     let mut fly = |e: f64, seen: &mut Vec<(f64, f64, bool)>| -> Result<(f64, bool)> {
@@ -596,6 +598,97 @@ pub struct Outcome {
 pub struct GliderProblem {
     pub template: Design,
     pub options: OptimizeOptions,
+    /// What blocked the infeasible candidates (see [`GliderProblem::blocked`]).
+    blocked: std::sync::Mutex<std::collections::HashMap<String, usize>>,
+}
+
+/// Most gust flights per candidate of the `Gusts` objective: every candidate flies them, so
+/// the default search (32 x 61 candidates) at 1,000 flies two million flights, hours on two
+/// cores; the default is 50.
+pub const MAX_GUST_RUNS: usize = 1_000;
+/// Most candidates per generation: the population and its scores are kept, and each
+/// generation evaluates all of them.
+pub const MAX_POPULATION: usize = 1_000;
+/// Most generations of a search.
+pub const MAX_GENERATIONS: usize = 10_000;
+/// Most candidate evaluations of a search, population x (generations + 1): each derives a
+/// lifting line and flies at least once (about 20-100 ms), so 50,000 take about half an hour
+/// on two cores; the default search evaluates 1,952.
+pub const MAX_EVALUATIONS: usize = 50_000;
+
+/// Check an objective's parameters: a back-off in [0, 20 - 1] ft-lbf (the energy search's
+/// range), gust runs in 1..=[`MAX_GUST_RUNS`] and a percentile in [0, 100].
+pub fn check_objective(objective: &Objective) -> Result<()> {
+    match *objective {
+        Objective::Range => Ok(()),
+        Objective::Backoff { backoff_ft_lbf } => check_backoff(backoff_ft_lbf),
+        Objective::Gusts {
+            runs, percentile, ..
+        } => {
+            if runs == 0 || runs > MAX_GUST_RUNS {
+                return Err(Error::out_of_range(
+                    Parameter::GustRuns,
+                    runs,
+                    format!("must be 1..={MAX_GUST_RUNS} (every candidate flies them all)"),
+                ));
+            }
+            if !(percentile.is_finite() && (0.0..=100.0).contains(&percentile)) {
+                return Err(Error::out_of_range(
+                    Parameter::ObjectivePercentile,
+                    percentile,
+                    "must be a percentile in [0, 100]",
+                ));
+            }
+            Ok(())
+        }
+    }
+}
+
+/// A back-off below the cliff in [0, 20 - [`MIN_SEARCH_ENERGY`]] ft-lbf.
+fn check_backoff(backoff: f64) -> Result<()> {
+    let max = MAX_LAUNCH_ENERGY - MIN_SEARCH_ENERGY;
+    if backoff.is_finite() && (0.0..=max).contains(&backoff) {
+        Ok(())
+    } else {
+        Err(Error::out_of_range(
+            Parameter::Backoff,
+            backoff,
+            format!(
+                "must be in [0, {max}] ft-lbf (an energy below the cliff, within the searched {MIN_SEARCH_ENERGY}..{MAX_LAUNCH_ENERGY} ft-lbf)"
+            ),
+        ))
+    }
+}
+
+/// Check a search's size: population 4..=[`MAX_POPULATION`], generations at most
+/// [`MAX_GENERATIONS`], and at most [`MAX_EVALUATIONS`] evaluations in all.
+pub fn check_search(de: &DeOptions) -> Result<()> {
+    if de.population < 4 || de.population > MAX_POPULATION {
+        return Err(Error::out_of_range(
+            Parameter::Population,
+            de.population,
+            format!("must be 4..={MAX_POPULATION} candidates per generation"),
+        ));
+    }
+    if de.generations > MAX_GENERATIONS {
+        return Err(Error::out_of_range(
+            Parameter::Generations,
+            de.generations,
+            format!("must be at most {MAX_GENERATIONS}"),
+        ));
+    }
+    let evaluations = de.population * (de.generations + 1);
+    if evaluations > MAX_EVALUATIONS {
+        return Err(Error::out_of_range(
+            Parameter::Generations,
+            de.generations,
+            format!(
+                "with a population of {} gives {evaluations} evaluations; at most {MAX_EVALUATIONS} (about half an hour on two cores)",
+                de.population
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// A stability constraint's value, limit and margin.
@@ -645,7 +738,77 @@ impl GliderProblem {
                 "must be finite [1/rad]",
             ));
         }
-        Ok(GliderProblem { template, options })
+        check_objective(&options.objective)?;
+        check_search(&options.de)?;
+        let rtol = options.rtol;
+        if !(rtol > 0.0 && rtol <= crate::sim::integration::MAX_TOLERANCE) {
+            return Err(Error::out_of_range(
+                Parameter::RelativeTolerance,
+                rtol,
+                format!(
+                    "must be in (0, {:e}]",
+                    crate::sim::integration::MAX_TOLERANCE
+                ),
+            ));
+        }
+        let problem = GliderProblem {
+            template,
+            options,
+            blocked: Default::default(),
+        };
+        // Every candidate has the optimizer's three surfaces: check both element counts on
+        // the shape of the first.
+        let shape = problem.design(&problem.bounds().iter().map(|b| b.0).collect::<Vec<_>>());
+        for n in [problem.options.elements, problem.options.final_elements] {
+            crate::design::check_elements(
+                &shape.surfaces,
+                &LiftingLineOptions {
+                    elements_per_semispan: n,
+                    ..Default::default()
+                },
+            )?;
+        }
+        Ok(problem)
+    }
+
+    /// What blocked the candidates evaluated so far: each broken rule, stability constraint
+    /// or failed stage and how many candidates it blocked, most first.
+    pub fn blocked(&self) -> Vec<(String, usize)> {
+        let map = self.blocked.lock().expect("no panics hold it");
+        let mut v: Vec<(String, usize)> = map.iter().map(|(k, n)| (k.clone(), *n)).collect();
+        v.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+        v
+    }
+
+    /// Count what blocked an infeasible candidate.
+    fn tally(&self, a: &Assessment) {
+        if a.violation == 0.0 {
+            return;
+        }
+        let mut reasons: Vec<String> = a
+            .rules
+            .iter()
+            .filter(|r| !r.passed)
+            .map(|r| format!("rule: {}", r.rule))
+            .chain(
+                a.constraints
+                    .iter()
+                    .filter(|c| c.margin < 0.0)
+                    .map(|c| format!("stability: {}", c.constraint)),
+            )
+            .collect();
+        if reasons.is_empty() {
+            reasons.push(match a.stage {
+                Stage::Rules => "mass properties failed".to_string(),
+                Stage::Derivatives => "derivatives failed".to_string(),
+                Stage::Stability => "modes failed".to_string(),
+                Stage::Flight | Stage::Flown => "flight failed".to_string(),
+            });
+        }
+        let mut map = self.blocked.lock().expect("no panics hold it");
+        for r in reasons {
+            *map.entry(r).or_insert(0) += 1;
+        }
     }
 
     fn energy_is_variable(&self) -> bool {
@@ -843,7 +1006,7 @@ impl GliderProblem {
             }
         };
         a.rules = check_rules(d, &mass);
-        a.violation = a.rules.iter().map(|r| (-r.margin).max(0.0)).sum();
+        a.violation = a.rules.iter().map(|r| r.violation()).sum();
         if a.violation > 0.0 {
             return a;
         }
@@ -1023,6 +1186,7 @@ impl Problem for GliderProblem {
     fn evaluate(&self, x: &[f64]) -> Scored<Outcome> {
         let d = self.design(x);
         let a = self.assess_design(&d, self.options.elements);
+        self.tally(&a);
         Scored {
             objective: if a.objective.is_finite() {
                 a.objective
@@ -1198,6 +1362,12 @@ pub fn optimize(
     }
     problem.options.de = de.clone();
     let result = differential_evolution(&problem, &de, progress)?;
+    if result.best.violation > 0.0 {
+        return Err(Error::NoFeasibleDesign {
+            evaluations: result.evaluations,
+            blocked: problem.blocked(),
+        });
+    }
     let mut design = problem.design(&result.best_x);
     // The written energy, at the final element count and the default integrator: the
     // variable's energy if it still flies there without stalling, else (and always for the

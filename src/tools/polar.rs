@@ -322,6 +322,20 @@ pub fn polar(glider: &Glider, opts: &PolarOptions) -> Result<PolarReport> {
             ground_model: crate::model::aerodynamics::GroundEffectModel::LiftingLine,
         },
     };
+    if !(opts.density.is_finite()
+        && (crate::model::atmosphere::MIN_AIR_DENSITY..=crate::model::atmosphere::MAX_AIR_DENSITY)
+            .contains(&opts.density))
+    {
+        return Err(Error::out_of_range(
+            Parameter::Density,
+            opts.density,
+            format!(
+                "must be within {}..={} slug/ft^3 (air a glider flies in: the standard atmosphere at 54,000 ft to twice its sea-level density)",
+                crate::model::atmosphere::MIN_AIR_DENSITY,
+                crate::model::atmosphere::MAX_AIR_DENSITY
+            ),
+        ));
+    }
     if let Some(c) = opts.cl_max {
         if !(c.is_finite() && c > 0.0) {
             return Err(Error::out_of_range(Parameter::ClMax, c, "must be positive"));

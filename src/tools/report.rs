@@ -185,11 +185,11 @@ pub fn gather_glider(file: &Path, role: Role, opts: &ReportOptions) -> Result<Gl
     let sweep =
         competition::sweep_with(&glider, &opts.sweep, &opts.flight).map_err(|e| e.to_string());
     let unclean = flight.as_ref().is_ok_and(|c| c.summary.stalled || c.looped);
+    // No robust flight when no energy of the sweep flies clean: none is recommended.
     let robust_flight = match (&sweep, unclean) {
-        (Ok(sw), true) => Some(
-            competition_run(&glider, Some(sw.robust.energy_ft_lbf), opts)
-                .map_err(|e| e.to_string()),
-        ),
+        (Ok(sw), true) => sw.robust.map(|r| {
+            competition_run(&glider, Some(r.energy_ft_lbf), opts).map_err(|e| e.to_string())
+        }),
         _ => None,
     };
     Ok(GliderData {

@@ -60,6 +60,17 @@ fn flag(p: Parameter) -> &'static str {
         Parameter::StaticMarginMax => "--margin-max",
         Parameter::SpiralDoublingMin => "--spiral-doubling",
         Parameter::CnBetaMin => "--cn-beta-min",
+        // Issue 20, library side (the rel branch): the flags of the new parameters.
+        Parameter::Elements => "--elements",
+        Parameter::ObjectivePercentile => "--percentile",
+        Parameter::GustRuns => "--gust-runs",
+        Parameter::Backoff => "--backoff",
+        Parameter::Population => "--population",
+        Parameter::Generations => "--generations",
+        Parameter::SpiralBankLimit => "--bank-limit",
+        Parameter::TargetStaticMargin => "--target-margin",
+        Parameter::TargetCnBeta => "--target-cn-beta",
+        Parameter::TargetClBeta => "--target-cl-beta",
     }
 }
 

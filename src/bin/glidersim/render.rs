@@ -215,21 +215,29 @@ pub fn sweep(sw: &Sweep) {
         "  longest range {:.4} ft at {:.5} ft-lbf (flight time {:.3} s), refined to {} ft-lbf",
         b.range_ft, b.energy_ft_lbf, b.flight_time_s, sw.tol
     );
-    match (sw.cliff, sw.margin_ft_lbf) {
-        (Some(c), Some(m)) => {
+    match (sw.cliff, sw.margin_ft_lbf, sw.robust) {
+        (Some(c), Some(m), robust) => {
             println!(
                 "  cliff: clean at {:.5} ft-lbf ({:.3} ft), stalls or loops at {:.5} ft-lbf ({:.3} ft)",
                 c.last_clean_ft_lbf, c.range_before_ft, c.energy_ft_lbf, c.range_after_ft
             );
-            println!(
-                "  robust energy {:.5} ft-lbf: {:.3} ft, {:.4} ft-lbf below the cliff (margin {})",
-                sw.robust.energy_ft_lbf,
-                sw.robust.range_ft,
-                c.last_clean_ft_lbf - sw.robust.energy_ft_lbf,
-                margin(&sw.margin, m)
-            );
+            match robust {
+                Some(r) => println!(
+                    "  robust energy {:.5} ft-lbf: {:.3} ft, {:.4} ft-lbf below the cliff (margin {})",
+                    r.energy_ft_lbf,
+                    r.range_ft,
+                    c.last_clean_ft_lbf - r.energy_ft_lbf,
+                    margin(&sw.margin, m)
+                ),
+                None => println!("  robust energy: none (no clean flight keeps the margin)"),
+            }
         }
-        _ => println!("  cliff: no grid energy stalls or loops; the robust energy is the best one"),
+        (_, _, Some(_)) => {
+            println!("  cliff: no grid energy stalls or loops; the robust energy is the best one")
+        }
+        (_, _, None) => println!(
+            "  no energy flies clean (every one stalls or loops): no robust energy is recommended"
+        ),
     }
     if let Some(g) = &sw.gusty {
         println!(
@@ -268,15 +276,19 @@ pub fn sweep_comparison(all: &[Sweep]) {
     );
     for sw in all {
         println!(
-            "  {:<24} {:>12.4} {:>11.3} {:>12} {:>13.4} {:>11.3}",
+            "  {:<24} {:>12.4} {:>11.3} {:>12} {:>13} {:>11}",
             sw.name,
             sw.best.energy_ft_lbf,
             sw.best.range_ft,
             sw.cliff
                 .map(|c| format!("{:.4}", c.energy_ft_lbf))
                 .unwrap_or_else(|| "none".into()),
-            sw.robust.energy_ft_lbf,
-            sw.robust.range_ft
+            sw.robust
+                .map(|r| format!("{:.4}", r.energy_ft_lbf))
+                .unwrap_or_else(|| "none".into()),
+            sw.robust
+                .map(|r| format!("{:.3}", r.range_ft))
+                .unwrap_or_else(|| "none".into())
         );
     }
 }

@@ -279,7 +279,19 @@ fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
         ..Default::default()
     };
     opts.stability.cn_beta_min = 0.09;
-    let r = optimize(&d, &opts, &|| {}).unwrap();
+    // The short search finds no candidate above the floor: that is an error naming it, and
+    // nothing called an optimum.
+    match optimize(&d, &opts, &|| {}) {
+        Err(glidersim::Error::NoFeasibleDesign { blocked, .. }) => assert!(
+            blocked.iter().any(|(c, n)| c.contains("Cn_beta") && *n > 0),
+            "{blocked:?}"
+        ),
+        Err(e) => panic!("{e}"),
+        // A lucky search may meet it; then its optimum does.
+        Ok(r) => assert!(r.optimum.feasible),
+    }
+    let problem = glidersim::tools::GliderProblem::new(d.clone(), opts.clone()).unwrap();
+    let baseline = glidersim::tools::evaluate_for_report(&problem, &d);
     let floor = |e: &glidersim::tools::Evaluated| {
         e.constraints
             .iter()
@@ -287,8 +299,8 @@ fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
             .map(|c| (c.value, c.margin))
             .expect("the Cn_beta constraint is reported")
     };
-    let (base_value, base_margin) = floor(&r.baseline);
-    assert!(base_value < 0.09 && base_margin < 0.0 && !r.baseline.feasible);
+    let (base_value, base_margin) = floor(&baseline);
+    assert!(base_value < 0.09 && base_margin < 0.0 && !baseline.feasible);
     // A floor the short search can meet (the baseline's 0.077 is above it): its optimum is
     // feasible, and re-derived independently it meets the floor.
     let mut met = opts.clone();

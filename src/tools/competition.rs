@@ -494,11 +494,11 @@ fn costed_point(glider: &Glider, energy: f64, opts: &FlightOptions) -> Result<(S
 
 /// Budget of a sweep's calm flights, in right-hand-side evaluations of the equations of
 /// motion (the gusty criterion's Monte Carlo flights are not counted). The baseline's whole
-/// default sweep (about 70 flights) takes about 2.5 million; a stiff glider whose every flight
-/// needs hundreds of thousands of tiny steps took 397 s for one sweep. At 60 million (about
-/// 25 times the baseline's sweep, roughly a minute on two cores) the sweep stops, with an
-/// error that says so, instead of running for many minutes. One flight is bounded on its own
-/// by the integrator's step limit (`MAX_STEPS`, a million steps).
+/// default sweep, 76 flights of about 12,000-15,000 evaluations each, takes about 1.1 million
+/// (about a second); a stiff glider whose every flight needs hundreds of thousands of tiny
+/// steps took 397 s for one sweep. At 60 million (about 50 baseline sweeps, roughly a minute)
+/// the sweep stops, with an error that says so, instead of running for many minutes. One
+/// flight is bounded on its own by the integrator's step limit (a million steps).
 pub const SWEEP_EVALUATION_BUDGET: u64 = 60_000_000;
 
 /// Check a sweep's grid and tolerance: 0 < MIN <= MAX <= 20, STEP > 0, at most
@@ -639,7 +639,7 @@ pub fn sweep_with_budget(
         let n = flights.load(std::sync::atomic::Ordering::Relaxed);
         let used = spent.load(std::sync::atomic::Ordering::Relaxed);
         Error::Invalid(format!(
-            "the sweep stopped after {n} flights: they took {used} evaluations of the equations of motion ({} per flight), past the sweep's budget of {budget} (the default {SWEEP_EVALUATION_BUDGET} is about 25 baseline sweeps); the glider is stiff (its flights need very small steps). Sweep fewer energies (a coarser energy grid) or fly single energies",
+            "the sweep stopped after {n} flights: they took {used} evaluations of the equations of motion ({} per flight), past the sweep's budget of {budget} (the default {SWEEP_EVALUATION_BUDGET} is about 50 baseline sweeps, a minute); the glider is stiff (its flights need very small steps). Sweep fewer energies (a coarser energy grid) or fly single energies",
             used / n.max(1) as u64
         ))
     };

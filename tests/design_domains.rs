@@ -356,7 +356,7 @@ fn design_step_targets_are_checked_before_any_root_finding() {
             "0.15",
         ),
     ] {
-        let value = value.parse::<f64>().unwrap().to_string();
+        let value = glidersim::design::domains::number(value.parse::<f64>().unwrap());
         match design_steps(&d, &targets, &ll).unwrap_err() {
             Error::OutOfRange {
                 parameter: p,

@@ -162,7 +162,7 @@ fn optimizer_options_outside_their_domain_are_refused() {
                 backoff_ft_lbf: 1e300,
             }),
             Parameter::Backoff,
-            1e300.to_string(),
+            "1e300".into(),
         ),
         (
             with(Objective::Backoff {
@@ -282,7 +282,7 @@ fn a_polar_refuses_a_density_outside_any_atmosphere() {
         out_of_range(
             polar(&g, &o).unwrap_err(),
             Parameter::Density,
-            &rho.to_string(),
+            &glidersim::design::domains::number(rho),
         );
     }
 }

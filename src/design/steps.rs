@@ -75,11 +75,12 @@ pub const MAX_TARGET_STABILITY_DERIVATIVE: f64 = 0.75;
 /// magnitude at most [`MAX_TARGET_STABILITY_DERIVATIVE`], and A4's Oswald efficiency in (0, 1],
 /// CD0 in (0, 0.1] and the tolerance in (0, 1e-3].
 pub fn check_targets(t: &StepTargets) -> Result<()> {
+    use crate::design::domains::number;
     let inside = |x: f64, lo: f64, hi: f64| x.is_finite() && x > lo && x <= hi;
     if !inside(t.static_margin, 0.0, MAX_TARGET_STATIC_MARGIN) {
         return Err(Error::out_of_range(
             Parameter::TargetStaticMargin,
-            t.static_margin,
+            number(t.static_margin),
             format!(
                 "must be in (0, {MAX_TARGET_STATIC_MARGIN}] (a stable glider; the handout's target is 0.20)"
             ),
@@ -89,7 +90,7 @@ pub fn check_targets(t: &StepTargets) -> Result<()> {
     if !inside(t.cn_beta, 0.0, m) {
         return Err(Error::out_of_range(
             Parameter::TargetCnBeta,
-            t.cn_beta,
+            number(t.cn_beta),
             format!(
                 "must be in (0, {m}] 1/rad (weathercock stability; the handout's target is 0.10)"
             ),
@@ -98,7 +99,7 @@ pub fn check_targets(t: &StepTargets) -> Result<()> {
     if !inside(-t.cl_beta, 0.0, m) {
         return Err(Error::out_of_range(
             Parameter::TargetClBeta,
-            t.cl_beta,
+            number(t.cl_beta),
             format!("must be in [-{m}, 0) 1/rad (a stabilizing dihedral effect; the handout's target is -0.15)"),
         ));
     }

@@ -1170,7 +1170,7 @@ pub fn montecarlo_with(
     if !(spiral_bank_limit_deg > 0.0 && spiral_bank_limit_deg < 180.0) {
         return Err(Error::out_of_range(
             Parameter::SpiralBankLimit,
-            spiral_bank_limit_deg,
+            crate::design::domains::number(spiral_bank_limit_deg),
             "must be a bank angle in (0, 180) deg (|bank| is at most 180 deg, and 0 counts every flight)",
         ));
     }

@@ -652,7 +652,7 @@ fn check_backoff(backoff: f64) -> Result<()> {
     } else {
         Err(Error::out_of_range(
             Parameter::Backoff,
-            backoff,
+            crate::design::domains::number(backoff),
             format!(
                 "must be in [0, {max}] ft-lbf (an energy below the cliff, within the searched {MIN_SEARCH_ENERGY}..{MAX_LAUNCH_ENERGY} ft-lbf)"
             ),

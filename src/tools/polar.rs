@@ -328,7 +328,7 @@ pub fn polar(glider: &Glider, opts: &PolarOptions) -> Result<PolarReport> {
     {
         return Err(Error::out_of_range(
             Parameter::Density,
-            opts.density,
+            crate::design::domains::number(opts.density),
             format!(
                 "must be within {}..={} slug/ft^3 (air a glider flies in: the standard atmosphere at 54,000 ft to twice its sea-level density)",
                 crate::model::atmosphere::MIN_AIR_DENSITY,

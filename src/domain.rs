@@ -74,6 +74,35 @@ fn short(x: f64) -> String {
 /// Dead Sea is about 1.3 times).
 pub const DENSITY_RANGE: (f64, f64) = (1e-4, 4e-3);
 
+/// Most gust flights per candidate of the `Gusts` objective: every candidate flies them, so
+/// the default search (40 x 81 candidates) at 1,000 flies three million flights, hours on two
+/// cores; the default is 50.
+pub const MAX_GUST_RUNS: usize = 1_000;
+/// Most candidates per generation: the population and its scores are kept, and each
+/// generation evaluates all of them.
+pub const MAX_POPULATION: usize = 1_000;
+/// Most generations of a search.
+pub const MAX_GENERATIONS: usize = 10_000;
+/// Most candidate evaluations of a search, population x (generations + 1): each derives a
+/// lifting line and flies at least once (about 20-100 ms), so 50,000 take about half an hour
+/// on two cores; the default search evaluates 3,240.
+pub const MAX_EVALUATIONS: usize = 50_000;
+
+/// Most flights of one Monte Carlo run: a flight through gusts takes about 5-20 ms, so
+/// 100,000 take a few minutes to a quarter of an hour on two cores, and their results (about
+/// 100 bytes each) 10 MB.
+pub const MAX_RUNS: usize = 100_000;
+
+/// Most lifting-line elements per surface half: the default is 20, and the derivatives change
+/// by less than 0.1% from 40 to 80 (see the README). The solve is dense: time grows as
+/// the cube and memory as the square of all elements together ([`MAX_TOTAL_ELEMENTS`]).
+pub const MAX_ELEMENTS_PER_SEMISPAN: usize = 200;
+/// Most lifting-line elements of a whole design (all surfaces, both halves): the influence
+/// matrices and the Newton Jacobian are dense N x N (a few 8 MB at N = 1,000), and each of the
+/// ~40 solves of a derivation factorizes them (N^3/3, 0.3 GFLOP at 1,000): about half a minute
+/// on one core. 4,100 elements would take about 30 times as long.
+pub const MAX_TOTAL_ELEMENTS: usize = 1_000;
+
 /// The domain of `parameter`. Counts are here as reals (checked integral by [`check_count`]).
 pub fn domain(parameter: Parameter) -> Domain {
     use Parameter as P;
@@ -98,10 +127,10 @@ pub fn domain(parameter: Parameter) -> Domain {
         P::AlphaGrid => Domain::closed(-90.0, 90.0, "angles of attack of the course model"),
         P::ClMax => Domain::positive(5.0, "no section or aircraft exceeds CL = 5"),
         P::FitClRange => Domain::closed(-5.0, 5.0, "lift coefficients of the course model"),
-        P::Runs => Domain::closed(1.0, 1_000_000.0, "a million gusty flights take about 15 minutes on 2 cores"),
+        P::Runs => Domain::closed(1.0, MAX_RUNS as f64, "100,000 gusty flights take minutes on 2 cores"),
         P::Threads => Domain::closed(1.0, 1024.0, "at most 8 per core"),
         P::EnergyMargin => Domain::closed(0.0, 20.0, "below the 20 ft-lbf rule (or a percentage below 100)"),
-        P::Percentile => Domain::closed(0.0, 100.0, "a percentile"),
+        P::Percentile | P::ObjectivePercentile => Domain::closed(0.0, 100.0, "a percentile"),
         P::Amplitude => Domain::positive(0.05, "a linear model holds for small perturbations (rad, or relative speed)"),
         P::RrdLog => Domain::closed(0.0, 0.0, "not a number"),
         P::StaticMarginMin | P::StaticMarginMax => Domain::closed(
@@ -112,19 +141,23 @@ pub fn domain(parameter: Parameter) -> Domain {
         P::SpiralDoublingMin => Domain::positive(10_000.0, "a doubling time in seconds"),
         P::CnBetaMin => Domain::closed(-1.0, 1.0, "yaw stability derivatives of gliders [1/rad]"),
         P::BankLimit => Domain::positive(180.0, "a bank angle [deg]"),
-        P::Population => Domain::closed(4.0, 2000.0, "differential evolution needs 4 candidates a generation"),
-        P::Generations => Domain::closed(0.0, 10_000.0, "generations of the search"),
+        P::Population => Domain::closed(
+            4.0,
+            MAX_POPULATION as f64,
+            "differential evolution needs 4 candidates a generation",
+        ),
+        P::Generations => Domain::closed(0.0, MAX_GENERATIONS as f64, "generations of the search"),
         P::Candidates => Domain::closed(
             1.0,
-            1_000_000.0,
-            "population x (generations + 1): a million candidates take hours on 2 cores",
+            MAX_EVALUATIONS as f64,
+            "population x (generations + 1): 50,000 candidates take about half an hour on 2 cores",
         ),
         P::Backoff => Domain::closed(0.0, 19.0, "an energy below the 20 ft-lbf rule [ft-lbf]; 0 is the best energy"),
-        P::GustRuns => Domain::closed(1.0, 10_000.0, "gust flights per candidate"),
+        P::GustRuns => Domain::closed(1.0, MAX_GUST_RUNS as f64, "gust flights per candidate or energy"),
         P::Elements => Domain::closed(
-            2.0,
-            400.0,
-            "400 elements per semispan is 20 times the converged grid; the dense solve grows as the cube",
+            1.0,
+            MAX_ELEMENTS_PER_SEMISPAN as f64,
+            "the dense solve grows as the cube of the elements",
         ),
         P::TargetMargin => Domain::closed(
             0.01,

@@ -62,6 +62,30 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
+    // Issue 20, library side: keep this block together.
+    /// The optimizer found no candidate that meets every rule and constraint: which
+    /// constraints blocked how many candidates (a candidate counts once per broken
+    /// constraint), most first.
+    #[error("{}", infeasible_message(*evaluations, blocked))]
+    NoFeasibleDesign {
+        evaluations: usize,
+        blocked: Vec<(String, usize)>,
+    },
+}
+
+fn infeasible_message(evaluations: usize, blocked: &[(String, usize)]) -> String {
+    let list: Vec<String> = blocked
+        .iter()
+        .map(|(c, n)| format!("{c}: {n} of {evaluations}"))
+        .collect();
+    format!(
+        "no feasible design among {evaluations} candidates, so there is no optimum; the constraints that blocked them: {}",
+        if list.is_empty() {
+            "none recorded".to_string()
+        } else {
+            list.join("; ")
+        }
+    )
 }
 
 /// What an output file of a command is.
@@ -152,8 +176,10 @@ pub enum Parameter {
     Candidates,
     /// Energy back-off below the stall cliff [ft-lbf].
     Backoff,
-    /// Gust flights per optimizer candidate.
+    /// Gust flights per optimizer candidate (and per energy of the sweep's gusty criterion).
     GustRuns,
+    /// Percentile of the gusty range the optimizer's `Gusts` objective maximizes.
+    ObjectivePercentile,
     /// Lifting-line elements per semispan.
     Elements,
     /// Static-margin target of the design steps.
@@ -196,6 +222,7 @@ impl std::fmt::Display for Parameter {
             Parameter::Candidates => "candidates (population x (generations + 1))",
             Parameter::Backoff => "energy back-off [ft-lbf]",
             Parameter::GustRuns => "gust flights per candidate",
+            Parameter::ObjectivePercentile => "percentile of the gusty range (objective)",
             Parameter::Elements => "elements per semispan",
             Parameter::TargetMargin => "static-margin target",
             Parameter::TargetCnBeta => "Cn_beta target [1/rad]",

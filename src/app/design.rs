@@ -78,6 +78,8 @@ pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
         elements_per_semispan: req.elements,
         ..Default::default()
     };
+    // Every surface's grid, and all of them together, within the solver's bound.
+    crate::design::check_elements(&d.surfaces, &options)?;
     let steps = match &req.steps {
         Some(t) => {
             let r = crate::design::design_steps(&d, t, &options)?;

@@ -79,7 +79,7 @@ pub fn optimize(o: &OptimizeOptions) -> Result<()> {
             runs, percentile, ..
         } => {
             check_count(Parameter::GustRuns, runs)?;
-            check(Parameter::Percentile, percentile)?;
+            check(Parameter::ObjectivePercentile, percentile)?;
         }
     }
     let s = &o.stability;

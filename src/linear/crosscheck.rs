@@ -594,7 +594,10 @@ pub fn as_flight(p: &Perturbation) -> Flight {
             r: w[5],
         },
         method: PERTURBATION_METHOD,
-        notes: vec!["cross-check perturbation flight".into()],
+        notes: vec![crate::sim::Note::new(
+            crate::sim::NoteKind::Origin,
+            "cross-check perturbation flight",
+        )],
     }
 }
 

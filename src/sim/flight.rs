@@ -172,6 +172,8 @@ pub enum NoteKind {
     Time,
     /// Where the glider landed (behind the launch point).
     Landing,
+    /// What the flight is (a cross-check's perturbation flight).
+    Origin,
 }
 
 /// A note for the user about a flight; serialized as its text (the JSON layout of `notes`).

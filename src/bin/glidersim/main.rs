@@ -116,7 +116,7 @@ fn flag(p: Parameter) -> &'static str {
         Parameter::Runs => "--runs",
         Parameter::GustRuns if command() == "sweep" => "--robust-runs",
         Parameter::GustRuns => "--gust-runs",
-        Parameter::Percentile if command() == "optimize" => "--percentile",
+        Parameter::ObjectivePercentile => "--percentile",
         Parameter::BankLimit => "--bank-limit",
         Parameter::Population => "--population",
         Parameter::Generations => "--generations",

@@ -231,6 +231,6 @@ mod tests {
         let e = check(Parameter::Percentile, 150.0).unwrap_err().to_string();
         assert!(e.contains("150") && e.contains("[0, 100]"), "{e}");
         let e = check_count(Parameter::Runs, usize::MAX).unwrap_err().to_string();
-        assert!(e.contains("18446744073709551615") && e.contains("1000000"), "{e}");
+        assert!(e.contains("18446744073709551615") && e.contains("100000"), "{e}");
     }
 }

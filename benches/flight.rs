@@ -120,6 +120,26 @@ fn flight_8ftlbf_ground_effect(b: divan::Bencher, model: &str) {
     });
 }
 
+/// What `glidersim fly scenarios/baseline.json` does besides printing: read the file and fly
+/// one competition flight (20 ft-lbf, the file gives no energy: a loop and about 104 ft; and
+/// 8 ft-lbf, the 1,399 ft glide), with the lifting-line ground effect and without
+/// (`--no-ground-effect`). Issue 22 item 7 asks for a ratio of at most 1.5.
+#[divan::bench(args = ["20 lifting-line", "20 none", "8 lifting-line", "8 none"])]
+fn read_and_fly(b: divan::Bencher, case: &str) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (energy, model) = case.split_once(' ').unwrap();
+    let energy: f64 = energy.parse().unwrap();
+    let opts = ground_effect_options(model);
+    b.bench(|| {
+        let g = glidersim::model::parse(divan::black_box(&text), &path).unwrap();
+        glidersim::competition_flight(&g, energy, &opts)
+            .unwrap()
+            .1
+            .range_ft
+    });
+}
+
 /// The lifting-line ground-effect ratios alone, at h/b = 0.11 and 2 deg.
 #[divan::bench]
 fn ground_effect_ratios(b: divan::Bencher) {

@@ -87,7 +87,8 @@ fn derivatives_10_elements(b: divan::Bencher) {
     });
 }
 
-fn search_glider() -> glidersim::Glider {
+/// The course JSON of the template candidate at the search's 10 elements.
+fn search_course_json() -> String {
     let (p, _) = problem(Objective::Range);
     let d = p.design(&p.encode(&p.template).unwrap());
     let r = derive_with(
@@ -98,7 +99,11 @@ fn search_glider() -> glidersim::Glider {
         },
     )
     .unwrap();
-    glidersim::model::parse(&r.course_json.to_string(), Path::new("b.json")).unwrap()
+    r.course_json.to_string()
+}
+
+fn search_glider() -> glidersim::Glider {
+    glidersim::model::parse(&search_course_json(), Path::new("b.json")).unwrap()
 }
 
 fn search_flight() -> FlightOptions {
@@ -116,6 +121,20 @@ fn search_flight() -> FlightOptions {
 fn one_flight(b: divan::Bencher) {
     let g = search_glider();
     b.bench(|| {
+        competition_flight(&g, 8.0, &search_flight())
+            .unwrap()
+            .1
+            .range_ft
+    });
+}
+
+/// A flown `range` candidate from its course JSON: reading it (where the lifting-line
+/// ground effect of its wing is set up) and one competition flight.
+#[divan::bench(sample_count = 20)]
+fn read_and_fly(b: divan::Bencher) {
+    let text = search_course_json();
+    b.bench(|| {
+        let g = glidersim::model::parse(divan::black_box(&text), Path::new("b.json")).unwrap();
         competition_flight(&g, 8.0, &search_flight())
             .unwrap()
             .1

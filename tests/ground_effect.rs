@@ -6,7 +6,10 @@
 mod common;
 
 use glidersim::aero::lifting_line::{straight_wing_ground_effect, LiftingLineOptions};
-use glidersim::model::{GroundEffectModel, GroundEffectTable};
+use glidersim::model::ground_effect_universal::UniversalTable;
+use glidersim::model::{
+    node_ratios, GroundEffect, GroundEffectModel, GroundEffectTable, NodeRatios, TABLE_ELEMENTS,
+};
 use glidersim::FlightOptions;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -133,4 +136,179 @@ fn baseline_with_each_ground_effect_model() {
     // 1,358.9 ft (2.7%), 1,344.4 ft without ground effect.
     assert!(ll > mc, "{ll} vs {mc}");
     assert!((ll - none) / none < 0.05, "{ll} vs {none}");
+}
+
+/// Largest difference between two sets of node ratios.
+fn max_difference(a: &NodeRatios, b: &NodeRatios) -> f64 {
+    a.0.iter()
+        .zip(&b.0)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The shipped universal table is the current lifting line's: at grid wings in the corners and
+/// the middle of the grid its values are the direct solutions to the f32 rounding (6e-8 of
+/// ratios below 1.2). This fails after a change to the lifting line: regenerate the table.
+#[test]
+fn shipped_universal_table_is_the_current_lifting_line() {
+    let u = UniversalTable::shipped().expect(
+        "src/model/ground_effect_ratios.bin does not fit the code: \
+         cargo run --release --example ground_effect_table",
+    );
+    let g = u.grid;
+    let (n, m) = (g.log_aspect_ratio.count - 1, g.sqrt_taper.count - 1);
+    for (i, j) in [(0, 0), (0, m), (n, 0), (n, m), (n / 2, m / 2), (7, m)] {
+        let (ar, taper) = (g.aspect_ratio(i), g.taper(j));
+        let direct = node_ratios(ar, taper, g.elements).unwrap();
+        let d = max_difference(&u.at_node(i, j), &direct);
+        assert!(
+            d < 2e-7,
+            "aspect ratio {ar}, taper {taper}: shipped table differs from the lifting line by {d:e}; \
+             regenerate it: cargo run --release --example ground_effect_table"
+        );
+    }
+}
+
+/// The Lebesgue function of the table's quadratic in alpha, sum_k |L_k(alpha_e)| over the
+/// three fitted angles, at the effective (saturated) angle of `alpha_deg`: how much an error
+/// in the node ratios can grow in the ratios at that angle (1 at the fitted angles, 7.6 at
+/// 12 deg).
+fn lebesgue(alpha_deg: f64) -> f64 {
+    let (lo, hi, w) = (-2.0, 12.0, 4.0);
+    let soft = |x: f64| x / (1.0 + x * x).sqrt();
+    let a = if alpha_deg > hi {
+        hi + w * soft((alpha_deg - hi) / w)
+    } else if alpha_deg < lo {
+        lo + w * soft((alpha_deg - lo) / w)
+    } else {
+        alpha_deg
+    };
+    let n = [0.5, 4.0, 8.0];
+    (0..3)
+        .map(|k| {
+            (0..3)
+                .filter(|&m| m != k)
+                .map(|m| (a - n[m]) / (n[k] - n[m]))
+                .product::<f64>()
+                .abs()
+        })
+        .sum()
+}
+
+/// Wings off the grid's nodes (the course baseline, the shipped optimum, wings near the grid's
+/// edges and between nodes in both coordinates): the interpolated node ratios against direct
+/// lifting-line solves of the same wing, and the tables built from them at heights and angles
+/// between the table's nodes and beyond its fitted angles (times the quadratic's
+/// amplification [`lebesgue`], relative to ratios above 1). The interpolation must stay an order of magnitude below the
+/// table's own interpolation in h/b and alpha (1e-3 above) and the lifting line's
+/// discretization (12 against 20 elements: up to 8.7e-3 at the nodes): 3e-4 (measured
+/// 1.8e-4 at worst, on a nearly pointed wing of aspect ratio 3.3). The grid's half (every other
+/// node) must be worse by more than 4 (4-point Lagrange: the error falls as the spacing^4, 16;
+/// measured 4.5 to 14 per wing).
+#[test]
+fn universal_table_matches_direct_solutions_off_its_nodes_and_converges() {
+    let fine = UniversalTable::shipped().unwrap();
+    let coarse = fine.coarsened().unwrap();
+    let wings = [
+        (12.0, 1.0),
+        (28.62, 0.313),
+        (3.3, 0.03),
+        (55.0, 0.97),
+        (6.3, 0.55),
+        (18.7, 0.19),
+    ];
+    let (mut worst_fine, mut worst_coarse) = (0.0f64, 0.0f64);
+    for (ar, taper) in wings {
+        let direct = node_ratios(ar, taper, TABLE_ELEMENTS).unwrap();
+        let (f, c) = (
+            max_difference(&fine.node_ratios(ar, taper).unwrap(), &direct),
+            max_difference(&coarse.node_ratios(ar, taper).unwrap(), &direct),
+        );
+        eprintln!("aspect ratio {ar}, taper {taper}: node ratios within {f:.2e} (half grid {c:.2e})");
+        (worst_fine, worst_coarse) = (worst_fine.max(f), worst_coarse.max(c));
+        let (t, d) = (
+            GroundEffectTable::for_wing(ar, taper).unwrap(),
+            GroundEffectTable::direct(ar, taper).unwrap(),
+        );
+        for alpha_deg in [-3.0, 0.0, 2.0, 5.5, 9.0, 14.0] {
+            for h in [0.005, 0.013, 0.04, 0.11, 0.37, 1.3, 2.9, 3.5, 20.0] {
+                let (a, b) = (t.ratios(h, alpha_deg * DEG), d.ratios(h, alpha_deg * DEG));
+                // The node error times the quadratic's amplification at this angle, relative
+                // to the ratio where it exceeds 1 (lift ratios up to 2 at h/b 0.01).
+                let tol = 3e-4 * lebesgue(alpha_deg);
+                let close = |x: f64, y: f64| (x - y).abs() < tol * y.max(1.0);
+                assert!(
+                    close(a.0, b.0) && close(a.1, b.1),
+                    "AR {ar}, taper {taper}, alpha {alpha_deg}, h/b {h}: {a:?} vs {b:?}"
+                );
+            }
+        }
+    }
+    assert!(worst_fine < 3e-4, "{worst_fine:e}");
+    assert!(worst_coarse > 4.0 * worst_fine, "{worst_coarse:e} vs {worst_fine:e}");
+}
+
+/// Outside the grid (aspect ratio below 3 or above 60, taper above 1) a wing's table is the
+/// direct solution.
+#[test]
+fn wings_outside_the_universal_grid_are_solved_directly() {
+    for (ar, taper) in [(2.5, 0.5), (75.0, 0.5), (12.0, 1.2)] {
+        assert!(UniversalTable::shipped().unwrap().node_ratios(ar, taper).is_none());
+        assert_eq!(
+            GroundEffectTable::for_wing(ar, taper).unwrap(),
+            GroundEffectTable::direct(ar, taper).unwrap()
+        );
+    }
+}
+
+/// The baseline's range at 8 ft-lbf with its interpolated table against the same flight with
+/// the direct table it replaces. The lifting-line ground effect adds 54 ft to the flight
+/// against none, from ratios that depart from 1 by up to 0.4; an error below 3e-4 in them
+/// moves the range by about 54 * 3e-4 / 0.4 = 0.04 ft: allowed 0.05 ft.
+#[test]
+fn baseline_range_with_the_universal_table_against_the_direct_one() {
+    let g = glidersim::load(&common::repo().join("scenarios/baseline.json")).unwrap();
+    let (ar, taper) = (g.aspect_ratio(), 1.0);
+    let range = |table: GroundEffectTable| {
+        let mut g = g.clone();
+        g.aero.ground_effect = Some(GroundEffect::with_table(ar, taper, table));
+        glidersim::competition_flight(&g, 8.0, &FlightOptions::default())
+            .unwrap()
+            .1
+            .range_ft
+    };
+    let universal = range(GroundEffectTable::for_wing(ar, taper).unwrap());
+    let direct = range(GroundEffectTable::direct(ar, taper).unwrap());
+    let twelve = range(GroundEffectTable::from_node_ratios(
+        &node_ratios(ar, taper, 12).unwrap(),
+    ));
+    eprintln!(
+        "baseline at 8 ft-lbf: universal table {universal:.4} ft, direct {direct:.4} ft, \
+         direct at 12 elements (the table before) {twelve:.4} ft"
+    );
+    assert!((universal - direct).abs() < 0.05, "{universal} vs {direct}");
+}
+
+/// The table is built only by a flight that uses it: not on reading, not by a flight with
+/// ground effect off or McCormick's model; the first lifting-line flight builds it once for
+/// every clone of the glider.
+#[test]
+fn the_table_is_built_only_when_a_flight_uses_it() {
+    let g = glidersim::load(&common::repo().join("scenarios/baseline.json")).unwrap();
+    let built = |g: &glidersim::Glider| g.aero.ground_effect.as_ref().unwrap().is_tabulated();
+    assert!(!built(&g));
+    let fly = |ground_effect, ground_model| {
+        let o = FlightOptions {
+            ground_effect,
+            ground_model,
+            ..Default::default()
+        };
+        glidersim::competition_flight(&g, 8.0, &o).unwrap();
+    };
+    fly(false, GroundEffectModel::LiftingLine);
+    fly(true, GroundEffectModel::McCormick);
+    assert!(!built(&g));
+    let clone = g.clone();
+    fly(true, GroundEffectModel::LiftingLine);
+    assert!(built(&g) && built(&clone));
 }

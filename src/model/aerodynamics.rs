@@ -147,12 +147,66 @@ pub fn flat_plate_of(alpha: f64, s: f64, c: f64) -> (f64, f64, f64) {
 }
 
 /// Ground-effect parameters from the file.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct GroundEffect {
     /// Wing taper ratio (tip over root chord).
     pub taper_ratio: f64,
-    /// The lifting-line ratios of the file's wing (span, area, taper), tabulated on reading.
-    pub table: std::sync::Arc<crate::model::ground_effect::GroundEffectTable>,
+    /// Wing aspect ratio b^2/S.
+    pub aspect_ratio: f64,
+    /// The lifting-line ratios of this wing, tabulated when a flight first asks for them.
+    table: crate::model::ground_effect::LazyTable,
+}
+
+impl PartialEq for GroundEffect {
+    /// The same wing (the table is a function of it).
+    fn eq(&self, other: &Self) -> bool {
+        (self.taper_ratio, self.aspect_ratio) == (other.taper_ratio, other.aspect_ratio)
+    }
+}
+
+impl GroundEffect {
+    /// The ground effect of a wing of `aspect_ratio` b^2/S and `taper_ratio`, not yet tabulated.
+    pub fn new(aspect_ratio: f64, taper_ratio: f64) -> Self {
+        GroundEffect {
+            taper_ratio,
+            aspect_ratio,
+            table: Default::default(),
+        }
+    }
+
+    /// The same with its table given (a direct solution, say, for comparisons).
+    pub fn with_table(
+        aspect_ratio: f64,
+        taper_ratio: f64,
+        table: crate::model::GroundEffectTable,
+    ) -> Self {
+        GroundEffect {
+            taper_ratio,
+            aspect_ratio,
+            table: crate::model::ground_effect::LazyTable::with(table),
+        }
+    }
+
+    /// The lifting-line table of this wing, tabulated on the first call (microseconds inside
+    /// the universal table's grid, tens of ms of lifting-line solves outside it).
+    pub fn table(&self) -> Result<&crate::model::GroundEffectTable, &str> {
+        self.table.get(self.aspect_ratio, self.taper_ratio)
+    }
+
+    /// Whether [`GroundEffect::table`] has been built (by this value or a clone).
+    pub fn is_tabulated(&self) -> bool {
+        self.table.is_built()
+    }
+
+    /// The lifting-line ratios (CL(h)/CL(inf), CDi(h)/CDi(inf)) at `h_over_b` and `alpha`.
+    /// Panics if the table cannot be built: flights check [`GroundEffect::table`] first.
+    #[inline]
+    pub fn ratios(&self, h_over_b: f64, alpha: f64) -> (f64, f64) {
+        match self.table() {
+            Ok(t) => t.ratios(h_over_b, alpha),
+            Err(e) => panic!("ground-effect table: {e}"),
+        }
+    }
 }
 
 /// Which ground-effect model a flight uses.
@@ -302,7 +356,7 @@ impl AeroModel {
         let cl1 = l.cl0 + l.alpha * f.alpha;
         let (r_lift, r_drag) = match (switches.ground_effect, &self.ground_effect) {
             (true, Some(g)) => match switches.ground_model {
-                GroundEffectModel::LiftingLine => g.table.ratios(f.height_over_span, f.alpha),
+                GroundEffectModel::LiftingLine => g.ratios(f.height_over_span, f.alpha),
                 GroundEffectModel::McCormick => (1.0, ground_effect_factor(f.height_over_span)),
             },
             _ => (1.0, 1.0),

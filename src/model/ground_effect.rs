@@ -1,8 +1,17 @@
 //! Ground effect from glidersim's own lifting line: the influence ratios of lift and induced
-//! drag of the file's wing (span, area, taper ratio) over a ground plane, tabulated once when
-//! the file is read and interpolated in flight.
+//! drag of the file's wing (aspect ratio, taper ratio) over a ground plane, tabulated for that
+//! wing the first time a flight uses them and interpolated in flight.
+//!
+//! The ratios are dimensionless functions of the wing's shape (aspect ratio b^2/S and taper
+//! ratio), of h/b and of alpha only, so they are computed once for all wings: the universal
+//! table of [`crate::model::ground_effect_universal`] holds the lifting line's ratios at this
+//! table's nodes on a grid of aspect and taper ratios, and a wing's table is interpolated from
+//! it in microseconds. Wings outside that grid get the direct lifting-line solves (tens of ms).
+
+use std::sync::{Arc, OnceLock};
 
 use crate::aero::lifting_line::{straight_wing_ground_table, LiftingLineOptions};
+use crate::model::ground_effect_universal::UniversalTable;
 
 /// Lowest tabulated height over span. Heights below it are floored smoothly,
 /// h_e = (h^8 + h_min^8)^(1/8) (the CG reaches the ground at h/b = 0, where a lifting line is
@@ -14,13 +23,13 @@ pub const MIN_HEIGHT_OVER_SPAN: f64 = 0.01;
 pub const MAX_HEIGHT_OVER_SPAN: f64 = 3.0;
 /// Nodes of the table, evenly spaced in t = (h/b)^(1/4) (a smooth map that spreads the nodes
 /// toward the ground like ln(h/b) does, at the cost of two square roots instead of a log).
-const NODES: usize = 81;
+pub const NODES: usize = 81;
 /// Angles of attack of the tabulation [rad]. Near the ground the ratios depend on alpha (the
 /// image of the bound vortex slows the flow along a chord tilted by alpha to the ground): at
 /// h/b = 0.1 the lift ratio falls by about 0.006 a degree, with a little curvature closer
 /// in. Each ratio is tabulated as r0(h/b) + r1(h/b) alpha + r2(h/b) alpha^2, the quadratic
 /// through these three angles.
-const TABLE_ALPHAS: [f64; 3] = [
+pub const TABLE_ALPHAS: [f64; 3] = [
     0.5 * std::f64::consts::PI / 180.0,
     4.0 * std::f64::consts::PI / 180.0,
     8.0 * std::f64::consts::PI / 180.0,
@@ -34,9 +43,53 @@ const TABLE_ALPHAS: [f64; 3] = [
 const ALPHA_LOW: f64 = -2.0 * std::f64::consts::PI / 180.0;
 const ALPHA_HIGH: f64 = 12.0 * std::f64::consts::PI / 180.0;
 const ALPHA_SATURATION: f64 = 4.0 * std::f64::consts::PI / 180.0;
-/// Elements per semispan of the tabulating lifting line: its ratios agree with 20-element
-/// solutions within 1e-3 (tests/ground_effect.rs), at half the tabulation cost.
-const TABLE_ELEMENTS: usize = 12;
+/// Elements per semispan of the tabulating lifting line (its default): 12 elements agree with
+/// it within 1e-3; tabulated once for all wings, the finer grid costs nothing in flight.
+pub const TABLE_ELEMENTS: usize = 20;
+
+/// The lifting line's ratios at the table's nodes, `TABLE_ALPHAS.len()` angles x [`NODES`]
+/// heights x (lift, induced drag): entry `(k NODES + i) 2 + q` is angle k, height
+/// h_i/b = t_i^4 with t_i = T_FIRST + i T_STEP, lift for q = 0 and drag for q = 1.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NodeRatios(pub Vec<f64>);
+
+impl NodeRatios {
+    /// Number of entries.
+    pub const LEN: usize = 2 * NODES * TABLE_ALPHAS.len();
+
+    fn get(&self, alpha: usize, height: usize, quantity: usize) -> f64 {
+        self.0[(alpha * NODES + height) * 2 + quantity]
+    }
+}
+
+/// Node heights over span, h_i/b = (T_FIRST + i T_STEP)^4.
+pub fn node_heights() -> Vec<f64> {
+    (0..NODES)
+        .map(|k| (T_FIRST + k as f64 * T_STEP).powi(4))
+        .collect()
+}
+
+/// The direct lifting-line solutions at the nodes for a straight wing of aspect ratio
+/// `aspect_ratio` and taper ratio `taper` (unit span: the ratios do not depend on size) with
+/// `elements` elements per semispan: `TABLE_ALPHAS.len()` (1 + [`NODES`]) solves.
+pub fn node_ratios(aspect_ratio: f64, taper: f64, elements: usize) -> Result<NodeRatios, String> {
+    let heights = node_heights();
+    let options = LiftingLineOptions {
+        elements_per_semispan: elements,
+        cache_size: 1,
+        ..Default::default()
+    };
+    let mut out = Vec::with_capacity(NodeRatios::LEN);
+    for alpha in TABLE_ALPHAS {
+        let r = straight_wing_ground_table(1.0, 1.0 / aspect_ratio, taper, alpha, &heights, &options)
+            .map_err(|e| format!("ground-effect lifting line: {e}"))?;
+        out.extend(r.iter().flat_map(|x| [x.lift, x.induced_drag]));
+    }
+    if !out.iter().all(|x| x.is_finite() && *x > 0.0) {
+        return Err("ground-effect lifting line gave a non-positive ratio".into());
+    }
+    Ok(NodeRatios(out))
+}
 
 /// Ground-effect ratios of a wing against h/b (wing height over span) and alpha:
 /// r(h/b, alpha) = r0(h/b) + r1(h/b) alpha_e + r2(h/b) alpha_e^2.
@@ -68,8 +121,8 @@ struct Spline {
     far: f64,
 }
 
-const T_FIRST: f64 = 0.316_227_766_016_837_94; // 0.01^(1/4)
-const T_LAST: f64 = 1.316_074_012_952_492_5; // 3^(1/4)
+pub(crate) const T_FIRST: f64 = 0.316_227_766_016_837_94; // 0.01^(1/4)
+pub(crate) const T_LAST: f64 = 1.316_074_012_952_492_5; // 3^(1/4)
 const T_STEP: f64 = (T_LAST - T_FIRST) / (NODES - 1) as f64;
 
 impl Spline {
@@ -107,30 +160,31 @@ impl Spline {
 }
 
 impl GroundEffectTable {
-    /// Tabulate the ratios of a straight wing of span `span` [ft], area `area` [ft^2] and
-    /// taper ratio `taper` (tip over root chord).
+    /// The ratios of a straight wing of span `span` [ft], area `area` [ft^2] and taper ratio
+    /// `taper` (tip over root chord): interpolated from the universal table when the wing is
+    /// inside its grid, else from direct lifting-line solves ([`GroundEffectTable::direct`]).
     pub fn new(span: f64, area: f64, taper: f64) -> Result<Self, String> {
-        let heights: Vec<f64> = (0..NODES)
-            .map(|k| (T_FIRST + k as f64 * T_STEP).powi(4))
-            .collect();
-        let options = LiftingLineOptions {
-            elements_per_semispan: TABLE_ELEMENTS,
-            cache_size: 1,
-            ..Default::default()
-        };
-        let mut at_alpha = Vec::new();
-        for alpha in TABLE_ALPHAS {
-            let r = straight_wing_ground_table(span, area, taper, alpha, &heights, &options)
-                .map_err(|e| format!("ground-effect lifting line: {e}"))?;
-            let positive = |x: f64| x.is_finite() && x > 0.0;
-            if !r
-                .iter()
-                .all(|x| positive(x.lift) && positive(x.induced_drag))
-            {
-                return Err("ground-effect lifting line gave a non-positive ratio".into());
-            }
-            at_alpha.push(r);
+        GroundEffectTable::for_wing(span * span / area, taper)
+    }
+
+    /// [`GroundEffectTable::new`] by aspect ratio b^2/S and taper ratio.
+    pub fn for_wing(aspect_ratio: f64, taper: f64) -> Result<Self, String> {
+        match UniversalTable::shipped().and_then(|u| u.node_ratios(aspect_ratio, taper)) {
+            Some(r) => Ok(GroundEffectTable::from_node_ratios(&r)),
+            None => GroundEffectTable::direct(aspect_ratio, taper),
         }
+    }
+
+    /// The ratios of a wing from direct lifting-line solves at the nodes ([`node_ratios`],
+    /// [`TABLE_ELEMENTS`] elements per semispan).
+    pub fn direct(aspect_ratio: f64, taper: f64) -> Result<Self, String> {
+        let r = node_ratios(aspect_ratio, taper, TABLE_ELEMENTS)?;
+        Ok(GroundEffectTable::from_node_ratios(&r))
+    }
+
+    /// The table through ratios given at the nodes: in alpha the quadratic through the three
+    /// angles, in h/b the splines.
+    pub fn from_node_ratios(r: &NodeRatios) -> Self {
         // The quadratic in alpha through the three angles at each height (Newton form).
         let fit = |pick: &dyn Fn(usize, usize) -> f64| -> [Spline; 3] {
             let [a0, a1, a2] = TABLE_ALPHAS;
@@ -152,8 +206,8 @@ impl GroundEffectTable {
                 Spline::new(r2, 0.0),
             ]
         };
-        let lift = fit(&|j, k| at_alpha[j][k].lift);
-        let drag = fit(&|j, k| at_alpha[j][k].induced_drag);
+        let lift = fit(&|j, k| r.get(j, k, 0));
+        let drag = fit(&|j, k| r.get(j, k, 1));
         // y(s) = (1-s) y_i + s y_{i+1} + h^2/6 [((1-s)^3 - (1-s)) M_i + (s^3 - s) M_{i+1}]
         // expanded in powers of s.
         let h2 = T_STEP * T_STEP / 6.0;
@@ -176,7 +230,7 @@ impl GroundEffectTable {
             let sp = if k < 3 { &lift[k] } else { &drag[k - 3] };
             (sp.y[NODES - 1], sp.far)
         });
-        Ok(GroundEffectTable { ends, poly })
+        GroundEffectTable { ends, poly }
     }
 
     /// (CL(h)/CL(inf), CDi(h)/CDi(inf)) at wing height over span `h_over_b` and angle of
@@ -221,5 +275,31 @@ impl GroundEffectTable {
             cubic(0) + a * (cubic(1) + a * cubic(2)),
             cubic(3) + a * (cubic(4) + a * cubic(5)),
         )
+    }
+}
+
+/// A wing's table, built the first time a flight asks for it and then shared by every clone
+/// (the glider's, each flight's rigid body, the threads of a Monte Carlo run). Flights without
+/// the lifting-line model (`--no-ground-effect`, McCormick's) never build it.
+#[derive(Debug, Clone, Default)]
+pub struct LazyTable(Arc<OnceLock<Result<GroundEffectTable, String>>>);
+
+impl LazyTable {
+    /// The table of a wing of `aspect_ratio` and `taper`, built on the first call.
+    pub fn get(&self, aspect_ratio: f64, taper: f64) -> Result<&GroundEffectTable, &str> {
+        self.0
+            .get_or_init(|| GroundEffectTable::for_wing(aspect_ratio, taper))
+            .as_ref()
+            .map_err(String::as_str)
+    }
+
+    /// A cell holding `table` already.
+    pub fn with(table: GroundEffectTable) -> Self {
+        LazyTable(Arc::new(OnceLock::from(Ok(table))))
+    }
+
+    /// Whether the table has been built.
+    pub fn is_built(&self) -> bool {
+        self.0.get().is_some()
     }
 }

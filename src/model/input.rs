@@ -856,20 +856,9 @@ impl Validator {
                     format!("must not be negative, got {taper}"),
                 ));
             }
-            // Tabulated once here (a few ms) and interpolated in flight.
-            let table = crate::model::ground_effect::GroundEffectTable::new(span, area, taper)
-                .map_err(|e| {
-                    self.err(
-                        "aerodynamics.ground_effect",
-                        format!(
-                            "{e} (wing span {span:e} ft, area {area:e} ft^2, taper ratio {taper})"
-                        ),
-                    )
-                })?;
-            Some(GroundEffect {
-                taper_ratio: taper,
-                table: std::sync::Arc::new(table),
-            })
+            // Tabulated when a flight first uses it, not here: runs without the lifting-line
+            // model (--no-ground-effect, McCormick's) never do.
+            Some(GroundEffect::new(span * span / area, taper))
         } else {
             None
         };

@@ -6,6 +6,7 @@ pub(crate) mod aerodynamics;
 pub(crate) mod aircraft;
 pub(crate) mod atmosphere;
 pub(crate) mod ground_effect;
+pub mod ground_effect_universal;
 pub(crate) mod input;
 pub(crate) mod steady;
 pub(crate) mod wind;
@@ -18,7 +19,10 @@ pub use aerodynamics::{
 };
 pub use aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
 pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_DENSITY_5000FT};
-pub use ground_effect::{GroundEffectTable, MAX_HEIGHT_OVER_SPAN, MIN_HEIGHT_OVER_SPAN};
+pub use ground_effect::{
+    node_heights, node_ratios, GroundEffectTable, NodeRatios, MAX_HEIGHT_OVER_SPAN,
+    MIN_HEIGHT_OVER_SPAN, NODES, TABLE_ALPHAS, TABLE_ELEMENTS,
+};
 pub use input::{load, parse};
 pub use steady::steady_airspeed;
 pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};

@@ -273,6 +273,23 @@ pub fn fly_in_wind(
     })
 }
 
+/// Build the wing's lifting-line ground-effect table now if this flight uses it, so that a
+/// wing the lifting line cannot tabulate is an error naming the file, not a panic in flight.
+fn check_ground_effect_table(glider: &Glider, opts: &FlightOptions) -> Result<()> {
+    let uses_table = opts.ground_effect && opts.ground_model == GroundEffectModel::LiftingLine;
+    match &glider.aero.ground_effect {
+        Some(g) if uses_table => g.table().map(|_| ()).map_err(|e| Error::Field {
+            file: glider.file.clone(),
+            path: "aerodynamics.ground_effect".into(),
+            reason: format!(
+                "{e} (wing aspect ratio {:e}, taper ratio {})",
+                g.aspect_ratio, g.taper_ratio
+            ),
+        }),
+        _ => Ok(()),
+    }
+}
+
 fn fly_unnamed(
     glider: &Glider,
     start: &InitialState,
@@ -280,6 +297,7 @@ fn fly_unnamed(
     wind: Option<std::sync::Arc<dyn crate::model::wind::Wind>>,
 ) -> Result<Flight> {
     opts.validate()?;
+    check_ground_effect_table(glider, opts)?;
     let gusty = wind.is_some();
     let model = rigid_body(glider, opts).with_wind(wind);
     let limit = time_limit(glider, opts);

@@ -132,7 +132,7 @@ fn baseline_with_each_ground_effect_model() {
     );
     assert!(ll > none && mc > none, "{none} {mc} {ll}");
     // The lifting line reduces induced drag more than McCormick (0.59 against 0.72 at
-    // h/b = 0.1) and adds lift (4%), so the glider floats further; measured 1,398.5 against
+    // h/b = 0.1) and adds lift (4%), so the glider floats further; measured 1,398.4 against
     // 1,358.9 ft (2.7%), 1,344.4 ft without ground effect.
     assert!(ll > mc, "{ll} vs {mc}");
     assert!((ll - none) / none < 0.05, "{ll} vs {none}");

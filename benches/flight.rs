@@ -87,7 +87,8 @@ fn rhs_in_ground_effect(b: divan::Bencher, model: &str) {
     b.bench(|| body.derivative(0.0, divan::black_box(&y)));
 }
 
-/// Reading the course baseline, which tabulates its lifting-line ground effect.
+/// Reading the course baseline (its lifting-line ground-effect table is built later, by the
+/// first flight that uses it).
 #[divan::bench]
 fn read_glider_file(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");

@@ -1,6 +1,7 @@
 //! Ground effect from glidersim's own lifting line: the table the flights interpolate against
-//! direct lifting-line solutions, its limits and smoothness, and the baseline flown with each
-//! model. (The lifting line's image system itself is checked against a Prandtl-Munk quadrature
+//! direct lifting-line solutions, its limits and smoothness, the universal table it is
+//! interpolated from (against direct solves off and at its nodes, its convergence, the range it
+//! gives), that it is built only when used, and the baseline flown with each model. (The lifting line's image system itself is checked against a Prandtl-Munk quadrature
 //! of an elliptic loading and its image in tests/design_lifting_line.rs.)
 
 mod common;

@@ -43,8 +43,9 @@ pub const TABLE_ALPHAS: [f64; 3] = [
 const ALPHA_LOW: f64 = -2.0 * std::f64::consts::PI / 180.0;
 const ALPHA_HIGH: f64 = 12.0 * std::f64::consts::PI / 180.0;
 const ALPHA_SATURATION: f64 = 4.0 * std::f64::consts::PI / 180.0;
-/// Elements per semispan of the tabulating lifting line (its default): 12 elements agree with
-/// it within 1e-3; tabulated once for all wings, the finer grid costs nothing in flight.
+/// Elements per semispan of the tabulating lifting line (its default). 12 elements (the table
+/// before the universal one) differ from it by 1e-3 from h/b 0.027 up and by up to 8.7e-3 at
+/// h/b 0.01; tabulated once for all wings, the finer grid costs nothing per flight.
 pub const TABLE_ELEMENTS: usize = 20;
 
 /// The lifting line's ratios at the table's nodes, `TABLE_ALPHAS.len()` angles x [`NODES`]

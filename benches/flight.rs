@@ -87,7 +87,8 @@ fn rhs_in_ground_effect(b: divan::Bencher, model: &str) {
     b.bench(|| body.derivative(0.0, divan::black_box(&y)));
 }
 
-/// Reading the course baseline, which tabulates its lifting-line ground effect.
+/// Reading the course baseline (its lifting-line ground-effect table is built later, by the
+/// first flight that uses it).
 #[divan::bench]
 fn read_glider_file(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");
@@ -117,6 +118,26 @@ fn flight_8ftlbf_ground_effect(b: divan::Bencher, model: &str) {
             .unwrap()
             .1
             .steps
+    });
+}
+
+/// What `glidersim fly scenarios/baseline.json` does besides printing: read the file and fly
+/// one competition flight (20 ft-lbf, the file gives no energy: a loop and about 104 ft; and
+/// 8 ft-lbf, the 1,399 ft glide), with the lifting-line ground effect and without
+/// (`--no-ground-effect`). Issue 22 item 7 asks for a ratio of at most 1.5.
+#[divan::bench(args = ["20 lifting-line", "20 none", "8 lifting-line", "8 none"])]
+fn read_and_fly(b: divan::Bencher, case: &str) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (energy, model) = case.split_once(' ').unwrap();
+    let energy: f64 = energy.parse().unwrap();
+    let opts = ground_effect_options(model);
+    b.bench(|| {
+        let g = glidersim::model::parse(divan::black_box(&text), &path).unwrap();
+        glidersim::competition_flight(&g, energy, &opts)
+            .unwrap()
+            .1
+            .range_ft
     });
 }
 

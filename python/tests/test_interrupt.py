@@ -1,0 +1,121 @@
+"""Long runs: the progress callback, Ctrl-C (KeyboardInterrupt within about a second, the
+Rust threads stopped), and the GIL released while they work."""
+
+from __future__ import annotations
+
+import _thread
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import threading
+import time
+
+import pytest
+
+import glidersim
+from conftest import BASELINE, BASELINE_10, BASELINE_DESIGN, REPO
+
+# A search far longer than any test (40 x 81 candidates, minutes on two cores).
+LONG = dict(population=40, generations=80, elements=10)
+
+
+def test_progress_is_called_with_counts():
+    calls = []
+    r = glidersim.optimize(BASELINE_DESIGN, population=6, generations=2, elements=6, seed=4,
+                           progress=lambda done, total: calls.append((done, total)))
+    assert calls and all(total == 6 * 3 for _, total in calls)
+    assert [d for d, _ in calls] == sorted(d for d, _ in calls)
+    # The last call reports every candidate the search evaluated.
+    assert calls[-1][0] == 6 * 3
+    assert r.evaluations >= 6 * 3
+
+
+def test_ctrl_c_during_optimize_raises_keyboard_interrupt_quickly():
+    timer = threading.Timer(1.0, _thread.interrupt_main)
+    timer.start()
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        glidersim.optimize(BASELINE_DESIGN, **LONG)
+    elapsed = time.monotonic() - start
+    timer.join()
+    assert elapsed < 1.0 + 3.0, f"stopped {elapsed - 1.0:.2f} s after Ctrl-C"
+    # The workers are gone and nothing is left half done: the next call works as ever.
+    assert glidersim.fly(BASELINE, energy=8.0).range_ft > 0
+
+
+def test_an_exception_in_progress_stops_the_run():
+    class Enough(Exception):
+        pass
+
+    def progress(done, total):
+        if done > 0:
+            raise Enough(done)
+
+    start = time.monotonic()
+    with pytest.raises(Enough):
+        glidersim.optimize(BASELINE_DESIGN, progress=progress, **LONG)
+    assert time.monotonic() - start < 10.0
+
+
+def test_ctrl_c_during_montecarlo():
+    # The library's Monte Carlo is one parallel loop with no cancellation: Ctrl-C is noticed at
+    # once (no progress after it, KeyboardInterrupt instead of a result), but the flights
+    # already handed to the threads finish first.
+    calls = []
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        glidersim.montecarlo(BASELINE_10, runs=1500, progress=lambda d, t: calls.append((time.monotonic(), d)))
+    timer.join()
+    assert calls and calls[-1][1] < 1500
+    assert calls[-1][0] - calls[0][0] < 1.0
+
+
+def test_sigint_to_a_python_process_running_optimize(tmp_path):
+    # A real SIGINT, after the process has written a log: the library installs its own
+    # handlers when it first writes a file, and the bindings must hand Ctrl-C back to Python.
+    script = tmp_path / "long_optimize.py"
+    script.write_text(textwrap.dedent(f"""
+        import sys, time, glidersim
+        glidersim.fly({str(BASELINE)!r}, energy=8.0).write_mcap({str(tmp_path / 'x.mcap')!r})
+        def progress(done, total):
+            if done:
+                print("running", flush=True)
+        try:
+            glidersim.optimize({str(BASELINE_DESIGN)!r}, progress=progress, population=40, generations=80)
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+            sys.exit(3)
+    """))
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO)
+    assert p.stdout.readline().strip() == "running"
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=30)
+    assert p.returncode == 3, err  # KeyboardInterrupt caught, not 130 (the library's exit)
+    assert "interrupted" in out
+    assert time.monotonic() - sent < 3.0
+
+
+def test_the_gil_is_released_during_work():
+    # While a sweep runs on another thread, this thread keeps running Python code.
+    done = threading.Event()
+    count = 0
+
+    def work():
+        glidersim.sweep(BASELINE, energy=(1.0, 20.0, 0.25))
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    start = time.monotonic()
+    while not done.is_set():
+        count += 1
+        time.sleep(0)
+    t.join()
+    elapsed = time.monotonic() - start
+    assert elapsed > 0.2, "the sweep was too short to tell"
+    # Held GIL: this loop would stall for the whole sweep (a few iterations in all).
+    assert count > 1000 * elapsed

@@ -4,7 +4,7 @@
 calls): the calm competition flight of scenarios/baseline-10ftlbf.json at 9.9 ft-lbf, Dop853
 at rtol = atol = 1e-5, one thread.
 
-    python python/bench/overhead.py [--check]
+    python python/bench/overhead.py [--check] [--no-rerun]
 
 Prints both times and their ratio; --check exits 1 when the ratio is above 1.10. Run it on a
 quiet machine: the two halves run one after the other, and load between them shows as overhead.
@@ -34,10 +34,10 @@ def seconds(cell: str) -> float:
     return float(m.group(1)) * UNITS[m.group(2)]
 
 
-def library_time() -> float:
+def library_time(cargo_args: list) -> float:
     """Median time of one flight [s] from the divan benchmark."""
     p = subprocess.run(
-        ["cargo", "bench", "--bench", "competition", "--", "calm_flight_10ftlbf"],
+        ["cargo", "bench", *cargo_args, "--bench", "competition", "--", "calm_flight_10ftlbf"],
         cwd=REPO, capture_output=True, text=True, check=True,
     )
     for line in p.stdout.splitlines():
@@ -59,8 +59,12 @@ def python_time() -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="exit 1 above a ratio of 1.10")
+    parser.add_argument(
+        "--no-rerun", action="store_true",
+        help="build the bench without the rerun feature (no flight code changes; a much shorter build)",
+    )
     args = parser.parse_args()
-    lib = library_time()
+    lib = library_time(["--no-default-features"] if args.no_rerun else [])
     py = python_time()
     ratio = py / lib
     print(f"library (cargo bench calm_flight_10ftlbf): {lib * 1e3:.3f} ms per flight")

@@ -24,6 +24,15 @@ use convert::{json_to_py, to_value};
 use errors::{param_error, to_py_err};
 
 /// Run `f` without the GIL and turn a library error into the Python exception.
+// The signatures' defaults are literals (so that `help()` shows them); they are the library's
+// constants, checked here at compile time.
+const _: () = {
+    assert!(glidersim::G_STANDARD == 32.174);
+    assert!(glidersim::sim::DEFAULT_LOG_RATE == 100.0);
+    assert!(glidersim::tools::MONTECARLO_TOLERANCE == 1e-5);
+    assert!(glidersim::tools::SPIRAL_BANK_LIMIT_DEG == 60.0);
+};
+
 fn detached<T, F>(py: Python<'_>, f: F) -> PyResult<T>
 where
     F: FnOnce() -> glidersim::Result<T> + Send,
@@ -116,7 +125,7 @@ impl Glider {
     fn __repr__(&self) -> String {
         let g = &self.glider;
         format!(
-            "Glider({:?}, file={:?}, {}wing_area={} ft^2, wing_span={} ft, weight={} lbf)",
+            "Glider({:?}, file={:?}, {}wing_area={:?} ft^2, wing_span={:?} ft, weight={:?} lbf)",
             g.name,
             g.file.display().to_string(),
             if self.design.is_some() {
@@ -599,7 +608,7 @@ impl Flight {
     /// The flight at a fixed rate, as `glidersim fly --csv` writes it: a dict from the CSV's
     /// column names (units in brackets: "time[s]", "height_agl[ft]", "alpha[deg]", ...) to
     /// arrays of shape (m,), m = samples at `rate` [Hz] plus touchdown.
-    #[pyo3(signature = (rate = glidersim::sim::DEFAULT_LOG_RATE))]
+    #[pyo3(signature = (rate = 100.0))]
     fn samples<'py>(&self, py: Python<'py>, rate: f64) -> PyResult<Bound<'py, PyDict>> {
         let rows = detached(py, || commands::sample_rows(&self.glider, &self.flight, rate))?;
         let out = PyDict::new(py);
@@ -612,7 +621,7 @@ impl Flight {
     /// Write the flight's logs: an MCAP (Foxglove) file and/or a rerun .rrd file, sampled at
     /// `rate` [Hz], as `glidersim fly --mcap/--rrd --log-rate` writes them. Returns the paths
     /// written. Outputs are checked first and written all or none.
-    #[pyo3(signature = (*, mcap = None, rrd = None, rate = glidersim::sim::DEFAULT_LOG_RATE))]
+    #[pyo3(signature = (*, mcap = None, rrd = None, rate = 100.0))]
     fn write_logs(
         &self,
         py: Python<'_>,
@@ -633,12 +642,12 @@ impl Flight {
         Ok(written.iter().map(|p| p.display().to_string()).collect())
     }
     /// Write the MCAP (Foxglove) log at `rate` [Hz]; returns its path.
-    #[pyo3(signature = (path, rate = glidersim::sim::DEFAULT_LOG_RATE))]
+    #[pyo3(signature = (path, rate = 100.0))]
     fn write_mcap(&self, py: Python<'_>, path: PathBuf, rate: f64) -> PyResult<String> {
         Ok(self.write_logs(py, Some(path), None, rate)?.remove(0))
     }
     /// Write the rerun .rrd log at `rate` [Hz]; returns its path.
-    #[pyo3(signature = (path, rate = glidersim::sim::DEFAULT_LOG_RATE))]
+    #[pyo3(signature = (path, rate = 100.0))]
     fn write_rrd(&self, py: Python<'_>, path: PathBuf, rate: f64) -> PyResult<String> {
         Ok(self.write_logs(py, None, Some(path), rate)?.remove(0))
     }
@@ -658,12 +667,12 @@ impl Flight {
     fn __repr__(&self) -> String {
         let s = &self.summary;
         format!(
-            "Flight({:?}, range_ft={}, flight_time_s={}, launch_energy_ft_lbf={}, stalled={}, steps={})",
+            "Flight({:?}, range_ft={:?}, flight_time_s={:?}, launch_energy_ft_lbf={}, stalled={}, steps={})",
             s.name,
             s.range_ft,
             s.flight_time_s,
             s.launch_energy_ft_lbf
-                .map_or("None".to_string(), |e| e.to_string()),
+                .map_or("None".to_string(), |e| format!("{e:?}")),
             if s.stalled { "True" } else { "False" },
             self.flight.solution.trajectory.times.len()
         )
@@ -703,8 +712,8 @@ impl Flight {
 #[pyo3(signature = (
     glider, energy = None, *, integrator = "dop853", dt = None, rtol = None, atol = None,
     gust_seed = None, atmosphere = None, density = None, stall = true, ground_effect = true,
-    ground_effect_model = "lifting-line", gravity = glidersim::G_STANDARD, time_limit = None,
-    initial_from_file = false, mcap = None, rrd = None, log_rate = glidersim::sim::DEFAULT_LOG_RATE
+    ground_effect_model = "lifting-line", gravity = 32.174, time_limit = None,
+    initial_from_file = false, mcap = None, rrd = None, log_rate = 100.0
 ))]
 #[allow(clippy::too_many_arguments)]
 fn fly(
@@ -768,7 +777,7 @@ fn fly(
 ///         atmosphere at the launch altitude.
 ///     cm0: "file" (the file's Cm.0 in A31, the course convention) or "zero" (trim).
 #[pyfunction]
-#[pyo3(signature = (glider, *, gravity = glidersim::G_STANDARD, density = None, cm0 = "file"))]
+#[pyo3(signature = (glider, *, gravity = 32.174, density = None, cm0 = "file"))]
 fn modes(
     py: Python<'_>,
     glider: &Bound<'_, PyAny>,
@@ -971,8 +980,8 @@ fn sweep(
 #[pyfunction]
 #[pyo3(signature = (
     glider, *, runs = 1000, seed = 1, energy = None, threads = None,
-    rtol = glidersim::tools::MONTECARLO_TOLERANCE,
-    bank_limit = glidersim::tools::SPIRAL_BANK_LIMIT_DEG, progress = None
+    rtol = 1e-5,
+    bank_limit = 60.0, progress = None
 ))]
 #[allow(clippy::too_many_arguments)]
 fn montecarlo(
@@ -1201,7 +1210,7 @@ fn report(
 /// Write a flight's logs (MCAP and/or rerun .rrd) sampled at `rate` [Hz]; the same as
 /// `flight.write_logs(...)`. Returns the paths written.
 #[pyfunction]
-#[pyo3(signature = (flight, *, mcap = None, rrd = None, rate = glidersim::sim::DEFAULT_LOG_RATE))]
+#[pyo3(signature = (flight, *, mcap = None, rrd = None, rate = 100.0))]
 fn write_logs(
     py: Python<'_>,
     flight: &Bound<'_, Flight>,

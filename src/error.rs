@@ -53,6 +53,9 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
+    /// Every flight of a Monte Carlo failed; the first failure says why.
+    #[error("all {flights} flights failed; {first}")]
+    AllFlightsFailed { flights: usize, first: String },
     /// A flight of a glider file failed: which file and which flight, then why.
     #[error("{file}: {flight}: {source}")]
     Flight {

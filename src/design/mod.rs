@@ -25,7 +25,8 @@ pub use lifting_line::{
 };
 pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};
 pub use rules::{
-    check_rules, planform_area, structural_checks, surface_overlaps, DesignRule, StructuralCheck,
+    check_rules, planform_area, structural_checks, surface_overlaps, DesignRule, RuleId,
+    StructuralCheck,
     FOAM_SHEET_AREA, MAX_TUBE_LENGTH,
 };
 pub use steps::{

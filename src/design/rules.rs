@@ -27,9 +27,45 @@ pub const JOIN_TOLERANCE: f64 = 1e-3 / 12.0;
 /// difference a hot wire can cut, while it is a million times the rounding of such a sum.
 pub const RULE_RELATIVE_TOLERANCE: f64 = 1e-9;
 
+/// Which rule of the handout (Sections I.A-I.C) a check is: code decides by this, never by
+/// the rule's text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RuleId {
+    /// Lifting surfaces from one 9 ft^2 foam sheet (I.A).
+    FoamSheet,
+    /// Tube at most 6 ft (I.A).
+    TubeLength,
+    /// Ballast within the tube (I.B).
+    BallastInTube,
+    /// Ballast washer outer diameter above its bore (I.A).
+    BallastDiameter,
+    /// NACA 2412 or 0012 airfoils (I.B).
+    Airfoils,
+    /// Hot-wire sections (I.B).
+    HotWireSections,
+    /// Main wing root quarter chord at the origin (I.B).
+    MainWingAtOrigin,
+    /// A surface joins the tube at its root quarter chord (I.B).
+    Joins,
+    /// Surfaces are separate foam parts (I.A-I.B).
+    SeparateParts,
+    /// The aspect-ratio structural limit, Eq. 1 (I.B).
+    Structure,
+    /// Launch kinetic energy at most 20 ft-lbf (I.C).
+    LaunchEnergy,
+    /// Launch from 50 ft at 0 deg angle of attack and elevation (I.C).
+    Launch,
+    /// No control surfaces (I.B).
+    NoControlSurfaces,
+}
+
 /// One rule and how well the design meets it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DesignRule {
+    /// Which rule (not serialized: `rule` is its text).
+    #[serde(skip)]
+    pub id: RuleId,
     pub rule: String,
     pub passed: bool,
     /// Distance to the limit in `unit`: positive inside, negative outside.
@@ -38,8 +74,9 @@ pub struct DesignRule {
     pub detail: String,
 }
 
-fn rule(rule: &str, margin: f64, unit: &'static str, detail: String) -> DesignRule {
+fn rule(id: RuleId, rule: &str, margin: f64, unit: &'static str, detail: String) -> DesignRule {
     DesignRule {
+        id,
         rule: rule.to_string(),
         passed: margin >= 0.0,
         margin,
@@ -51,6 +88,7 @@ fn rule(rule: &str, margin: f64, unit: &'static str, detail: String) -> DesignRu
 /// An "at most `limit`" rule: passed within [`RULE_RELATIVE_TOLERANCE`] of the limit; the
 /// margin is the exact distance.
 fn at_most(
+    id: RuleId,
     rule_name: &str,
     value: f64,
     limit: f64,
@@ -60,7 +98,7 @@ fn at_most(
     let margin = limit - value;
     DesignRule {
         passed: margin >= -RULE_RELATIVE_TOLERANCE * limit,
-        ..rule(rule_name, margin, unit, detail)
+        ..rule(id, rule_name, margin, unit, detail)
     }
 }
 
@@ -161,6 +199,7 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
     let mut out = Vec::new();
     let area: f64 = d.surfaces.iter().map(planform_area).sum();
     out.push(at_most(
+        RuleId::FoamSheet,
         "lifting surfaces from one 9 ft^2 foam sheet, all surfaces, both sides (I.A)",
         area,
         FOAM_SHEET_AREA,
@@ -168,6 +207,7 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
         format!("{area:.4} ft^2 of {FOAM_SHEET_AREA} ft^2"),
     ));
     out.push(at_most(
+        RuleId::TubeLength,
         "tube at most 6 ft (I.A)",
         d.tube.length,
         MAX_TUBE_LENGTH,
@@ -180,6 +220,7 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
         fore - (d.ballast.aft_face_x + d.ballast.thickness),
     );
     out.push(rule(
+        RuleId::BallastInTube,
         "ballast within the tube (I.B)",
         aft_gap.min(fore_gap),
         "ft",
@@ -187,18 +228,21 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
     ));
     let ballast_id = crate::design::mass::BALLAST_INNER_DIAMETER;
     out.push(rule(
+        RuleId::BallastDiameter,
         "ballast washer outer diameter above its 3/4 in bore (I.A)",
         d.ballast.outer_diameter - ballast_id,
         "ft",
         format!("OD {:.4} in", 12.0 * d.ballast.outer_diameter),
     ));
     out.push(rule(
+        RuleId::Airfoils,
         "NACA 2412 or 0012 airfoils (I.B)",
         0.0,
         "",
         "every section names an allowed airfoil (others are refused on reading)".into(),
     ));
     out.push(rule(
+        RuleId::HotWireSections,
         "hot-wire sections: constant sweep and dihedral, linear chord and twist (I.B)",
         0.0,
         "",
@@ -208,6 +252,7 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
     let r = main.root_quarter_chord;
     let off = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
     out.push(rule(
+        RuleId::MainWingAtOrigin,
         "main wing root quarter chord at the origin (I.B)",
         JOIN_TOLERANCE - off,
         "ft",
@@ -218,6 +263,7 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
         let off_axis = r[1].hypot(r[2]);
         let along = (r[0] - d.tube.aft_end_x).min(fore - r[0]).min(0.0);
         out.push(rule(
+            RuleId::Joins,
             &format!("{} joins the tube at its root quarter chord (I.B)", s.name),
             JOIN_TOLERANCE - off_axis + along,
             "ft",
@@ -229,6 +275,7 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
     }
     let (overlaps, clearance) = surface_overlaps(&d.surfaces);
     out.push(rule(
+        RuleId::SeparateParts,
         "surfaces are separate foam parts: none overlaps another (I.A-I.B)",
         if clearance.is_finite() {
             clearance
@@ -253,6 +300,7 @@ pub fn check_rules(d: &Design, mass: &AircraftMass) -> Vec<DesignRule> {
     ));
     for c in structural_checks(d, mass) {
         out.push(rule(
+            RuleId::Structure,
             &format!("{}: aspect-ratio structural limit, Eq. 1 (I.B)", c.surface),
             c.limit - c.aspect_ratio,
             "",

@@ -7,7 +7,7 @@ pub(crate) mod logs;
 pub(crate) mod mcap_sink;
 pub(crate) mod output;
 pub(crate) mod plot;
-pub(crate) mod report;
+pub(crate) mod course_report;
 #[cfg(feature = "rerun")]
 pub(crate) mod rrd_sink;
 pub(crate) mod trajectory;
@@ -21,7 +21,7 @@ pub use plot::{
     polar_quantities, response_plot_svg, sweep_plot_svg, trajectory_plots_svg, TRAJECTORY_FIGURES, PolarAxis,
     PolarMark, PolarQuantity, TrajectoryRun,
 };
-pub use report::{
+pub use course_report::{
     check_report_outputs, render_report, report_documents, write_report, RenderedReport,
     REPORT_HTML, REPORT_MARKDOWN, REPORT_MARKER,
 };

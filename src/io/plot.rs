@@ -8,7 +8,7 @@ use super::figure::{
 };
 use crate::error::{Error, Result};
 use crate::linear::modes::{Character, ModeName};
-use crate::linear::report::ModalAnalysis;
+use crate::linear::analysis::ModalAnalysis;
 use crate::tools::polar::{PolarPoint, PolarReport};
 
 fn short(name: ModeName) -> &'static str {

@@ -10,7 +10,7 @@ pub(crate) mod identification;
 pub(crate) mod jacobian;
 pub(crate) mod model;
 pub(crate) mod modes;
-pub(crate) mod report;
+pub(crate) mod analysis;
 
 pub use approximations::{
     approximations, dutch_roll_roots, phugoid_roots, quadratic_roots, roll_root,
@@ -24,4 +24,4 @@ pub use model::{
     Derivatives, Eigenpair, LinearModel, Ratios, Reference,
 };
 pub use modes::{lateral, longitudinal, Character, GroupModes, Mode, ModeName, Root};
-pub use report::{analyze, analyze_model, GroupReport, ModalAnalysis, ModeReport, ModesOptions};
+pub use analysis::{analyze, analyze_model, GroupReport, ModalAnalysis, ModeReport, ModesOptions};

@@ -7,6 +7,7 @@ use std::sync::Arc;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::design::{RuleId, FOAM_SHEET_AREA};
 use crate::error::{Error, Parameter, Result};
 use crate::model::aircraft::Glider;
 use crate::model::wind::{GustField, Wind};
@@ -30,6 +31,9 @@ pub enum Status {
 /// One rule and its outcome.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RuleCheck {
+    /// Which rule (not serialized: `rule` is its text).
+    #[serde(skip)]
+    pub id: RuleId,
     pub rule: String,
     pub status: Status,
     pub reason: String,
@@ -41,6 +45,7 @@ pub fn rule_checks(glider: &Glider) -> Vec<RuleCheck> {
     let energy = glider.launch_energy.unwrap_or(MAX_LAUNCH_ENERGY);
     out.push(match check_energy(energy) {
         Ok(()) => RuleCheck {
+            id: RuleId::LaunchEnergy,
             rule: "launch kinetic energy at most 20 ft-lbf (I.C)".into(),
             status: Status::Passed,
             reason: match glider.launch_energy {
@@ -49,12 +54,14 @@ pub fn rule_checks(glider: &Glider) -> Vec<RuleCheck> {
             },
         },
         Err(reason) => RuleCheck {
+            id: RuleId::LaunchEnergy,
             rule: "launch kinetic energy at most 20 ft-lbf (I.C)".into(),
             status: Status::Failed,
             reason,
         },
     });
     out.push(RuleCheck {
+        id: RuleId::Launch,
         rule: "launch from 50 ft at 0 deg angle of attack and elevation (I.C)".into(),
         status: Status::Passed,
         reason: "set by the simulator".into(),
@@ -67,25 +74,29 @@ pub fn rule_checks(glider: &Glider) -> Vec<RuleCheck> {
         .collect();
     out.push(if controls.is_empty() {
         RuleCheck {
+            id: RuleId::NoControlSurfaces,
             rule: "no control surfaces (I.B)".into(),
             status: Status::Passed,
             reason: "every control derivative is zero".into(),
         }
     } else {
         RuleCheck {
+            id: RuleId::NoControlSurfaces,
             rule: "no control surfaces (I.B)".into(),
             status: Status::Failed,
             reason: format!("non-zero control derivatives: {}", controls.join(", ")),
         }
     });
-    out.push(if glider.wing_area > 9.0 {
+    out.push(if glider.wing_area > FOAM_SHEET_AREA {
         RuleCheck {
+            id: RuleId::FoamSheet,
             rule: "lifting surfaces from one 9 ft^2 foam sheet (I.A)".into(),
             status: Status::Failed,
             reason: format!("the main wing alone is {} ft^2", glider.wing_area),
         }
     } else {
         RuleCheck {
+            id: RuleId::FoamSheet,
             rule: "lifting surfaces from one 9 ft^2 foam sheet (I.A)".into(),
             status: Status::Unchecked,
             reason: format!(
@@ -94,21 +105,25 @@ pub fn rule_checks(glider: &Glider) -> Vec<RuleCheck> {
             ),
         }
     });
-    for (rule, why) in [
+    for (id, rule, why) in [
         (
+            RuleId::Airfoils,
             "NACA 2412 or 0012 airfoils (I.B)",
             "the file has no airfoil data",
         ),
         (
+            RuleId::Structure,
             "aspect-ratio structural limit, Eq. 1 (I.B)",
             "needs wing and fuselage weights and thickness, which the file does not give",
         ),
         (
+            RuleId::BallastInTube,
             "ballast within the fuselage tube (I.B)",
             "the file has no geometry",
         ),
     ] {
         out.push(RuleCheck {
+            id,
             rule: rule.into(),
             status: Status::Unchecked,
             reason: why.into(),
@@ -196,8 +211,9 @@ fn score_one(path: &Path, opts: &FlightOptions) -> Entry {
     let mut rules = rule_checks(&glider);
     if let Some(design_rules) = design_rules {
         // The geometric rules replace what the course file could not check.
-        rules.retain(|r| r.status != Status::Unchecked && !r.rule.contains("9 ft^2"));
+        rules.retain(|r| r.status != Status::Unchecked && r.id != RuleId::FoamSheet);
         rules.extend(design_rules.into_iter().map(|r| RuleCheck {
+            id: r.id,
             rule: r.rule,
             status: if r.passed {
                 Status::Passed
@@ -880,7 +896,7 @@ fn gusty_best(
         let (q, mc) = match eval(e) {
             Ok(x) => x,
             // Every flight failed at this energy: it cannot be the robust one.
-            Err(Error::Invalid(_)) => return Ok(f64::NEG_INFINITY),
+            Err(Error::AllFlightsFailed { .. }) => return Ok(f64::NEG_INFINITY),
             Err(e) => return Err(e),
         };
         tried.push((e, q));
@@ -1199,10 +1215,10 @@ pub fn montecarlo_with(
     }
     if done.is_empty() {
         let f = &failures[0];
-        return Err(Error::Invalid(format!(
-            "all {runs} flights failed; run {} (gust seed {}): {}",
-            f.index, f.seed, f.error
-        )));
+        return Err(Error::AllFlightsFailed {
+            flights: runs,
+            first: format!("run {} (gust seed {}): {}", f.index, f.seed, f.error),
+        });
     }
     let n = done.len() as f64;
     let col = |f: fn(&Run) -> f64| -> Stats { Stats::of(&done.iter().map(f).collect::<Vec<_>>()) };

@@ -5,7 +5,7 @@
 pub(crate) mod competition;
 pub(crate) mod optimizer;
 pub(crate) mod polar;
-pub(crate) mod report;
+pub(crate) mod report_data;
 
 pub use competition::{
     check_sweep, check_threads, collect_files, flight_at, gust_flight, montecarlo, montecarlo_with,
@@ -26,7 +26,7 @@ pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,
     SteadyFlight,
 };
-pub use report::{
+pub use report_data::{
     build_report, gather_glider, CompetitionRun, DesignData, GliderData, PlanformArea, Report,
     ReportOptions, Role,
 };

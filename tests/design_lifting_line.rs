@@ -351,8 +351,12 @@ mod symmetry {
         }
     }
 
-    /// One section vs three collinear sections with the same linear chord and twist: nodes are
-    /// clustered over the whole semispan, so the discretization is identical; agreement 1e-10.
+    /// Splitting a section into collinear sections (same linear chord and twist) adds nodes
+    /// at the cuts (every section break is a node now) but describes the same wing. Without
+    /// blending the two grids agree within 0.25% of the lift at 40 elements (measured 0.18%;
+    /// that swept wing does not converge without blending, 0.669 / 0.676 / 0.680 at 40 / 160 /
+    /// 320). With the blending the split moves the lift by 1.3% (asserted < 2%): the blending
+    /// width is set by the span of the control point's own section, as in MachUpX.
     #[test]
     fn section_split_invariance() {
         let (c0, c1, t0, t1, span) = (1.0, 0.4, 2.0 * DEG, -3.0 * DEG, 5.0);
@@ -380,27 +384,38 @@ mod symmetry {
         let r = Reference::from_main_wing(&one).unwrap();
         let mut cond = condition(4.0 * DEG, 3.0 * DEG, r);
         cond.rates = [0.1, 0.2, 0.05];
-        let a = LiftingLine::new(&one, Default::default())
-            .unwrap()
-            .solve(&cond)
-            .unwrap()
-            .coefficients;
-        let b = LiftingLine::new(&three, Default::default())
-            .unwrap()
-            .solve(&cond)
-            .unwrap()
-            .coefficients;
-        let pairs = [
-            (a.lift, b.lift),
-            (a.drag, b.drag),
-            (a.side, b.side),
-            (a.roll, b.roll),
-            (a.pitch, b.pitch),
-            (a.yaw, b.yaw),
-        ];
-        for (x, y) in pairs {
-            println!("{x:.15e} {y:.15e}");
-            assert!((x - y).abs() <= 1e-10 * a.lift.abs().max(x.abs()));
+        for (n, tol, blend) in [(40, 2.5e-3, 0.0), (40, 0.02, 1.0)] {
+            // No blending: MachUpX's blending distance scales with the span of the control point's
+            // section (sigma = (2 / (b_k d_b cos Lambda))^2), so splitting the root section changes
+            // the effective lifting line near the root, by 1.3% of the lift here (a property of
+            // the method as MachUpX implements it, kept for agreement with it; README).
+            let o = LiftingLineOptions {
+                elements_per_semispan: n,
+                blending_distance: blend,
+                ..Default::default()
+            };
+            let a = LiftingLine::new(&one, o.clone())
+                .unwrap()
+                .solve(&cond)
+                .unwrap()
+                .coefficients;
+            let b = LiftingLine::new(&three, o)
+                .unwrap()
+                .solve(&cond)
+                .unwrap()
+                .coefficients;
+            let pairs = [
+                (a.lift, b.lift),
+                (a.drag, b.drag),
+                (a.side, b.side),
+                (a.roll, b.roll),
+                (a.pitch, b.pitch),
+                (a.yaw, b.yaw),
+            ];
+            for (x, y) in pairs {
+                println!("{n}: {x:.15e} {y:.15e}");
+                assert!((x - y).abs() <= tol * a.lift.abs());
+            }
         }
     }
 
@@ -604,12 +619,20 @@ mod ground {
     }
 
     /// Near-field drag with images equals the Trefftz-plane drag of the discrete wake (wing +
-    /// image point vortices) computed independently here; both ratios agree to 1e-3 for h/b >= 0.1.
+    /// image point vortices) computed independently here; both ratios agree to 1e-3 for h/b >= 0.1
+    /// (classical horseshoes; with the 0.15-chord joints the near field differs by 0.14% at
+    /// h/b = 0.1, the joints' own near-field contribution).
     #[test]
     fn near_field_matches_trefftz() {
         let (b, n) = (8.0, 40);
         let w = straight_wing(b, 8.0, 1.0);
-        let mut ll = LiftingLine::new(&[w], ideal_options(n)).unwrap();
+        // Classical horseshoes (legs straight from the bound vortex, no joints): the identity
+        // near field = Trefftz plane holds for them exactly.
+        let opts = LiftingLineOptions {
+            joint_length: 0.0,
+            ..ideal_options(n)
+        };
+        let mut ll = LiftingLine::new(&[w], opts).unwrap();
         let r = Reference {
             area: 8.0,
             span: b,

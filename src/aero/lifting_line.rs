@@ -1,36 +1,33 @@
-//! Numerical lifting line (Phillips & Snyder, "Modern Adaptation of Prandtl's Classic
-//! Lifting-Line Theory", J. Aircraft 37(4), 2000; Phillips, *Mechanics of Flight* 2nd ed. §1.9).
+//! General numerical lifting line for swept and cranked wings (Phillips & Snyder, "Modern
+//! Adaptation of Prandtl's Classic Lifting-Line Theory", J. Aircraft 37(4), 2000; with the
+//! corrections of Reid & Hunsaker, "A General Approach to Lifting-Line Theory, Applied to Wings
+//! with Sweep", and Goates & Hunsaker, "Practical Implementation of a General Numerical
+//! Lifting-Line Method": the method MachUpX 2.7 implements).
 //!
 //! Body axes x forward, y right, z down; ft, s, slug, lbf, rad (see [`super::geometry`]).
 //!
-//! Model summary:
-//! - Each surface half is split into horseshoe vortices. Node positions are cosine-clustered
-//!   over the *whole* semispan of the surface, `eta_k = L (1 - cos(k pi / N)) / 2`, `k = 0..=N`,
-//!   where `eta` is the arc length of the quarter-chord line projected on the y-z plane and `L`
-//!   the semispan; control points sit at the midpoint in the cosine parameter,
-//!   `eta = L (1 - cos((k + 1/2) pi / N)) / 2`. Sections are only used to look up the geometry at a
-//!   given `eta`, so splitting a surface into collinear sections with the same linear chord/twist
-//!   does not move a single node (results agree to round-off). An element that straddles a
-//!   section boundary where the quarter-chord line bends (sweep/dihedral break) gets a bent
-//!   bound vortex (a polyline through the break point); its area is the exact integral of the
-//!   piecewise-linear chord.
-//! - Trailing legs leave each node along the freestream projected perpendicular to the local
-//!   span (default [`WakeModel::Constrained`]; the two root nodes of a two-sided surface share the
-//!   symmetry-plane projection), along the raw freestream (Phillips-Snyder) or along body -x.
-//! - Bound segments always carry the vortex core below (collinear segments are unaffected; it
-//!   removes the log(N) growth from the other arm of a dihedral/sweep break).
-//! - Near-leg trap: interactions between *different* surfaces use a Scully (Vatistas n = 1)
-//!   vortex core: every filament's Biot-Savart kernel `1/h^2` (h = distance from the filament's
-//!   line) becomes `1/(h^2 + delta^2)`. The induced velocity is then finite everywhere and tends
-//!   to zero on the filament (as for a real viscous core), so a control point sitting on or next to
-//!   another surface's trailing leg (the fin root in the horizontal tail's root legs, which share
-//!   a point) sees a bounded, smooth velocity instead of a `1/h` spike. Within one surface the
-//!   kernel is the exact singular one: control points lie between that surface's own legs by
-//!   construction and a core there would bias the converged solution near the tips.
-//! - At each control point the nonlinear Phillips-Snyder equation
-//!   `|V_i x dl_i| Gamma_i = 1/2 |V_i|^2 dA_i CL_i(alpha_i)` is solved by Newton's method with
+//! Model summary (defaults; each is an option):
+//! - Nodes: cosine clustering per section, a node at every section break
+//!   ([`super::discretize`]).
+//! - Horseshoes with jointed trailing legs: from each node a joint segment runs 0.15 local
+//!   chords aft along the swept section's chord, then the semi-infinite leg follows the local
+//!   freestream at the joint, rotation included ([`WakeModel::Freestream`]): legs follow the
+//!   sideslip as in MachUpX.
+//! - Blended effective lifting line: each control point sees its own surface's nodes blended
+//!   toward a straight line through itself near kinks (swept root, cranks).
+//! - Swept sections ([`SectionModel::Swept`]): section vectors perpendicular to the
+//!   quarter-chord line, the in-plane velocity `V_p = V - (V.s) s` in the section lift, and the
+//!   thin-airfoil sweep correction of the zero-lift angle, `CL = CL_alpha (alpha - alpha_L0 /
+//!   cos Lambda)`.
+//! - The exact Biot-Savart kernel within a surface; between surfaces a Scully core of 0.05 mean
+//!   chord of the shedding surface (see [`LiftingLineOptions::core_fraction`]).
+//! - At each control point the nonlinear equation
+//!   `|V_i x dl_i| Gamma_i = 1/2 |V_p,i|^2 dA_i CL_i(alpha_i)` is solved by Newton's method with
 //!   the analytic Jacobian, starting from the linearized solution.
 
+use super::discretize::{
+    discretize_surface, effective_chains, span_order, swept_axial, Chain, ElementGeometry,
+};
 use super::geometry::{AirfoilData, Side, Surface};
 use nalgebra::{DMatrix, DVector, Vector3};
 use std::f64::consts::PI;
@@ -56,23 +53,39 @@ pub enum LiftingLineError {
     NotConverged { iterations: usize, residual: f64 },
 }
 
-/// Direction of the trailing vortex legs.
+/// Direction of the semi-infinite trailing legs (they start at the joints, see
+/// [`super::discretize`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum WakeModel {
-    /// Along the freestream projected on the plane perpendicular to the local spanwise axis
-    /// `s0 = (0, cos(dihedral), -sin(dihedral))` of the node's section (mirrored on the left half):
-    /// `u_k = (u - (u.s0) s0)/|...|`. Keeps every trailing leg perpendicular to its bound vortex, as
-    /// classical lifting-line theory assumes; with a leg that is oblique to the bound line (dihedral
-    /// at alpha != 0, any wing in sideslip), the legs next to a control point add an odd
-    /// `(u.s)/distance` term that makes the discrete sum grow like log(N) (measured: Cl_beta of the
-    /// baseline drifts 4% per doubling of N with `Freestream`, see the tests).
+    /// Along the local freestream at the leg's joint, `V_inf - omega x (J - r_ref)` (rotation
+    /// included when [`LiftingLineOptions::wake_rotation`]): MachUpX's default. The influence
+    /// matrix depends on alpha, beta and the rates; it is cached.
     #[default]
-    Constrained,
-    /// Along the freestream velocity (air velocity relative to the aircraft, rotation excluded),
-    /// as in Phillips & Snyder. The influence matrix then depends on alpha and beta; it is cached.
     Freestream,
+    /// The freestream with its body-z component removed (legs in the body x-y plane): MachUpX's
+    /// `constrain_vortex_sheet`. Legs follow the sideslip but not the angle of attack.
+    BodyPlane,
+    /// Along the freestream projected on the plane perpendicular to the local spanwise axis
+    /// `s0 = (0, cos(dihedral), -sin(dihedral))` of the streamwise section (the symmetry-plane
+    /// axis y at a two-sided surface's root): the legs stay perpendicular to the bound vortex
+    /// and do not follow the sideslip on a flat surface (glidersim before the general method).
+    Constrained,
     /// Along body -x: one influence matrix serves every flight condition.
     BodyX,
+}
+
+/// Section aerodynamics of a swept element.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SectionModel {
+    /// Airfoil sections perpendicular to the quarter-chord line (MachUpX `use_swept_sections`
+    /// with `use_in_plane`): chord `u_a = normalize(a - (a.s) s)`, normal `u_n = u_a x s`,
+    /// section lift on the in-plane velocity `|V - (V.s) s|^2`, `CL = CL_alpha (alpha -
+    /// alpha_L0 / cos Lambda)`; section drag `CD(CL_alpha (alpha - alpha_L0))` on the whole
+    /// velocity; section moment `Cm(alpha)` on the in-plane dynamic pressure.
+    #[default]
+    Swept,
+    /// Streamwise sections on the whole velocity (no sweep correction).
+    Streamwise,
 }
 
 /// Ground plane for the image system.
@@ -128,15 +141,33 @@ impl Reference {
 /// Options of [`LiftingLine::new`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiftingLineOptions {
-    /// Horseshoe vortices per surface half (default 20, see the crate report for convergence).
+    /// Horseshoe vortices per surface half, shared among its sections in proportion to their
+    /// span (at least 2 per section; see the README's grid-convergence table for the default).
     pub elements_per_semispan: usize,
     /// Per-surface override of `elements_per_semispan`, indexed like the surface slice
     /// (missing or `None` entries use the default).
     pub surface_elements: Vec<Option<usize>>,
     /// Trailing-leg direction.
     pub wake: WakeModel,
+    /// Whether the leg direction at a joint includes the rotation term `-omega x (J - r_ref)`
+    /// (MachUpX's default; false reproduces its `match_machup_pro`).
+    pub wake_rotation: bool,
+    /// Swept or streamwise sections.
+    pub section_model: SectionModel,
+    /// Joint length as a fraction of the local chord (MachUpX `joint_length`, 0.15; 0 puts
+    /// the legs at the quarter chord).
+    pub joint_length: f64,
+    /// Blending distance of the effective lifting line (MachUpX `blending_distance`, 1.0;
+    /// 0 disables the blending).
+    pub blending_distance: f64,
     /// Cross-surface vortex core radius as a fraction of the shedding surface's mean chord
-    /// (`delta = core_fraction * S_half / span_half`). Default 0.1.
+    /// (`delta = core_fraction * S_half / span_half`), Scully kernel `1/(h^2 + delta^2)`, on
+    /// the filaments of one surface seen from another surface's control points only. Default
+    /// 0.05: where a control point sits in another surface's trailing legs (a fin root in the
+    /// symmetry plane, which the tail's and the wing's root legs cross in sideslip) the exact
+    /// kernel makes the lateral terms jump with the grid (3-5%); 0.05 chord makes them converge
+    /// and moves no term of the diagnostic with the tail out of the wake plane by more than
+    /// 0.3% (README, "Lifting line: modelling choices").
     pub core_fraction: f64,
     /// If set, every section uses these airfoil data instead of the handout table (idealized
     /// studies and tests, e.g. a 2 pi lift slope).
@@ -145,21 +176,28 @@ pub struct LiftingLineOptions {
     pub tolerance: f64,
     /// Newton iteration limit.
     pub max_iterations: usize,
-    /// Number of influence matrices (per wake direction and ground) kept.
+    /// Number of influence matrices (per wake direction, rates and ground) kept.
     pub cache_size: usize,
 }
+
+/// Default elements per semispan (see the README's grid-convergence table).
+pub const DEFAULT_ELEMENTS: usize = 20;
 
 impl Default for LiftingLineOptions {
     fn default() -> Self {
         LiftingLineOptions {
-            elements_per_semispan: 20,
+            elements_per_semispan: DEFAULT_ELEMENTS,
             surface_elements: Vec::new(),
-            wake: WakeModel::Constrained,
-            core_fraction: 0.1,
+            wake: WakeModel::Freestream,
+            wake_rotation: true,
+            section_model: SectionModel::Swept,
+            joint_length: 0.15,
+            blending_distance: 1.0,
+            core_fraction: 0.05,
             airfoil_override: None,
             tolerance: 1e-12,
             max_iterations: 30,
-            cache_size: 8,
+            cache_size: 32,
         }
     }
 }
@@ -200,36 +238,46 @@ pub struct Element {
     pub control_point: V3,
     /// Bound-vortex vector `dl` from its first to its last node [ft], along `s`.
     pub dl: V3,
-    /// Chord at the control point [ft].
+    /// Mean chord of the element `dA / d(eta)` [ft] (the section-moment chord).
     pub chord: f64,
     /// Planform area of the element `dA = integral of c d(eta)` [ft^2].
     pub area: f64,
-    /// Chordwise unit vector, leading edge to trailing edge, including twist + mounting.
+    /// Chordwise unit vector, leading edge to trailing edge, including twist + mounting
+    /// (of the swept section for [`SectionModel::Swept`]).
     pub a: V3,
     /// Section normal ("up" of the airfoil), including twist + mounting.
     pub n: V3,
     /// Spanwise unit vector `s = n x a` (positive nose-up moment axis).
     pub s: V3,
+    /// Quarter-chord sweep of the element's section [rad].
+    pub sweep: f64,
     /// Airfoil data of the section.
     pub airfoil: AirfoilData,
-    /// First and last node indices (`node_a` -> `node_b` along `dl`).
-    node_a: usize,
-    node_b: usize,
-    /// Range of this element's bound polyline in `LiftingLine::points`.
-    points: (usize, usize),
+    /// Zero-lift angle used in the section lift: `alpha_L0 / cos Lambda` for swept sections.
+    alpha_l0_lift: f64,
+    /// Section lift on the in-plane velocity (swept sections).
+    in_plane: bool,
 }
 
-#[derive(Debug, Clone)]
-struct Node {
-    position: V3,
-    surface: usize,
-    /// Spanwise axis s0 of the node's section (for the constrained wake).
-    span_dir: V3,
+impl Element {
+    /// The velocity of the section lift: in-plane `w - (w.s) s` or all of it.
+    fn lift_velocity(&self, w: V3) -> V3 {
+        if self.in_plane {
+            w - w.dot(&self.s) * self.s
+        } else {
+            w
+        }
+    }
+
+    /// Section lift coefficient at local angle of attack `alpha`.
+    fn cl(&self, alpha: f64) -> f64 {
+        self.airfoil.cl_alpha * (alpha - self.alpha_l0_lift)
+    }
 }
 
 #[derive(Debug, Clone)]
 struct InfluenceEntry {
-    key: [u64; 8],
+    key: Vec<u64>,
     v: [DMatrix<f64>; 3],
 }
 
@@ -298,11 +346,16 @@ pub struct Solution {
 pub struct LiftingLine {
     names: Vec<String>,
     elements: Vec<Element>,
-    nodes: Vec<Node>,
-    points: Vec<V3>,
+    geometry: Vec<ElementGeometry>,
+    /// Per control point i: the effective chains of its own surface's elements
+    /// (in span order), in `effective[eff_start[i]..]`.
+    effective: Vec<Chain>,
+    eff_start: Vec<usize>,
+    /// Position of element j in its surface's span order.
+    own_pos: Vec<usize>,
     /// Core radius squared per surface [ft^2].
     core2: Vec<f64>,
-    /// Bound-vortex influence (free air, geometry only), components x, y, z.
+    /// Influence of the bound and joint segments (free air, geometry only), x, y, z.
     bound: [DMatrix<f64>; 3],
     options: LiftingLineOptions,
     cache: Vec<InfluenceEntry>,
@@ -313,7 +366,6 @@ pub struct LiftingLine {
     rhs: DVector<f64>,
     jac: DMatrix<f64>,
     step: DVector<f64>,
-    scratch_legs: Vec<V3>,
 }
 
 /// Semi-infinite vortex filament of unit strength starting at X, running along the unit vector
@@ -365,160 +417,67 @@ fn finite3(v: &[f64; 3]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
-/// Geometry of one surface half (right side) as a function of the spanwise coordinate eta.
-struct HalfGeometry<'a> {
-    surface: &'a Surface,
-    /// Cumulative span at section starts, len = sections + 1.
-    edges: Vec<f64>,
-    /// Quarter-chord point at section starts.
-    starts: Vec<V3>,
-    dirs: Vec<V3>,
-}
-
-impl<'a> HalfGeometry<'a> {
-    fn new(surface: &'a Surface) -> Result<Self, LiftingLineError> {
-        let name = &surface.name;
-        if surface.sections.is_empty() {
-            return Err(LiftingLineError::Geometry(format!("{name}: no sections")));
+/// The public element of one discretized element: section vectors (swept or streamwise), the
+/// zero-lift angle of the section lift, the airfoil.
+fn make_element(
+    g: &ElementGeometry,
+    surfaces: &[Surface],
+    options: &LiftingLineOptions,
+) -> Element {
+    let surface = &surfaces[g.surface];
+    let airfoil = options
+        .airfoil_override
+        .unwrap_or_else(|| surface.sections[g.section].airfoil.data());
+    let (a, n, s, alpha_l0_lift, in_plane) = match options.section_model {
+        SectionModel::Swept => {
+            let a = swept_axial(g.a_unswept, g.tangent);
+            let n = a.cross(&g.tangent);
+            (a, n, g.tangent, airfoil.alpha_l0 / g.sweep.cos(), true)
         }
-        if !finite3(&surface.root_quarter_chord) || !surface.mounting_angle.is_finite() {
-            return Err(LiftingLineError::Geometry(format!(
-                "{name}: non-finite root or mounting"
-            )));
+        SectionModel::Streamwise => {
+            let (a, n) = (g.a_unswept, g.n_unswept);
+            (a, n, n.cross(&a), airfoil.alpha_l0, false)
         }
-        let mut edges = vec![0.0];
-        let mut starts = vec![V3::from(surface.root_quarter_chord)];
-        let mut dirs = Vec::new();
-        for (k, s) in surface.sections.iter().enumerate() {
-            let vals = [
-                s.span,
-                s.root_chord,
-                s.tip_chord,
-                s.sweep,
-                s.dihedral,
-                s.root_twist,
-                s.tip_twist,
-            ];
-            if vals.iter().any(|x| !x.is_finite()) {
-                return Err(LiftingLineError::Geometry(format!(
-                    "{name} section {k}: non-finite value"
-                )));
-            }
-            if s.span <= 0.0 {
-                return Err(LiftingLineError::Geometry(format!(
-                    "{name} section {k}: span must be > 0"
-                )));
-            }
-            if s.root_chord < 0.0 || s.tip_chord < 0.0 || s.root_chord + s.tip_chord <= 0.0 {
-                return Err(LiftingLineError::Geometry(format!(
-                    "{name} section {k}: chord must be >= 0 and not zero at both ends"
-                )));
-            }
-            if s.sweep.abs() >= 0.5 * PI - 1e-6 {
-                return Err(LiftingLineError::Geometry(format!(
-                    "{name} section {k}: sweep must be within +-90 deg"
-                )));
-            }
-            let d = V3::new(-s.sweep.tan(), s.dihedral.cos(), -s.dihedral.sin());
-            let last = *starts.last().unwrap_or(&V3::zeros());
-            starts.push(last + s.span * d);
-            dirs.push(d);
-            edges.push(edges[k] + s.span);
-        }
-        Ok(HalfGeometry {
-            surface,
-            edges,
-            starts,
-            dirs,
-        })
-    }
-
-    fn semispan(&self) -> f64 {
-        *self.edges.last().unwrap_or(&0.0)
-    }
-
-    /// Section index and local span coordinate for eta.
-    fn locate(&self, eta: f64) -> (usize, f64) {
-        let m = self.dirs.len();
-        for k in 0..m {
-            if eta <= self.edges[k + 1] || k == m - 1 {
-                return (
-                    k,
-                    (eta - self.edges[k]).clamp(0.0, self.surface.sections[k].span),
-                );
-            }
-        }
-        (0, 0.0)
-    }
-
-    fn point(&self, eta: f64) -> V3 {
-        let (k, t) = self.locate(eta);
-        self.starts[k] + t * self.dirs[k]
-    }
-
-    fn chord_twist(&self, eta: f64) -> (f64, f64, usize) {
-        let (k, t) = self.locate(eta);
-        let s = &self.surface.sections[k];
-        let f = t / s.span;
-        (
-            s.root_chord + f * (s.tip_chord - s.root_chord),
-            s.root_twist + f * (s.tip_twist - s.root_twist) + self.surface.mounting_angle,
-            k,
-        )
-    }
-
-    /// Exact integral of the piecewise-linear chord over [e0, e1].
-    fn area(&self, e0: f64, e1: f64) -> f64 {
-        let mut total = 0.0;
-        for k in 0..self.dirs.len() {
-            let lo = e0.max(self.edges[k]);
-            let hi = e1.min(self.edges[k + 1]);
-            if hi > lo {
-                let s = &self.surface.sections[k];
-                let c = |e: f64| {
-                    s.root_chord + (e - self.edges[k]) / s.span * (s.tip_chord - s.root_chord)
-                };
-                total += 0.5 * (c(lo) + c(hi)) * (hi - lo);
-            }
-        }
-        total
-    }
-
-    /// Bound polyline from e0 to e1 (break points where the quarter-chord line bends).
-    fn polyline(&self, e0: f64, e1: f64, out: &mut Vec<V3>) {
-        out.push(self.point(e0));
-        for k in 1..self.dirs.len() {
-            let e = self.edges[k];
-            if e > e0 && e < e1 && (self.dirs[k] - self.dirs[k - 1]).norm() > 1e-13 {
-                out.push(self.starts[k]);
-            }
-        }
-        out.push(self.point(e1));
+    };
+    Element {
+        surface: g.surface,
+        left: g.left,
+        span_coordinate: g.span_cp,
+        control_point: g.control_point,
+        dl: g.chain.p1 - g.chain.p0,
+        chord: g.area / g.length,
+        area: g.area,
+        a,
+        n,
+        s,
+        sweep: g.sweep,
+        airfoil,
+        alpha_l0_lift,
+        in_plane,
     }
 }
 
-fn mirror(v: V3) -> V3 {
-    V3::new(v.x, -v.y, v.z)
+/// Velocity at `p` of the fixed part of a chain (joint segment `j0 -> p0`, bound `p0 -> p1`
+/// unless `skip_bound`, joint segment `p1 -> j1`), unit strength.
+fn chain_fixed_velocity(p: V3, c: &Chain, skip_bound: bool, delta2: f64) -> V3 {
+    let mut v =
+        segment_velocity(p - c.j0, p - c.p0, delta2) + segment_velocity(p - c.p1, p - c.j1, delta2);
+    if !skip_bound {
+        v += segment_velocity(p - c.p0, p - c.p1, delta2);
+    }
+    v
 }
 
-fn cache_key(u: &V3, ground: &Option<Ground>) -> [u64; 8] {
-    let mut k = [0u64; 8];
-    k[0] = u.x.to_bits();
-    k[1] = u.y.to_bits();
-    k[2] = u.z.to_bits();
-    if let Some(g) = ground {
-        k[3] = 1;
-        k[4] = g.height.to_bits();
-        k[5] = g.normal[0].to_bits();
-        k[6] = g.normal[1].to_bits();
-        k[7] = g.normal[2].to_bits();
-    }
-    k
+/// Leg directions of a chain: `(u0, u1)` at its two joints.
+type LegDirs = (V3, V3);
+
+fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
+    x - 2.0 * (x - plane.0).dot(&plane.1) * plane.1
 }
 
 impl LiftingLine {
-    /// Discretizes the surfaces (see the module docs) and computes the geometry-only
-    /// bound-vortex influence.
+    /// Discretizes the surfaces (see [`super::discretize`]) and computes the geometry-only
+    /// influence of the bound and joint segments.
     pub fn new(
         surfaces: &[Surface],
         options: LiftingLineOptions,
@@ -526,21 +485,23 @@ impl LiftingLine {
         if surfaces.is_empty() {
             return Err(LiftingLineError::Geometry("no surfaces".into()));
         }
-        if !(options.core_fraction >= 0.0 && options.core_fraction.is_finite()) {
-            return Err(LiftingLineError::Input("core_fraction must be >= 0".into()));
+        let nonneg = |x: f64| x >= 0.0 && x.is_finite();
+        if !(nonneg(options.core_fraction)
+            && nonneg(options.joint_length)
+            && nonneg(options.blending_distance))
+        {
+            return Err(LiftingLineError::Input(
+                "core_fraction, joint_length and blending_distance must be >= 0".into(),
+            ));
         }
         if options.tolerance.is_nan() || options.tolerance <= 0.0 || options.max_iterations == 0 {
             return Err(LiftingLineError::Input(
                 "tolerance must be > 0 and max_iterations >= 1".into(),
             ));
         }
-        let mut elements = Vec::new();
-        let mut nodes = Vec::new();
-        let mut points = Vec::new();
+        let mut geometry = Vec::new();
         let mut core2 = Vec::new();
-        let mut poly = Vec::new();
         for (si, surface) in surfaces.iter().enumerate() {
-            let geo = HalfGeometry::new(surface)?;
             let n_el = options
                 .surface_elements
                 .get(si)
@@ -553,93 +514,41 @@ impl LiftingLine {
                     surface.name
                 )));
             }
-            let semispan = geo.semispan();
-            let half_area = geo.area(0.0, semispan);
-            let delta = options.core_fraction * half_area / semispan;
+            let first = geometry.len();
+            discretize_surface(si, surface, n_el, &options, &mut geometry)?;
+            let half: Vec<&ElementGeometry> =
+                geometry[first..].iter().filter(|g| !g.left).collect();
+            let (span, area) = half
+                .iter()
+                .fold((0.0, 0.0), |(s, a), g| (s + g.length, a + g.area));
+            let delta = options.core_fraction * area / span;
             core2.push(delta * delta);
-            let eta_node = |k: usize| 0.5 * semispan * (1.0 - (k as f64 * PI / n_el as f64).cos());
-            let halves: &[bool] = if surface.side == Side::Both {
-                &[false, true]
-            } else {
-                &[false]
-            };
-            for &left in halves {
-                let node0 = nodes.len();
-                for k in 0..=n_el {
-                    let e = eta_node(k);
-                    let p = geo.point(e);
-                    let dih = surface.sections[geo.locate(e).0].dihedral;
-                    // The root nodes of the two halves share a point and carry opposite leg
-                    // strengths: give them one direction (in the symmetry plane) so that they
-                    // cancel instead of forming a diverging vortex pair.
-                    let s0 = if k == 0 && surface.side == Side::Both {
-                        V3::y()
-                    } else {
-                        V3::new(0.0, dih.cos(), -dih.sin())
-                    };
-                    nodes.push(Node {
-                        position: if left { mirror(p) } else { p },
-                        surface: si,
-                        span_dir: if left { mirror(s0) } else { s0 },
-                    });
-                }
-                for k in 0..n_el {
-                    let (e0, e1) = (eta_node(k), eta_node(k + 1));
-                    let ec = 0.5 * semispan * (1.0 - ((k as f64 + 0.5) * PI / n_el as f64).cos());
-                    let (chord, twist, sec) = geo.chord_twist(ec);
-                    let area = geo.area(e0, e1);
-                    if !(chord > 0.0 && area > 0.0) {
-                        return Err(LiftingLineError::Geometry(format!(
-                            "{}: element {k} has zero chord or area",
-                            surface.name
-                        )));
-                    }
-                    let dih = surface.sections[sec].dihedral;
-                    let xh = V3::x();
-                    let n0 = V3::new(0.0, -dih.sin(), -dih.cos());
-                    let mut a = -twist.cos() * xh - twist.sin() * n0;
-                    let mut n = twist.cos() * n0 - twist.sin() * xh;
-                    let mut cp = geo.point(ec);
-                    poly.clear();
-                    geo.polyline(e0, e1, &mut poly);
-                    let (na, nb);
-                    let start = points.len();
-                    if left {
-                        a = mirror(a);
-                        n = mirror(n);
-                        cp = mirror(cp);
-                        // Left half runs tip -> root so that dl points along s = n x a.
-                        points.extend(poly.iter().rev().map(|p| mirror(*p)));
-                        na = node0 + k + 1;
-                        nb = node0 + k;
-                    } else {
-                        points.extend(poly.iter().copied());
-                        na = node0 + k;
-                        nb = node0 + k + 1;
-                    }
-                    let end = points.len();
-                    let dl = points[end - 1] - points[start];
-                    let airfoil = options
-                        .airfoil_override
-                        .unwrap_or_else(|| surface.sections[sec].airfoil.data());
-                    elements.push(Element {
-                        surface: si,
-                        left,
-                        span_coordinate: if left { -ec } else { ec },
-                        control_point: cp,
-                        dl,
-                        chord,
-                        area,
-                        a,
-                        n,
-                        s: n.cross(&a),
-                        airfoil,
-                        node_a: na,
-                        node_b: nb,
-                        points: (start, end),
-                    });
-                }
+        }
+        let elements: Vec<Element> = geometry
+            .iter()
+            .map(|g| make_element(g, surfaces, &options))
+            .collect();
+        let own: Vec<Vec<usize>> = (0..surfaces.len())
+            .map(|si| span_order(&geometry, si))
+            .collect();
+        let mut own_pos = vec![0; geometry.len()];
+        for list in &own {
+            for (k, &j) in list.iter().enumerate() {
+                own_pos[j] = k;
             }
+        }
+        let mut effective = Vec::new();
+        let mut eff_start = Vec::with_capacity(geometry.len());
+        for i in 0..geometry.len() {
+            eff_start.push(effective.len());
+            let wing = &own[geometry[i].surface];
+            effective.extend(effective_chains(
+                &geometry,
+                wing,
+                i,
+                options.joint_length,
+                options.blending_distance,
+            ));
         }
         let ne = elements.len();
         let mut ll = LiftingLine {
@@ -649,10 +558,11 @@ impl LiftingLine {
                 DMatrix::zeros(ne, ne),
                 DMatrix::zeros(ne, ne),
             ],
-            scratch_legs: vec![V3::zeros(); nodes.len()],
             elements,
-            nodes,
-            points,
+            geometry,
+            effective,
+            eff_start,
+            own_pos,
             core2,
             options,
             cache: Vec::new(),
@@ -665,7 +575,9 @@ impl LiftingLine {
         };
         for i in 0..ne {
             for j in 0..ne {
-                let v = ll.bound_velocity(i, j, None);
+                let (chain, d2) = ll.chain_seen(i, j);
+                let p = ll.elements[i].control_point;
+                let v = chain_fixed_velocity(p, &chain, i == j, d2);
                 for c in 0..3 {
                     ll.bound[c][(i, j)] = v[c];
                 }
@@ -689,121 +601,123 @@ impl LiftingLine {
         self.elements.is_empty()
     }
 
-    /// Core radius squared between a filament of surface `from` and a control point of `to`.
-    fn delta2(&self, from: usize, to: usize) -> f64 {
-        if from == to {
-            0.0
+    /// Chain of element j as control point i sees it (effective on its own surface, actual on
+    /// another), and the core radius squared between them (zero within a surface).
+    fn chain_seen(&self, i: usize, j: usize) -> (Chain, f64) {
+        let (si, sj) = (self.geometry[i].surface, self.geometry[j].surface);
+        if si == sj {
+            (self.effective[self.eff_start[i] + self.own_pos[j]], 0.0)
         } else {
-            self.core2[from]
+            (self.geometry[j].chain, self.core2[sj])
         }
     }
 
-    /// Velocity at control point i of element j's bound polyline (unit strength), optionally of
-    /// its image in the ground plane (mirror `m`: point -> point - 2 ((point - o).n) n).
-    fn bound_velocity(&self, i: usize, j: usize, image: Option<(V3, V3)>) -> V3 {
-        let p = self.elements[i].control_point;
-        let ej = &self.elements[j];
-        // Bound segments always carry the core (also within a surface): collinear segments
-        // are unaffected (zero on their line either way), but at a dihedral/sweep break the
-        // other arm's exact 1/distance velocity would make the result grow like log(N).
-        let d2 = self.core2[ej.surface];
-        let map = |x: V3| match image {
-            Some((o, n)) => x - 2.0 * (x - o).dot(&n) * n,
-            None => x,
+    /// Leg directions of every chain for the freestream `v_air` (air relative to the aircraft),
+    /// rates `omega` about `ref_point`, under the wake model.
+    fn leg_directions(&self, v_air: V3, omega: V3, ref_point: V3) -> Vec<LegDirs> {
+        let rot = self.options.wake_rotation;
+        let dir = |joint: V3, span_dir: V3| -> V3 {
+            let mut u = v_air;
+            if rot {
+                u -= omega.cross(&(joint - ref_point));
+            }
+            u /= u.norm();
+            let d = match self.options.wake {
+                WakeModel::Freestream => u,
+                WakeModel::BodyPlane => V3::new(u.x, u.y, 0.0),
+                WakeModel::Constrained => u - u.dot(&span_dir) * span_dir,
+                WakeModel::BodyX => -V3::x(),
+            };
+            let dn = d.norm();
+            if dn > 1e-9 {
+                d / dn
+            } else {
+                u
+            }
         };
-        let mut v = V3::zeros();
-        let (s, e) = ej.points;
-        for k in s..e - 1 {
-            v += segment_velocity(p - map(self.points[k]), p - map(self.points[k + 1]), d2);
-        }
-        v
+        self.geometry
+            .iter()
+            .map(|g| (dir(g.chain.j0, g.span_dir0), dir(g.chain.j1, g.span_dir1)))
+            .collect()
     }
 
-    /// Full influence (bound + legs + images) for a wake direction and ground.
-    fn build_influence(
-        &mut self,
-        u: V3,
-        ground: &Option<Ground>,
-        ref_point: V3,
-    ) -> [DMatrix<f64>; 3] {
+    /// Full influence (fixed segments + legs + images) for the given leg directions and ground.
+    fn build_influence(&self, dirs: &[LegDirs], image: Option<(V3, V3)>) -> [DMatrix<f64>; 3] {
         let ne = self.elements.len();
         let mut v = self.bound.clone();
-        let image = ground.map(|g| {
-            let n = V3::from(g.normal).normalize();
-            // Ground plane passes through ref_point + h n.
-            (ref_point + g.height * n, n)
-        });
-        let dirs: Vec<V3> = self
-            .nodes
-            .iter()
-            .map(|node| match self.options.wake {
-                WakeModel::Constrained => {
-                    let d = u - u.dot(&node.span_dir) * node.span_dir;
-                    let dn = d.norm();
-                    if dn > 1e-9 {
-                        d / dn
-                    } else {
-                        u
-                    }
-                }
-                _ => u,
-            })
-            .collect();
-        let dirs_img: Vec<V3> = match image {
-            Some((_, n)) => dirs.iter().map(|d| d - 2.0 * d.dot(&n) * n).collect(),
-            None => Vec::new(),
-        };
-        let mut legs = std::mem::take(&mut self.scratch_legs);
-        let mut legs_img = vec![V3::zeros(); if image.is_some() { self.nodes.len() } else { 0 }];
         for i in 0..ne {
             let p = self.elements[i].control_point;
-            let si = self.elements[i].surface;
-            for (k, node) in self.nodes.iter().enumerate() {
-                legs[k] = leg_velocity(p - node.position, dirs[k], self.delta2(node.surface, si));
-            }
-            if let Some((o, n)) = image {
-                for (k, node) in self.nodes.iter().enumerate() {
-                    let x = node.position - 2.0 * (node.position - o).dot(&n) * n;
-                    legs_img[k] = leg_velocity(p - x, dirs_img[k], self.delta2(node.surface, si));
-                }
-            }
             for j in 0..ne {
-                let ej = &self.elements[j];
-                // Horseshoe: leg from infinity into node_a, bound, leg from node_b to infinity.
-                let mut vij = legs[ej.node_b] - legs[ej.node_a];
-                if image.is_some() {
-                    // Image with opposite circulation.
-                    vij -= legs_img[ej.node_b] - legs_img[ej.node_a];
-                    vij -= self.bound_velocity(i, j, image);
+                let (chain, d2) = self.chain_seen(i, j);
+                let (u0, u1) = dirs[j];
+                let mut vij =
+                    leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2);
+                if let Some(plane) = image {
+                    vij -= self.image_velocity(p, &self.geometry[j].chain, dirs[j], plane, d2);
                 }
                 for c in 0..3 {
                     v[c][(i, j)] += vij[c];
                 }
             }
         }
-        self.scratch_legs = legs;
         v
     }
 
-    fn influence_index(&mut self, u: V3, ground: &Option<Ground>, ref_point: V3) -> usize {
-        // Ground images depend on the reference point through the plane position.
-        let mut key = cache_key(&u, ground);
-        if ground.is_some() {
-            key[3] ^= ref_point.x.to_bits()
-                ^ ref_point.y.to_bits().rotate_left(21)
-                ^ ref_point.z.to_bits().rotate_left(42);
+    /// Velocity at p of the ground image (mirror `plane = (origin, normal)`) of a chain, with
+    /// the same circulation sense as the chain itself (the caller subtracts it).
+    fn image_velocity(&self, p: V3, c: &Chain, dirs: LegDirs, plane: (V3, V3), d2: f64) -> V3 {
+        let m = |x: V3| mirror_about(x, plane);
+        let n = plane.1;
+        let mc = Chain {
+            p0: m(c.p0),
+            p1: m(c.p1),
+            j0: m(c.j0),
+            j1: m(c.j1),
+        };
+        let (u0, u1) = (
+            dirs.0 - 2.0 * dirs.0.dot(&n) * n,
+            dirs.1 - 2.0 * dirs.1.dot(&n) * n,
+        );
+        chain_fixed_velocity(p, &mc, false, d2) + leg_velocity(p - mc.j1, u1, d2)
+            - leg_velocity(p - mc.j0, u0, d2)
+    }
+
+    fn influence_index(
+        &mut self,
+        v_air: V3,
+        omega: V3,
+        ground: &Option<Ground>,
+        ref_point: V3,
+    ) -> usize {
+        let mut key: Vec<u64> = Vec::with_capacity(14);
+        let u = v_air / v_air.norm();
+        let uses_dir = self.options.wake != WakeModel::BodyX;
+        if uses_dir {
+            key.extend(u.iter().map(|x| x.to_bits()));
+        }
+        if uses_dir && self.options.wake_rotation {
+            let w = omega / v_air.norm();
+            key.extend(w.iter().chain(ref_point.iter()).map(|x| x.to_bits()));
+        }
+        let image = ground.map(|g| {
+            let n = V3::from(g.normal).normalize();
+            // The ground plane passes through ref_point + h n.
+            (ref_point + g.height * n, n)
+        });
+        if let Some((o, n)) = image {
+            key.extend(o.iter().chain(n.iter()).map(|x| x.to_bits()));
         }
         if let Some(k) = self.cache.iter().position(|e| e.key == key) {
             return k;
         }
-        let v = self.build_influence(u, ground, ref_point);
+        let dirs = self.leg_directions(u, omega / v_air.norm(), ref_point);
+        let v = self.build_influence(&dirs, image);
         if self.cache.len() >= self.options.cache_size.max(1) {
             self.cache.remove(0);
         }
         self.cache.push(InfluenceEntry { key, v });
         self.cache.len() - 1
     }
-
     /// Solves the lifting line at a flight condition.
     ///
     /// Freestream at control point i: `V_inf,i = -(u, v, w) - omega x (r_i - r_ref)`.
@@ -847,14 +761,10 @@ impl LiftingLine {
         let (sa, ca) = c.alpha.sin_cos();
         let (sb, cb) = c.beta.sin_cos();
         let v_air = -c.airspeed * V3::new(ca * cb, sb, sa * cb);
-        let u = match self.options.wake {
-            WakeModel::Freestream | WakeModel::Constrained => v_air / c.airspeed,
-            WakeModel::BodyX => -V3::x(),
-        };
         let ref_point = V3::from(c.reference_point);
-        let idx = self.influence_index(u, &c.ground, ref_point);
-        let ne = self.elements.len();
         let omega = V3::from(c.rates);
+        let idx = self.influence_index(v_air, omega, &c.ground, ref_point);
+        let ne = self.elements.len();
         for i in 0..ne {
             self.v_inf[i] = v_air - omega.cross(&(self.elements[i].control_point - ref_point));
         }
@@ -873,6 +783,7 @@ impl LiftingLine {
             let e = &self.elements[i];
             let vi = self.v_inf[i];
             let vn = vi.norm();
+            let vp = e.lift_velocity(vi).norm();
             let cla = e.airfoil.cl_alpha;
             diag[i] = vi.cross(&e.dl).norm();
             if diag[i].is_nan() || diag[i] <= 1e-9 * vn * e.dl.norm() {
@@ -880,9 +791,9 @@ impl LiftingLine {
                     "freestream along the bound vortex".into(),
                 ));
             }
-            kvec[i] = -0.5 * vn * e.area * cla * e.n;
+            kvec[i] = -0.5 * vp * e.area * cla * e.n;
             let a_inf = vi.dot(&e.n).atan2(vi.dot(&e.a));
-            self.rhs[i] = 0.5 * vn * vn * e.area * cla * (a_inf - e.airfoil.alpha_l0);
+            self.rhs[i] = 0.5 * vp * vp * e.area * e.cl(a_inf);
         }
         assemble(&mut self.jac, v, &kvec, &diag);
         let mut lu = self.jac.clone().lu();
@@ -933,7 +844,8 @@ impl LiftingLine {
                 let wa = w.dot(&e.a);
                 let wn = w.dot(&e.n);
                 let alpha = wn.atan2(wa);
-                let cl = e.airfoil.cl_alpha * (alpha - e.airfoil.alpha_l0);
+                let cl = e.cl(alpha);
+                let wp = e.lift_velocity(w);
                 let den = wa * wa + wn * wn;
                 if !(g > 0.0 && den > 0.0) {
                     return Err(LiftingLineError::Singular(
@@ -942,8 +854,8 @@ impl LiftingLine {
                 }
                 diag[i] = g;
                 kvec[i] = self.gamma[i] * e.dl.cross(&cr) / g
-                    - e.area * cl * w
-                    - 0.5 * w.norm_squared() * e.area * e.airfoil.cl_alpha * (wa * e.n - wn * e.a)
+                    - e.area * cl * wp
+                    - 0.5 * wp.norm_squared() * e.area * e.airfoil.cl_alpha * (wa * e.n - wn * e.a)
                         / den;
             }
             let v = &self.cache[idx].v;
@@ -993,8 +905,8 @@ impl LiftingLine {
             let e = &self.elements[i];
             let w = self.w[i];
             let alpha = w.dot(&e.n).atan2(w.dot(&e.a));
-            let cl = e.airfoil.cl_alpha * (alpha - e.airfoil.alpha_l0);
-            let r = w.cross(&e.dl).norm() * self.gamma[i] - 0.5 * w.norm_squared() * e.area * cl;
+            let wp2 = e.lift_velocity(w).norm_squared();
+            let r = w.cross(&e.dl).norm() * self.gamma[i] - 0.5 * wp2 * e.area * e.cl(alpha);
             self.rhs[i] = r;
             mx = mx.max(r.abs());
         }
@@ -1011,10 +923,16 @@ impl LiftingLine {
             let w = self.w[i];
             let g = self.gamma[i];
             let alpha = w.dot(&e.n).atan2(w.dot(&e.a));
-            let cl = e.airfoil.cl_alpha * (alpha - e.airfoil.alpha_l0);
+            let cl = e.cl(alpha);
+            // Section drag on the airfoil's own CL(alpha) and the whole velocity; section
+            // moment on the in-plane dynamic pressure (MachUpX's swept-section model).
+            let cl_airfoil = e.airfoil.cl_alpha * (alpha - e.airfoil.alpha_l0);
             let q_loc = 0.5 * rho * w.norm_squared() * e.area;
+            let q_lift = 0.5 * rho * e.lift_velocity(w).norm_squared() * e.area;
             let f_inv = rho * g * w.cross(&e.dl);
-            let cd = e.airfoil.cd0 + e.airfoil.cd1 * cl + e.airfoil.cd2 * cl * cl;
+            let cd = e.airfoil.cd0
+                + e.airfoil.cd1 * cl_airfoil
+                + e.airfoil.cd2 * cl_airfoil * cl_airfoil;
             let wn = w.norm();
             let f_drag = if wn > 0.0 {
                 q_loc * cd * w / wn
@@ -1023,7 +941,7 @@ impl LiftingLine {
             };
             let cm = e.airfoil.cm_l0 + e.airfoil.cm_alpha * (alpha - e.airfoil.alpha_l0);
             let f = f_inv + f_drag;
-            let m = (e.control_point - ref_point).cross(&f) + q_loc * e.chord * cm * e.s;
+            let m = (e.control_point - ref_point).cross(&f) + q_lift * e.chord * cm * e.s;
             inviscid += f_inv;
             sf[e.surface].0 += f;
             sf[e.surface].1 += m;

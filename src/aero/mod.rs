@@ -3,5 +3,6 @@
 //! system). Depends on nothing else in the crate; [`crate::model`] uses it for ground effect
 //! and [`crate::design`] for the derivatives of a design.
 
+pub(crate) mod discretize;
 pub mod geometry;
 pub mod lifting_line;

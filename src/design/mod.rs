@@ -7,8 +7,10 @@ pub(crate) mod derive;
 pub(crate) mod file;
 pub use crate::aero::geometry;
 pub use crate::aero::lifting_line;
+pub mod machupx;
 pub mod mass;
 pub(crate) mod rules;
+pub mod spread;
 pub(crate) mod steps;
 
 pub use derive::{
@@ -19,8 +21,9 @@ pub use file::{is_design, load_design, parse_design, Design, DesignPoint};
 pub use geometry::{Airfoil, AirfoilData, Section, Side, Surface};
 pub use lifting_line::{
     FlightCondition, Ground, LiftingLine, LiftingLineError, LiftingLineOptions, Reference,
-    WakeModel,
+    SectionModel, WakeModel,
 };
+pub use machupx::{design_from_machupx, export_machupx, is_machupx_airplane};
 pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};
 pub use rules::{
     check_rules, planform_area, structural_checks, DesignRule, StructuralCheck, FOAM_SHEET_AREA,
@@ -36,9 +39,25 @@ pub fn load_any(path: &std::path::Path) -> crate::Result<crate::Glider> {
         file: path.to_path_buf(),
         source,
     })?;
-    if is_design(&text) {
+    if is_machupx_airplane(&text) {
+        to_glider(&design_from_machupx(&text, path)?)
+    } else if is_design(&text) {
         to_glider(&parse_design(&text, path)?)
     } else {
         crate::model::parse(&text, path)
+    }
+}
+
+/// Read a design file, or a MachUpX airplane file written by [`export_machupx`] (or of the
+/// same subset, with its `glidersim` block).
+pub fn load_design_any(path: &std::path::Path) -> crate::Result<Design> {
+    let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
+        file: path.to_path_buf(),
+        source,
+    })?;
+    if is_machupx_airplane(&text) {
+        design_from_machupx(&text, path)
+    } else {
+        parse_design(&text, path)
     }
 }

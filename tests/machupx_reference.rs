@@ -1,0 +1,250 @@
+//! glidersim's lifting line against MachUpX 2.7.2 (issue 22 item 4) and the MachUpX export /
+//! import (item 6).
+//!
+//! The reference numbers in `tests/data/machupx/<case>/reference.json` were computed by
+//! `tools/machupx/reference.py` (MachUpX 2.7.2, commit 21e75d8, its default model) from the
+//! committed `airplane.json` / `scene.json`, which are glidersim's own export of `design.json`
+//! (checked below, so that the references belong to exactly these geometries). No test needs
+//! MachUpX.
+
+mod common;
+
+use std::path::Path;
+
+use glidersim::design::lifting_line::{
+    FlightCondition, LiftingLine, LiftingLineOptions, Reference,
+};
+use glidersim::design::machupx::{design_airspeed, machupx_airplane, machupx_scene};
+use glidersim::design::{design_from_machupx, load_design, mass_properties, Design};
+use serde_json::Value;
+
+const CASES: [&str; 9] = [
+    "baseline",
+    "baseline-tail-lowered",
+    "tapered-twisted",
+    "swept",
+    "cranked",
+    "two-section-swept",
+    "flat-tall-fin",
+    "high-aspect",
+    "optimized",
+];
+/// Elements per semispan of the committed export (MachUpX's grid factor 1).
+const EXPORT_ELEMENTS: usize = 20;
+const ANGLE: f64 = 0.5 * std::f64::consts::PI / 180.0;
+const RATE: f64 = 0.005;
+
+fn case_dir(case: &str) -> std::path::PathBuf {
+    common::repo().join("tests/data/machupx").join(case)
+}
+
+fn read_json(p: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
+/// The derivative set of `tools/machupx/reference.py`, by glidersim's lifting line.
+pub fn derivative_set(d: &Design, options: LiftingLineOptions) -> Vec<(&'static str, f64)> {
+    let mass = mass_properties(d).unwrap();
+    let reference = Reference::from_main_wing(&d.surfaces).unwrap();
+    let v = design_airspeed(d).unwrap();
+    let mut ll = LiftingLine::new(&d.surfaces, options).unwrap();
+    let cg = mass.total.cg;
+    let mut f = |a: f64, b: f64, r: [f64; 3]| {
+        let cond = FlightCondition {
+            airspeed: v,
+            alpha: a,
+            beta: b,
+            rates: [
+                r[0] * 2.0 * v / reference.span,
+                r[1] * 2.0 * v / reference.chord,
+                r[2] * 2.0 * v / reference.span,
+            ],
+            density: d.density,
+            reference_point: [cg.x, cg.y, cg.z],
+            reference,
+            ground: None,
+        };
+        ll.solve(&cond).unwrap().coefficients
+    };
+    let base = f(0.0, 0.0, [0.0; 3]);
+    let (ap, am) = (f(ANGLE, 0.0, [0.0; 3]), f(-ANGLE, 0.0, [0.0; 3]));
+    let (bp, bm) = (f(0.0, ANGLE, [0.0; 3]), f(0.0, -ANGLE, [0.0; 3]));
+    let (pp, pm) = (
+        f(0.0, 0.0, [RATE, 0.0, 0.0]),
+        f(0.0, 0.0, [-RATE, 0.0, 0.0]),
+    );
+    let (qp, qm) = (
+        f(0.0, 0.0, [0.0, RATE, 0.0]),
+        f(0.0, 0.0, [0.0, -RATE, 0.0]),
+    );
+    let (rp, rm) = (
+        f(0.0, 0.0, [0.0, 0.0, RATE]),
+        f(0.0, 0.0, [0.0, 0.0, -RATE]),
+    );
+    let polar: Vec<_> = [-5.0f64, 0.0, 5.0]
+        .iter()
+        .map(|x| f(x.to_radians(), 0.0, [0.0; 3]))
+        .collect();
+    let (x, y): (Vec<f64>, Vec<f64>) = polar.iter().map(|c| (c.lift, c.drag)).unzip();
+    let d01 = (y[1] - y[0]) / (x[1] - x[0]);
+    let d12 = (y[2] - y[1]) / (x[2] - x[1]);
+    let l2 = (d12 - d01) / (x[2] - x[0]);
+    let l1 = d01 - l2 * (x[0] + x[1]);
+    let l0 = y[0] - l1 * x[0] - l2 * x[0] * x[0];
+    let c = |p: f64, m: f64, h: f64| (p - m) / (2.0 * h);
+    let cm_alpha = c(ap.pitch, am.pitch, ANGLE);
+    vec![
+        ("CL0", base.lift),
+        ("CD0", base.drag),
+        ("Cm0", base.pitch),
+        ("CL_alpha", c(ap.lift, am.lift, ANGLE)),
+        ("Cm_alpha", cm_alpha),
+        ("CS_beta", c(bp.side, bm.side, ANGLE)),
+        ("Cl_beta", c(bp.roll, bm.roll, ANGLE)),
+        ("Cn_beta", c(bp.yaw, bm.yaw, ANGLE)),
+        ("CS_pbar", c(pp.side, pm.side, RATE)),
+        ("Cl_pbar", c(pp.roll, pm.roll, RATE)),
+        ("Cn_pbar", c(pp.yaw, pm.yaw, RATE)),
+        ("CL_qbar", c(qp.lift, qm.lift, RATE)),
+        ("Cm_qbar", c(qp.pitch, qm.pitch, RATE)),
+        ("CS_rbar", c(rp.side, rm.side, RATE)),
+        ("Cl_rbar", c(rp.roll, rm.roll, RATE)),
+        ("Cn_rbar", c(rp.yaw, rm.yaw, RATE)),
+        ("CD_L0", l0),
+        ("CD_L", l1),
+        ("CD_L2", l2),
+        ("trim_alpha_deg", (-base.pitch / cm_alpha).to_degrees()),
+    ]
+}
+
+/// Writes the committed exports (run by hand after changing a case's design.json:
+/// `cargo test --release --test machupx_reference -- --ignored write_machupx_exports`).
+#[test]
+#[ignore]
+fn write_machupx_exports() {
+    for case in CASES {
+        let d = load_design(&case_dir(case).join("design.json")).unwrap();
+        glidersim::design::export_machupx(&d, &case_dir(case), EXPORT_ELEMENTS).unwrap();
+    }
+}
+
+fn assert_json_close(a: &Value, b: &Value, at: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!(
+                (x - y).abs() <= 1e-12 * x.abs().max(1.0),
+                "{at}: {x} vs {y}"
+            );
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}");
+            for (k, (p, q)) in x.iter().zip(y).enumerate() {
+                assert_json_close(p, q, &format!("{at}[{k}]"));
+            }
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            assert_eq!(
+                x.keys().collect::<Vec<_>>(),
+                y.keys().collect::<Vec<_>>(),
+                "{at}"
+            );
+            for (k, p) in x {
+                assert_json_close(p, &y[k], &format!("{at}.{k}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
+/// The references were computed for exactly the geometry, CG and design point of today's
+/// export of each case's design.
+#[test]
+fn committed_exports_are_current() {
+    for case in CASES {
+        let dir = case_dir(case);
+        let d = load_design(&dir.join("design.json")).unwrap();
+        let plane = machupx_airplane(&d, EXPORT_ELEMENTS).unwrap();
+        let scene = machupx_scene(&d, "airplane.json").unwrap();
+        assert_json_close(&plane, &read_json(&dir.join("airplane.json")), case);
+        assert_json_close(&scene, &read_json(&dir.join("scene.json")), case);
+    }
+}
+
+/// Export, read back: the same surfaces (to rounding of the deg/rad conversions), mass
+/// properties and derivatives.
+#[test]
+fn machupx_round_trip() {
+    for case in ["baseline", "two-section-swept", "optimized"] {
+        let d = load_design(&case_dir(case).join("design.json")).unwrap();
+        let dir = common::temp_dir(&format!("machupx-{case}"));
+        let files = glidersim::design::export_machupx(&d, &dir, EXPORT_ELEMENTS).unwrap();
+        let text = std::fs::read_to_string(&files.airplane).unwrap();
+        let back = design_from_machupx(&text, &files.airplane).unwrap();
+        assert_eq!(back.surfaces.len(), d.surfaces.len());
+        for (s, t) in d.surfaces.iter().zip(&back.surfaces) {
+            assert_eq!(
+                (s.name.as_str(), s.side, s.is_main),
+                (t.name.as_str(), t.side, t.is_main)
+            );
+            assert!((s.mounting_angle - t.mounting_angle).abs() < 1e-14);
+            assert_eq!(s.root_quarter_chord, t.root_quarter_chord);
+            for (a, b) in s.sections.iter().zip(&t.sections) {
+                let pairs = [
+                    (a.span, b.span),
+                    (a.root_chord, b.root_chord),
+                    (a.tip_chord, b.tip_chord),
+                    (a.sweep, b.sweep),
+                    (a.dihedral, b.dihedral),
+                    (a.root_twist, b.root_twist),
+                    (a.tip_twist, b.tip_twist),
+                ];
+                for (x, y) in pairs {
+                    assert!((x - y).abs() < 1e-14, "{case}: {x} vs {y}");
+                }
+                assert_eq!(a.airfoil, b.airfoil);
+            }
+        }
+        let (m0, m1) = (
+            mass_properties(&d).unwrap(),
+            mass_properties(&back).unwrap(),
+        );
+        assert!((m0.total.mass - m1.total.mass).abs() < 1e-15);
+        assert!((m0.total.cg - m1.total.cg).norm() < 1e-14);
+        let a = derivative_set(&d, LiftingLineOptions::default());
+        let b = derivative_set(&back, LiftingLineOptions::default());
+        for ((k, x), (_, y)) in a.iter().zip(&b) {
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(1e-3),
+                "{case} {k}: {x} vs {y}"
+            );
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
+
+/// Prints the derivative set of each case (env `CASES`, comma-separated; default all) at 1, 2,
+/// 4 and 8 times the default elements (env `CORE` sets `core_fraction`): the grid study of
+/// the README.
+#[test]
+#[ignore]
+fn print_grid_study() {
+    let list = std::env::var("CASES").unwrap_or_else(|_| CASES.join(","));
+    let core: f64 = std::env::var("CORE")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.0);
+    for case in list.split(',') {
+        let d = load_design(&case_dir(case).join("design.json")).unwrap();
+        for f in [1, 2, 4, 8] {
+            let o = LiftingLineOptions {
+                elements_per_semispan: f * EXPORT_ELEMENTS,
+                core_fraction: core,
+                ..Default::default()
+            };
+            let set = derivative_set(&d, o);
+            let row: Vec<String> = set.iter().map(|(k, v)| format!("{k} {v:.5}")).collect();
+            println!("{case} x{f}: {}", row.join(", "));
+        }
+    }
+}

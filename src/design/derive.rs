@@ -17,6 +17,8 @@ use crate::model::{steady_airspeed, Glider, G_STANDARD};
 
 /// Angle step of the alpha and beta central differences [rad] (0.5 deg, design.md section 4).
 const ANGLE_STEP: f64 = 0.5 * std::f64::consts::PI / 180.0;
+/// Sideslip of the CD_S2 fit [rad] (5 deg, the polar's range).
+const SIDESLIP_FIT: f64 = 5.0 * std::f64::consts::PI / 180.0;
 /// Step of the dimensionless rates pbar, qbar, rbar in their central differences.
 const RATE_STEP: f64 = 0.005;
 /// Angles of attack of the polar and the CL-dependent rate fits [rad] (-5, 0, +5 deg: A17).
@@ -218,10 +220,16 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
     let cs_beta = central(&bp, &bm, ANGLE_STEP, |k| k.side);
     let croll_beta = central(&bp, &bm, ANGLE_STEP, |k| k.roll);
     let cn_beta = central(&bp, &bm, ANGLE_STEP, |k| k.yaw);
-    // CD = CD(0) + CD_S2 CS^2 in sideslip (Eq. 14): the even part of CD against CS^2.
-    let cs2 = 0.5 * (bp.side * bp.side + bm.side * bm.side);
+    // CD = CD(0) + CD_S2 CS^2 in sideslip (Eq. 14): the even part of CD against CS^2, over
+    // +-5 deg like the polar (at +-0.5 deg the even part is 1e-5 of CD and changed 27% with the
+    // grid on a swept wing).
+    let (sp, sm) = (
+        c(&solve(0.0, SIDESLIP_FIT, [0.0; 3])?),
+        c(&solve(0.0, -SIDESLIP_FIT, [0.0; 3])?),
+    );
+    let cs2 = 0.5 * (sp.side * sp.side + sm.side * sm.side);
     let cd_s2 = if cs2 > 0.0 {
-        (0.5 * (bp.drag + bm.drag) - b0.drag) / cs2
+        (0.5 * (sp.drag + sm.drag) - b0.drag) / cs2
     } else {
         0.0
     };

@@ -135,3 +135,18 @@ pub fn worst_case(spread: &ModelSpread, violation: impl Fn(&DesignReport) -> f64
         .map(|(_, r)| violation(r))
         .fold(0.0, f64::max)
 }
+
+/// The spread as text: each term's value and its range over the choices, then the choices.
+pub fn render_spread(spread: &ModelSpread) -> String {
+    let mut out =
+        String::from("Model uncertainty (range over the lifting line's modelling choices):\n");
+    for (name, s) in spread.table() {
+        out += &format!(
+            "  {name:14} {:10.5}   [{:10.5}, {:10.5}]\n",
+            s.value, s.min, s.max
+        );
+    }
+    let names: Vec<&str> = spread.reports.iter().skip(1).map(|(n, _)| *n).collect();
+    out += &format!("  choices: {}\n", names.join("; "));
+    out
+}

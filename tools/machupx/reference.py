@@ -14,8 +14,8 @@ Every case directory <dir>/<case>/ holds airplane.json and scene.json as written
 `glidersim design <design> --export-machupx <dir>/<case>` (or the ignored test
 `write_machupx_exports`). For each case this computes, with MachUpX's default model (Reid and
 Hunsaker's jointed legs and blended effective lifting line, swept sections, in-plane velocity,
-free trailing legs with rotation), the derivative set defined below at grids of 1, 2, 4 and 8
-times the exported elements per segment, and writes <case>/reference.json.
+free trailing legs with rotation), the derivative set defined below at grids of 1, 2 and 4
+times the exported elements per segment (x8 takes too long in MachUpX here), and writes <case>/reference.json.
 
 Definitions (the same in the Rust test, from body-axis forces and moments about the CG):
   velocity (u, v, w) = V (cos a cos b, sin b, sin a cos b); rates p = pbar 2V/b,
@@ -41,7 +41,7 @@ from machupX.exceptions import SolverNotConvergedError
 MACHUPX_COMMIT = "21e75d8f069ec330a7c26e4b4aecac327de63e02"
 ANGLE = math.radians(0.5)
 RATE = 0.005
-FACTORS = [1, 2, 4, 8]
+FACTORS = [1, 2, 4]
 
 
 def coefficients(scene, name, airplane, V, rho, a, b, rates):

@@ -220,7 +220,8 @@ pub enum Command {
     /// A glider from geometry and materials: mass properties, rule checks, derivatives, and
     /// the course JSON that fly, modes and polar read.
     Design {
-        /// Design file (surfaces, tube, ballast, design point; see README).
+        /// Design file (surfaces, tube, ballast, design point; see README), or a MachUpX
+        /// airplane file written by --export-machupx.
         file: PathBuf,
         /// Write the course JSON here.
         #[arg(short = 'o', long)]
@@ -231,6 +232,10 @@ pub enum Command {
         /// Print JSON (the report, with the course JSON inside).
         #[arg(short, long)]
         json: bool,
+        /// Also write the design as a MachUpX 2.7 airplane and scene file in DIR
+        /// (airplane.json, scene.json).
+        #[arg(long, value_name = "DIR")]
+        export_machupx: Option<PathBuf>,
         #[command(flatten)]
         steps: StepsArgs,
         #[command(flatten)]

@@ -192,6 +192,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             output,
             elements,
             json,
+            export_machupx,
             steps,
             steps_output,
         } => run_design(
@@ -201,6 +202,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             json,
             steps,
             steps_output.design_output,
+            export_machupx,
         ),
         Command::Optimize(a) => run_optimize(a),
         Command::Report {
@@ -932,11 +934,12 @@ fn run_design(
     json: bool,
     steps: args::StepsArgs,
     design_output: Option<PathBuf>,
+    export_machupx: Option<PathBuf>,
 ) -> Result<(), Error> {
     if let Some(p) = &output {
         check_outputs(&[file], &[("--output", p)])?;
     }
-    let mut d = glidersim::design::load_design(file)?;
+    let mut d = glidersim::design::load_design_any(file)?;
     let options = glidersim::design::LiftingLineOptions {
         elements_per_semispan: elements,
         ..Default::default()
@@ -944,15 +947,27 @@ fn run_design(
     if steps.steps {
         d = run_steps(&d, &options, steps, json, design_output.as_deref())?;
     }
-    let report = glidersim::design::derive_with(&d, options)?;
+    let report = glidersim::design::derive_with(&d, options.clone())?;
     if let Some(p) = &output {
         let text = serde_json::to_string_pretty(&report.course_json).expect("JSON serializes");
         gio::write_atomic(p, format!("{text}\n").as_bytes())?;
+    }
+    if let Some(dir) = &export_machupx {
+        let f = glidersim::design::export_machupx(&d, dir, elements)?;
+        if !json {
+            println!(
+                "MachUpX files: {} {}",
+                f.airplane.display(),
+                f.scene.display()
+            );
+        }
     }
     if json {
         println!("{}", to_json(&report));
     } else {
         render::design(&report);
+        let spread = glidersim::design::spread::ModelSpread::derive(&d, &options)?;
+        print!("{}", glidersim::design::spread::render_spread(&spread));
         if let Some(p) = &output {
             println!("  course JSON written to {}", p.display());
         }

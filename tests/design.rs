@@ -74,8 +74,9 @@ fn derived_baseline_flies_like_the_course_file_and_has_the_same_modes() {
     let opts = FlightOptions::default();
     let (_, a) = competition_flight(&designed, 8.0, &opts).unwrap();
     let (_, b) = competition_flight(&file, 8.0, &opts).unwrap();
-    // Measured: 1387.3 ft against 1398.5 ft (0.80%), from the few-percent differences of the
-    // lifting line and MachUp 6 in CL_alpha and Cm_alpha. Bound: 1.5%.
+    // Measured: 1385.8 ft against 1399.0 ft (-0.94%, the general lifting line), from the
+    // few-percent differences of the lifting line and MachUp 6 in CL_alpha and Cm_alpha.
+    // Bound: 1.5%.
     assert!(
         ((a.range_ft - b.range_ft) / b.range_ft).abs() < 0.015,
         "{} vs {}",
@@ -83,9 +84,8 @@ fn derived_baseline_flies_like_the_course_file_and_has_the_same_modes() {
         b.range_ft
     );
     assert!(!a.stalled && !b.stalled);
-    // Names agree; the spiral's character does not: the lifting line's Cl_beta (-0.186) is 30%
-    // larger than MachUp 6's (-0.143), which makes the file's slowly divergent spiral
-    // convergent (see README).
+    // Names agree; the spiral's character need not: the lifting line's Cl_beta (-0.165) is 15%
+    // larger than MachUp 6's (-0.143) (see README).
     let m = ModesOptions::default();
     let (ma, mb) = (analyze(&designed, &m).unwrap(), analyze(&file, &m).unwrap());
     for (ga, gb) in [

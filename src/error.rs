@@ -118,6 +118,8 @@ pub enum OutputRole {
     ReportFolder,
     /// A man page.
     ManPage,
+    /// The folder of a MachUpX airplane and scene.
+    MachUpXFolder,
 }
 
 /// A run option of the library, by the physical quantity or setting it is.

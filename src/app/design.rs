@@ -20,6 +20,12 @@ pub struct DesignRequest {
     pub course_output: Option<PathBuf>,
     /// Write the placed design (of the steps) here.
     pub design_output: Option<PathBuf>,
+    /// Write the design as a MachUpX 2.7 airplane and scene file (`airplane.json`,
+    /// `scene.json`) into this folder.
+    pub machupx_folder: Option<PathBuf>,
+    /// Also derive the lateral terms' spread over the modelling choices measured
+    /// ([`crate::design::spread::ModelSpread`]; six more derivations).
+    pub spread: bool,
 }
 
 impl Default for DesignRequest {
@@ -30,6 +36,8 @@ impl Default for DesignRequest {
             steps: None,
             course_output: None,
             design_output: None,
+            machupx_folder: None,
+            spread: true,
         }
     }
 }
@@ -40,6 +48,8 @@ pub struct DesignOutcome {
     /// The design steps, when asked for.
     pub steps: Option<StepsReport>,
     pub report: DesignReport,
+    /// The spread of the derivatives over the modelling choices, when asked for.
+    pub spread: Option<crate::design::spread::ModelSpread>,
     pub written: Vec<Written>,
 }
 
@@ -72,8 +82,17 @@ pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
     .into_iter()
     .filter_map(|(r, p)| p.map(|p| (r, p)))
     .collect();
-    check_outputs(&[req.file.as_path()], &outputs, &[])?;
-    let mut d = crate::design::load_design(&req.file)?;
+    let machupx: Vec<PathBuf> = req
+        .machupx_folder
+        .iter()
+        .flat_map(|dir| [dir.join("airplane.json"), dir.join("scene.json")])
+        .collect();
+    let owned: Vec<(OutputRole, &std::path::Path)> = machupx
+        .iter()
+        .map(|p| (OutputRole::MachUpXFolder, p.as_path()))
+        .collect();
+    check_outputs(&[req.file.as_path()], &outputs, &owned)?;
+    let mut d = crate::design::load_design_any(&req.file)?;
     let options = LiftingLineOptions {
         elements_per_semispan: req.elements,
         ..Default::default()
@@ -88,9 +107,26 @@ pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
         }
         None => None,
     };
-    let report = crate::design::derive_with(&d, options)?;
+    let report = crate::design::derive_with(&d, options.clone())?;
+    let spread = if req.spread {
+        Some(crate::design::spread::ModelSpread::derive(&d, &options)?)
+    } else {
+        None
+    };
     let mut batch = crate::io::OutputBatch::new();
     let mut written = Vec::new();
+    if let [airplane, scene] = machupx.as_slice() {
+        let a = crate::design::machupx_airplane(&d, req.elements)?;
+        let s = crate::design::machupx_scene(&d, "airplane.json")?;
+        for (p, v) in [(airplane, a), (scene, s)] {
+            batch.write_bytes(p, pretty_json(&v).as_bytes())?;
+            batch.own(p);
+            written.push(Written {
+                role: OutputRole::MachUpXFolder,
+                path: p.clone(),
+            });
+        }
+    }
     if let (Some(p), Some(r)) = (&req.design_output, &steps) {
         batch.write_bytes(p, pretty_json(&crate::design::design_json(&r.design)).as_bytes())?;
         written.push(Written {
@@ -109,6 +145,7 @@ pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
     Ok(DesignOutcome {
         steps,
         report,
+        spread,
         written,
     })
 }

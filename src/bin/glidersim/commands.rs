@@ -271,10 +271,22 @@ pub fn run_design(req: app::DesignRequest, json: bool) -> Result<(), Error> {
         }
         outln!();
     }
+    let machupx: Vec<String> = outcome
+        .written
+        .iter()
+        .filter(|w| w.role == app::OutputRole::MachUpXFolder)
+        .map(|w| w.path.display().to_string())
+        .collect();
+    if !json && !machupx.is_empty() {
+        outln!("MachUpX files: {}", machupx.join(" "));
+    }
     if json {
         outln!("{}", to_json(&outcome.report));
     } else {
         render::design(&outcome.report);
+        if let Some(spread) = &outcome.spread {
+            out!("{}", glidersim::design::spread::render_spread(spread));
+        }
         if let Some(p) = &req.course_output {
             outln!("  course JSON written to {}", p.display());
         }

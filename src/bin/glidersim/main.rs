@@ -175,6 +175,7 @@ fn role_flag(role: app::OutputRole) -> &'static str {
         R::CourseFile | R::DesignFile | R::ReportFolder | R::ManPage => "--output",
         R::PlacedDesign => "--design-output",
         R::History => "--history",
+        R::MachUpXFolder => "--export-machupx",
     }
 }
 
@@ -292,6 +293,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             output,
             elements,
             json,
+            export_machupx,
             steps,
             steps_output,
         } => commands::run_design(
@@ -301,6 +303,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 steps: steps.steps.then(|| requests::step_targets(steps)),
                 course_output: output,
                 design_output: steps_output.design_output,
+                machupx_folder: export_machupx,
+                spread: !json,
             },
             json,
         ),

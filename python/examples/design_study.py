@@ -56,15 +56,21 @@ def main() -> None:
                 "glider": label,
                 "best_energy_ft_lbf": sw.best["energy_ft_lbf"],
                 "best_range_ft": sw.best["range_ft"],
-                "robust_energy_ft_lbf": sw.robust["energy_ft_lbf"],
-                "robust_range_ft": sw.robust["range_ft"],
+                # None when no energy of the grid flies clean (then there is no robust energy).
+                "robust_energy_ft_lbf": sw.robust["energy_ft_lbf"] if sw.robust else None,
+                "robust_range_ft": sw.robust["range_ft"] if sw.robust else None,
                 "weight_lbf": glider.weight,
             }
         )
     for r in rows:
+        robust = (
+            f"robust {r['robust_range_ft']:8.2f} ft at {r['robust_energy_ft_lbf']:.3f} ft-lbf"
+            if r["robust_range_ft"] is not None
+            else "no robust energy (nothing flies clean)"
+        )
         print(
             f"{r['glider']:>9}: best range {r['best_range_ft']:8.2f} ft at {r['best_energy_ft_lbf']:.3f} ft-lbf, "
-            f"robust {r['robust_range_ft']:8.2f} ft at {r['robust_energy_ft_lbf']:.3f} ft-lbf"
+            + robust
         )
     change = rows[1]["best_range_ft"] - rows[0]["best_range_ft"]
     print(f"moving the tail {abs(TAIL_SHIFT_FT)} ft aft changes the best range by {change:+.2f} ft")

@@ -47,8 +47,17 @@ from ._glidersim import (
     score,
     sweep,
     write_logs,
+    defaults,
 )
-from .errors import Error, FlightError, InputError, InputWarning, ParameterError, WriteError
+from .errors import (
+    Error,
+    FlightError,
+    InputError,
+    InputWarning,
+    NoFeasibleDesign,
+    ParameterError,
+    WriteError,
+)
 
 __version__ = "0.1.0"
 
@@ -74,6 +83,8 @@ __all__ = [
     "ScoreEntry",
     "Sweep",
     "WriteError",
+    "NoFeasibleDesign",
+    "defaults",
     "crosscheck",
     "design",
     "errors",

@@ -19,6 +19,7 @@ __all__ = [
     "ParameterError",
     "FlightError",
     "WriteError",
+    "NoFeasibleDesign",
     "InputWarning",
 ]
 
@@ -109,16 +110,41 @@ class WriteError(Error, OSError):
     Attributes:
         file: the output file.
         reason: why.
+        output: the keyword argument of that output (``"mcap"``, ``"rrd"``, ``"output"``),
+            when the library names it.
     """
 
-    def __init__(self, message: str, *, file: Optional[str] = None, reason: str = "") -> None:
+    def __init__(
+        self,
+        message: str,
+        *,
+        file: Optional[str] = None,
+        reason: str = "",
+        output: Optional[str] = None,
+    ) -> None:
         super().__init__(message)
         self.file = file
         self.reason = reason
+        self.output = output
 
     def __str__(self) -> str:
         # OSError's own __str__ would show the constructor's arguments instead.
         return str(self.args[0]) if self.args else ""
+
+
+class NoFeasibleDesign(Error):
+    """An optimization in which no candidate met every rule and stability constraint, so it
+    has no optimum.
+
+    Attributes:
+        evaluations: candidates evaluated.
+        blocked: (constraint, number of candidates it blocked) pairs.
+    """
+
+    def __init__(self, message: str, *, evaluations: int = 0, blocked=()) -> None:
+        super().__init__(message)
+        self.evaluations = evaluations
+        self.blocked = list(blocked)
 
 
 class InputWarning(UserWarning):

@@ -1,9 +1,35 @@
 //! Library errors as the Python exceptions of `glidersim.errors`, with their parts as
 //! attributes (file, field, reason; parameter, value, allowed).
 
+use glidersim::app::OutputRole;
 use glidersim::{Error, Parameter};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+
+thread_local! {
+    /// The function being run on this thread, for the keywords that differ between functions
+    /// (as the CLI's flags depend on its subcommand).
+    static FUNCTION: std::cell::Cell<&'static str> = const { std::cell::Cell::new("") };
+}
+
+/// Name the function being run on this thread until the guard drops.
+pub struct Running(&'static str);
+
+impl Running {
+    pub fn function(name: &'static str) -> Running {
+        Running(FUNCTION.with(|f| f.replace(name)))
+    }
+}
+
+impl Drop for Running {
+    fn drop(&mut self) {
+        FUNCTION.with(|f| f.set(self.0));
+    }
+}
+
+fn function() -> &'static str {
+    FUNCTION.with(|f| f.get())
+}
 
 /// The keyword argument of a library parameter (as the CLI maps it to a flag).
 pub fn keyword(p: Parameter) -> &'static str {
@@ -16,20 +42,50 @@ pub fn keyword(p: Parameter) -> &'static str {
         Parameter::RelativeTolerance => "rtol",
         Parameter::AbsoluteTolerance => "atol",
         Parameter::TimeLimit => "time_limit",
+        Parameter::LogRate if function() == "fly" => "log_rate",
         Parameter::LogRate => "rate",
         Parameter::AlphaGrid => "alpha",
         Parameter::ClMax => "cl_max",
         Parameter::FitClRange => "fit_cl",
         Parameter::Runs => "runs",
+        Parameter::GustRuns if function() == "sweep" => "robust_runs",
+        Parameter::GustRuns => "gust_runs",
+        Parameter::ObjectivePercentile => "percentile",
+        Parameter::BankLimit => "bank_limit",
+        Parameter::Population => "population",
+        Parameter::Generations => "generations",
+        Parameter::Candidates => "population * (generations + 1)",
+        Parameter::Backoff => "backoff",
+        Parameter::Elements => "elements",
+        Parameter::TargetMargin => "target_margin",
+        Parameter::TargetCnBeta => "target_cn_beta",
+        Parameter::TargetClBeta => "target_cl_beta",
         Parameter::Threads => "threads",
         Parameter::EnergyMargin => "margin",
-        Parameter::Percentile => "percentile",
+        Parameter::Percentile => "robust_percentile",
         Parameter::Amplitude => "amplitude",
         Parameter::RrdLog => "rrd",
         Parameter::StaticMarginMin => "margin_min",
         Parameter::StaticMarginMax => "margin_max",
         Parameter::SpiralDoublingMin => "spiral_doubling",
         Parameter::CnBetaMin => "cn_beta_min",
+    }
+}
+
+/// The keyword argument of an output (as the CLI maps an output role to its flag).
+pub fn output_keyword(role: OutputRole) -> &'static str {
+    match role {
+        OutputRole::TrajectoryCsv => "csv",
+        OutputRole::FigureFolder => "plot_dir",
+        OutputRole::Figure => "plot",
+        OutputRole::LogFolder => "log_folder",
+        OutputRole::Mcap => "mcap",
+        OutputRole::Rrd => "rrd",
+        OutputRole::CourseFile => "course",
+        OutputRole::DesignFile | OutputRole::ReportFolder => "output",
+        OutputRole::PlacedDesign => "design_output",
+        OutputRole::History => "history",
+        OutputRole::ManPage => "man",
     }
 }
 
@@ -128,6 +184,35 @@ pub fn to_py_err(py: Python<'_>, e: Error) -> PyErr {
             message.clone(),
             &[("file", None), ("flight", None), ("reason", Some(message))],
         ),
+        Error::Output { role, source } => {
+            let kw = output_keyword(role);
+            match *source {
+                Error::Write { file, reason } => raise(
+                    py,
+                    "WriteError",
+                    format!("{kw}: {message}"),
+                    &[
+                        ("file", path(&file)),
+                        ("reason", Some(reason)),
+                        ("output", Some(kw.to_string())),
+                    ],
+                ),
+                inner => raise(py, "Error", format!("{kw}: {inner}"), &[]),
+            }
+        }
+        Error::NoFeasibleDesign {
+            evaluations,
+            blocked,
+        } => {
+            let build = || -> PyResult<PyErr> {
+                let cls = py.import("glidersim.errors")?.getattr("NoFeasibleDesign")?;
+                let kwargs = PyDict::new(py);
+                kwargs.set_item("evaluations", evaluations)?;
+                kwargs.set_item("blocked", blocked)?;
+                Ok(PyErr::from_value(cls.call((message.clone(),), Some(&kwargs))?))
+            };
+            build().unwrap_or_else(|e| e)
+        }
         Error::Invalid(text) => raise(py, "Error", text, &[]),
     }
 }

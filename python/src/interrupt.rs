@@ -7,7 +7,8 @@
 //! stop, it sets a flag that the library's per-evaluation `tick` reads: the next tick on
 //! every worker unwinds (`resume_unwind`, which skips the panic hook, so nothing is printed),
 //! the library's parallel loop passes the unwind up to the work thread, and it ends. The
-//! library has no cancellation of its own; this is the one place that relies on unwinding.
+//! command layer has no cancellation of its own (`app::montecarlo` and `app::optimize` take
+//! only a progress callback); this is the one place that relies on unwinding.
 //! rayon still runs every job of a parallel loop already split off (each unwinds at its first
 //! tick, after its first item): the optimizer's loop is one generation, so it stops within one
 //! generation; the Monte Carlo's is the whole run, so it stops little earlier than it ends.
@@ -26,33 +27,14 @@ struct Stopped;
 /// How often the caller looks at signals and calls `progress`.
 const POLL: Duration = Duration::from_millis(100);
 
-/// Run `work(tick)` on `threads` rayon threads (None: all cores, as the CLI), calling
-/// `progress(done, total)` about every [`POLL`] and at the end, and stopping on Ctrl-C or
-/// an exception of `progress` (which is raised).
-pub fn run<T, F>(
-    py: Python<'_>,
-    progress: Option<&Bound<'_, PyAny>>,
-    total: u64,
-    threads: Option<usize>,
-    work: F,
-) -> PyResult<T>
+/// Run `work(tick)` (a command of `glidersim::app`, which runs on its own thread pool) on a
+/// thread of its own, calling `progress(done, total)` about every [`POLL`] and at the end,
+/// and stopping on Ctrl-C or an exception of `progress` (which is raised).
+pub fn run<T, F>(py: Python<'_>, progress: Option<&Bound<'_, PyAny>>, total: u64, work: F) -> PyResult<T>
 where
     T: Send,
     F: FnOnce(&(dyn Fn() + Sync)) -> glidersim::Result<T> + Send,
 {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|err| {
-            to_py_err(
-                py,
-                glidersim::Error::out_of_range(
-                    glidersim::Parameter::Threads,
-                    threads.unwrap_or(0),
-                    err.to_string(),
-                ),
-            )
-        })?;
     let done = AtomicU64::new(0);
     let stop = AtomicBool::new(false);
     let finished = AtomicBool::new(false);
@@ -64,7 +46,7 @@ where
     };
     std::thread::scope(|scope| {
         let worker = scope.spawn(|| {
-            let r = catch_unwind(AssertUnwindSafe(|| pool.install(|| work(&tick))));
+            let r = catch_unwind(AssertUnwindSafe(|| work(&tick)));
             finished.store(true, Ordering::Release);
             r
         });

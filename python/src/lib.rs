@@ -13,6 +13,8 @@ use std::sync::{Arc, OnceLock};
 use pyo3::exceptions::{PyAttributeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
+use glidersim::app;
+use pyo3::IntoPyObjectExt;
 use serde_json::Value;
 
 mod commands;
@@ -24,15 +26,6 @@ use convert::{json_to_py, to_value};
 use errors::{param_error, to_py_err};
 
 /// Run `f` without the GIL and turn a library error into the Python exception.
-// The signatures' defaults are literals (so that `help()` shows them); they are the library's
-// constants, checked here at compile time.
-const _: () = {
-    assert!(glidersim::G_STANDARD == 32.174);
-    assert!(glidersim::sim::DEFAULT_LOG_RATE == 100.0);
-    assert!(glidersim::tools::MONTECARLO_TOLERANCE == 1e-5);
-    assert!(glidersim::tools::SPIRAL_BANK_LIMIT_DEG == 60.0);
-};
-
 fn detached<T, F>(py: Python<'_>, f: F) -> PyResult<T>
 where
     F: FnOnce() -> glidersim::Result<T> + Send,
@@ -610,7 +603,14 @@ impl Flight {
     /// arrays of shape (m,), m = samples at `rate` [Hz] plus touchdown.
     #[pyo3(signature = (rate = 100.0))]
     fn samples<'py>(&self, py: Python<'py>, rate: f64) -> PyResult<Bound<'py, PyDict>> {
-        let rows = detached(py, || commands::sample_rows(&self.glider, &self.flight, rate))?;
+        let _running = errors::Running::function("samples");
+        let rows = detached(py, || {
+            let samples = glidersim::sim::sample(&self.flight, rate)?;
+            Ok(samples
+                .iter()
+                .map(|s| glidersim::io::trajectory_row(&self.flight, &self.glider, s))
+                .collect::<Vec<_>>())
+        })?;
         let out = PyDict::new(py);
         for (k, name) in glidersim::io::TRAJECTORY_COLUMNS.iter().enumerate() {
             let column: Vec<f64> = rows.iter().map(|r| r[k]).collect();
@@ -629,15 +629,31 @@ impl Flight {
         rrd: Option<PathBuf>,
         rate: f64,
     ) -> PyResult<Vec<String>> {
+        let _running = errors::Running::function("write_logs");
+        // The logs of a flight already flown: `app::fly` writes them only during its flight.
+        let logs = glidersim::io::LogRequest {
+            mcap,
+            rrd,
+            rate,
+            folder: None,
+        };
+        if logs.paths().is_empty() {
+            return Err(to_py_err(
+                py,
+                glidersim::Error::Invalid("write_logs: give mcap=PATH, rrd=PATH or both".into()),
+            ));
+        }
+        let outputs: Vec<(app::OutputRole, &std::path::Path)> = [
+            (app::OutputRole::Mcap, logs.mcap.as_deref()),
+            (app::OutputRole::Rrd, logs.rrd.as_deref()),
+        ]
+        .into_iter()
+        .filter_map(|(r, p)| p.map(|p| (r, p)))
+        .collect();
         let written = detached(py, || {
-            commands::write_logs(
-                &self.glider,
-                &self.flight,
-                &self.summary,
-                mcap.as_deref(),
-                rrd.as_deref(),
-                rate,
-            )
+            app::check_outputs(&[self.glider.file.as_path()], &outputs, &[])?;
+            logs.check()?;
+            glidersim::io::write_flight_logs(&logs, &self.glider, &self.flight, &self.summary)
         })?;
         Ok(written.iter().map(|p| p.display().to_string()).collect())
     }
@@ -679,9 +695,65 @@ impl Flight {
     }
 }
 
+// Commands: each builds its request of the command layer (`glidersim::app`) from the keyword
+// arguments, runs it without the GIL and converts the typed outcome. The keyword defaults are
+// the requests' `Default`s (`glidersim.defaults`, checked against every signature by the
+// tests).
 // ---------------------------------------------------------------------------------------
-// Commands
-// ---------------------------------------------------------------------------------------
+
+/// The input file of a glider argument, for a request (see [`commands::InputFile`]).
+fn input_file(py: Python<'_>, glider: &Bound<'_, PyAny>) -> PyResult<commands::InputFile> {
+    let g = glider_arg(py, glider)?;
+    commands::InputFile::of(g.get())
+}
+
+/// The file label of a design-file glider argument, or an InputError saying a design file is
+/// needed (the library's design reader would report the course file's missing `surfaces`).
+fn design_label(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<String> {
+    let g = glider_arg(py, obj)?;
+    let file = g.get().glider.file.clone();
+    if g.get().design.is_none() {
+        return Err(to_py_err(
+            py,
+            glidersim::Error::Field {
+                file,
+                path: ".".into(),
+                reason: "a course file (derivatives); this needs a design file (surfaces, tube, ballast)".into(),
+            },
+        ));
+    }
+    Ok(file.display().to_string())
+}
+
+/// The one result of a single-file command, or its error.
+fn only<T>(py: Python<'_>, results: Vec<(PathBuf, glidersim::Result<T>)>) -> PyResult<T> {
+    let (_, r) = results.into_iter().next().expect("one file, one result");
+    r.map_err(|e| to_py_err(py, e))
+}
+
+const INTEGRATORS: [(&str, app::Integrator); 3] = [
+    ("dop853", app::Integrator::Dop853),
+    ("dopri5", app::Integrator::Dopri5),
+    ("rk4", app::Integrator::Rk4),
+];
+const GROUND_MODELS: [(&str, glidersim::model::GroundEffectModel); 3] = [
+    ("lifting-line", glidersim::model::GroundEffectModel::LiftingLine),
+    ("lifting_line", glidersim::model::GroundEffectModel::LiftingLine),
+    ("mccormick", glidersim::model::GroundEffectModel::McCormick),
+];
+const CM0: [(&str, glidersim::linear::Cm0Convention); 2] = [
+    ("file", glidersim::linear::Cm0Convention::File),
+    ("zero", glidersim::linear::Cm0Convention::Zero),
+];
+const TRIMS: [(&str, glidersim::sim::TrimKind); 2] = [
+    ("glide", glidersim::sim::TrimKind::Glide),
+    ("level", glidersim::sim::TrimKind::LevelWithThrust),
+];
+
+/// The name of a choice's value (for `glidersim.defaults`).
+fn name_of<T: PartialEq>(choices: &[(&'static str, T)], v: &T) -> &'static str {
+    choices.iter().find(|(_, c)| c == v).map(|(n, _)| *n).unwrap_or("")
+}
 
 /// Fly a glider: the scored competition flight (50 ft platform, 0 deg alpha and elevation,
 /// launch speed from the energy) to ground contact, as `glidersim fly FILE --json`.
@@ -737,7 +809,8 @@ fn fly(
     rrd: Option<PathBuf>,
     log_rate: f64,
 ) -> PyResult<Flight> {
-    let g = glider_arg(py, glider)?.get().glider.clone();
+    let _running = errors::Running::function("fly");
+    // The CLI's argument parser refuses these together; FlyRequest ignores them instead.
     if initial_from_file && (energy.is_some() || gust_seed.is_some()) {
         return Err(param_error(
             py,
@@ -747,9 +820,11 @@ fn fly(
             "cannot go with initial_from_file=True (a free flight from the file's initial state)",
         ));
     }
-    let request = commands::FlyRequest {
-        energy,
-        integrator: commands::integrator(py, integrator)?,
+    let input = input_file(py, glider)?;
+    let request = app::FlyRequest {
+        files: vec![input.path.clone()],
+        energies: energy.into_iter().collect(),
+        integrator: commands::choice(py, "integrator", "integration method", integrator, &INTEGRATORS)?,
         dt,
         rtol,
         atol,
@@ -757,16 +832,25 @@ fn fly(
         density: commands::density_choice(py, atmosphere, density)?,
         stall,
         ground_effect,
-        ground_model: commands::ground_model(py, ground_effect_model)?,
+        ground_model: commands::choice(
+            py,
+            "ground_effect_model",
+            "ground-effect model",
+            ground_effect_model,
+            &GROUND_MODELS,
+        )?,
         gravity,
         time_limit,
         initial_from_file,
         mcap,
         rrd,
         log_rate,
+        ..Default::default()
     };
-    let (flight, summary) = detached(py, || commands::fly(&g, &request))?;
-    Flight::new(g, flight, summary)
+    let outcome = detached(py, || app::fly(&request))?;
+    let glider = outcome.gliders.into_iter().next().expect("one file");
+    let run = outcome.runs.into_iter().next().expect("one flight");
+    Flight::new(Arc::new(glider), run.flight, run.summary)
 }
 
 /// The linearized eigenmode analysis, as one element of `glidersim modes FILE --json`.
@@ -785,18 +869,19 @@ fn modes(
     density: Option<f64>,
     cm0: &str,
 ) -> PyResult<Modes> {
-    let g = glider_arg(py, glider)?.get().glider.clone();
-    let cm0 = match cm0 {
-        "file" => glidersim::linear::Cm0Convention::File,
-        "zero" => glidersim::linear::Cm0Convention::Zero,
-        other => return Err(param_error(py, "cm0", "", other, "must be \"file\" or \"zero\"")),
+    let _running = errors::Running::function("modes");
+    let input = input_file(py, glider)?;
+    let request = app::ModesRequest {
+        files: vec![input.path.clone()],
+        options: glidersim::linear::ModesOptions {
+            gravity,
+            density,
+            cm0: commands::choice(py, "cm0", "Cm0 convention", cm0, &CM0)?,
+        },
+        ..Default::default()
     };
-    let opts = glidersim::linear::ModesOptions {
-        gravity,
-        density,
-        cm0,
-    };
-    let a = detached(py, || glidersim::linear::analyze(&g, &opts))?;
+    let outcome = detached(py, || app::modes(&request))?;
+    let a = only(py, outcome.results)?;
     Ok(Modes { data: to_value(&a)? })
 }
 
@@ -827,19 +912,24 @@ fn polar(
     fit_cl: Option<(f64, f64)>,
     flight: bool,
 ) -> PyResult<Polar> {
-    let g = glider_arg(py, glider)?.get().glider.clone();
-    let request = commands::PolarRequest {
-        alpha,
+    let _running = errors::Running::function("polar");
+    let input = input_file(py, glider)?;
+    let request = app::PolarRequest {
+        files: vec![input.path.clone()],
+        alpha_deg: alpha,
         density,
         stall,
         cl_max,
         fit_cl,
         flight,
+        ..Default::default()
     };
-    let (report, range) = detached(py, || commands::polar(&g, &request))?;
+    let outcome = detached(py, || app::polar(&request))?;
+    let r = only(py, outcome.results)?;
     Ok(Polar {
-        data: to_value(&report)?,
-        simulated_range: range,
+        data: to_value(&r.report)?,
+        // A failed flight leaves the range out, as the CLI prints the table without it.
+        simulated_range: r.range_ft.and_then(|r| r.ok()),
     })
 }
 
@@ -853,7 +943,7 @@ fn polar(
 ///     atmosphere: "constant" (default, the linear model's assumption) or "standard".
 ///     stall: keep the stall blend in the model.
 #[pyfunction]
-#[pyo3(signature = (glider, *, trim = "glide", amplitude = 1e-3, atmosphere = None, stall = false))]
+#[pyo3(signature = (glider, *, trim = "glide", amplitude = 1e-3, atmosphere = "constant", stall = false))]
 fn crosscheck(
     py: Python<'_>,
     glider: &Bound<'_, PyAny>,
@@ -862,35 +952,32 @@ fn crosscheck(
     atmosphere: Option<&str>,
     stall: bool,
 ) -> PyResult<Crosscheck> {
-    let g = glider_arg(py, glider)?.get().glider.clone();
-    let opts = glidersim::linear::CrosscheckOptions {
-        trim: match trim {
-            "glide" => glidersim::sim::TrimKind::Glide,
-            "level" => glidersim::sim::TrimKind::LevelWithThrust,
-            other => {
-                return Err(param_error(py, "trim", "", other, "must be \"glide\" or \"level\""))
-            }
+    let _running = errors::Running::function("crosscheck");
+    let input = input_file(py, glider)?;
+    let density = commands::choice(
+        py,
+        "atmosphere",
+        "density model",
+        atmosphere.unwrap_or("constant"),
+        &[
+            ("constant", glidersim::sim::DensityChoice::Constant),
+            ("standard", glidersim::sim::DensityChoice::Standard),
+        ],
+    )?;
+    let request = app::CrosscheckRequest {
+        file: input.path.clone(),
+        options: glidersim::linear::CrosscheckOptions {
+            trim: commands::choice(py, "trim", "trim", trim, &TRIMS)?,
+            amplitude,
+            density,
+            stall,
+            ..Default::default()
         },
-        amplitude,
-        density: match atmosphere {
-            None | Some("constant") => glidersim::sim::DensityChoice::Constant,
-            Some("standard") => glidersim::sim::DensityChoice::Standard,
-            Some(other) => {
-                return Err(param_error(
-                    py,
-                    "atmosphere",
-                    "",
-                    other,
-                    "must be \"standard\" or \"constant\"",
-                ))
-            }
-        },
-        stall,
         ..Default::default()
     };
-    let (cc, _flights) = detached(py, || glidersim::linear::crosscheck(&g, &opts))?;
+    let outcome = detached(py, || app::crosscheck(&request))?;
     Ok(Crosscheck {
-        data: to_value(&cc)?,
+        data: to_value(&outcome.crosscheck)?,
     })
 }
 
@@ -902,25 +989,32 @@ fn crosscheck(
 #[pyfunction]
 #[pyo3(signature = (paths))]
 fn score(py: Python<'_>, paths: &Bound<'_, PyAny>) -> PyResult<Vec<ScoreEntry>> {
+    let _running = errors::Running::function("score");
     let paths: Vec<PathBuf> = match paths.extract::<PathBuf>() {
         Ok(p) => vec![p],
         Err(_) => paths.extract()?,
     };
-    let entries = detached(py, || commands::score(&paths))?;
+    let entries = detached(py, || app::score(&app::ScoreRequest { paths }))?;
     entries
         .iter()
         .map(|e| Ok(ScoreEntry { data: to_value(e)? }))
         .collect()
 }
 
+/// Gust flights per energy and seed of the sweep's gusty criterion by default: the CLI's
+/// `--robust-runs` and `--seed` (the command layer's SweepRequest has no default criterion).
+const ROBUST_RUNS: usize = 200;
+const ROBUST_SEED: u64 = 1;
+
 /// Range against launch energy, and the energy of the longest range, as one element of
-/// `glidersim sweep FILE --json`.
+/// `glidersim sweep FILE --json`. `robust` is None when no energy of the grid flies clean.
 ///
 /// Args:
 ///     energy: grid (min, max, step) [ft-lbf], default (0.5, 20, 0.5); at most 10,000 points.
 ///     tol: tolerance of the refined optimum and of the cliff [ft-lbf], default 1e-4.
 ///     margin: margin of the robust energy below the cliff: a float in ft-lbf, or a string
-///         with a % sign for percent of the cliff energy, default "5%".
+///         with a % sign for percent of the cliff energy; None: the default, "5%"
+///         (glidersim.defaults["sweep"]["margin"]).
 ///     robust_percentile: also find the energy maximizing this percentile of the gusty range.
 ///     robust_runs: Monte Carlo flights per energy of that search, default 200.
 ///     seed: seed of its gust fields, default 1.
@@ -940,23 +1034,28 @@ fn sweep(
     robust_runs: usize,
     seed: u64,
 ) -> PyResult<Sweep> {
-    let g = glider_arg(py, glider)?.get().glider.clone();
-    let margin = match margin {
-        None => glidersim::tools::Margin::default(),
-        Some(m) => commands::margin(py, m)?,
+    let _running = errors::Running::function("sweep");
+    let input = input_file(py, glider)?;
+    let request = app::SweepRequest {
+        files: vec![input.path.clone()],
+        options: glidersim::tools::SweepOptions {
+            grid: energy,
+            tol,
+            margin: match margin {
+                Some(m) => commands::margin(py, m)?,
+                None => app::SweepRequest::default().options.margin,
+            },
+            gust: robust_percentile.map(|p| glidersim::tools::GustCriterion {
+                percentile: p,
+                runs: robust_runs,
+                seed,
+                method: glidersim::tools::MONTECARLO_METHOD,
+            }),
+        },
+        ..Default::default()
     };
-    let so = glidersim::tools::SweepOptions {
-        grid: energy,
-        tol,
-        margin,
-        gust: robust_percentile.map(|p| glidersim::tools::GustCriterion {
-            percentile: p,
-            runs: robust_runs,
-            seed,
-            method: glidersim::tools::MONTECARLO_METHOD,
-        }),
-    };
-    let sw = detached(py, || commands::sweep(&g, &so))?;
+    let outcome = detached(py, || app::sweep(&request))?;
+    let sw = only(py, outcome.results)?;
     Ok(Sweep {
         data: to_value(&sw)?,
     })
@@ -995,31 +1094,27 @@ fn montecarlo(
     bank_limit: f64,
     progress: Option<Bound<'_, PyAny>>,
 ) -> PyResult<MonteCarlo> {
-    let g = glider_arg(py, glider)?.get().glider.clone();
-    let (threads, energy) = commands::montecarlo_checks(&g, runs, threads, energy)
-        .map_err(|e| to_py_err(py, e))?;
-    let mc = interrupt::run(py, progress.as_ref(), runs as u64, threads, |tick| {
-        commands::montecarlo(&g, runs, seed, energy, rtol, bank_limit, tick)
+    let _running = errors::Running::function("montecarlo");
+    let input = input_file(py, glider)?;
+    let request = app::MontecarloRequest {
+        files: vec![input.path.clone()],
+        runs,
+        seed,
+        energy,
+        threads,
+        rtol,
+        bank_limit_deg: bank_limit,
+        ..Default::default()
+    };
+    // Refused before any flight, on the calling thread.
+    request.validate().map_err(|e| to_py_err(py, e))?;
+    let outcome = interrupt::run(py, progress.as_ref(), runs as u64, |tick| {
+        app::montecarlo(&request, &|_| tick())
     })?;
+    let mc = only(py, outcome.results)?;
     Ok(MonteCarlo {
         data: to_value(&mc)?,
     })
-}
-
-/// The Design behind a glider argument, or an error saying a design file is needed.
-fn design_arg(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Arc<glidersim::design::Design>> {
-    let g = glider_arg(py, obj)?;
-    match &g.get().design {
-        Some(d) => Ok(d.clone()),
-        None => Err(to_py_err(
-            py,
-            glidersim::Error::Field {
-                file: g.get().glider.file.clone(),
-                path: ".".into(),
-                reason: "a course file (derivatives); this needs a design file (surfaces, tube, ballast)".into(),
-            },
-        )),
-    }
 }
 
 /// Load a JSON document the library produced (a course or design file) as a Glider.
@@ -1063,14 +1158,29 @@ fn design(
     target_cn_beta: f64,
     target_cl_beta: f64,
 ) -> PyResult<DesignResult> {
-    let d = design_arg(py, design)?;
-    let targets = steps.then_some((target_margin, target_cn_beta, target_cl_beta));
-    let (report, placed) = detached(py, || commands::design(&d, elements, targets))?;
-    let data = to_value(&report)?;
-    let name = format!("<design of {}>", d.file.display());
-    let glider_ = glider_from_json(py, &report.course_json, &name)?;
-    let steps_design = match placed {
-        Some(doc) => Some(glider_from_json(py, &doc, &format!("<placed {}>", d.file.display()))?),
+    let _running = errors::Running::function("design");
+    let label = design_label(py, design)?;
+    let input = input_file(py, design)?;
+    let request = app::DesignRequest {
+        file: input.path.clone(),
+        elements,
+        steps: steps.then(|| glidersim::design::StepTargets {
+            static_margin: target_margin,
+            cn_beta: target_cn_beta,
+            cl_beta: target_cl_beta,
+            ..Default::default()
+        }),
+        ..Default::default()
+    };
+    let outcome = detached(py, || app::design(&request))?;
+    let data = to_value(&outcome.report)?;
+    let glider_ = glider_from_json(py, &outcome.report.course_json, &format!("<design of {label}>"))?;
+    let steps_design = match &outcome.steps {
+        Some(s) => Some(glider_from_json(
+            py,
+            &glidersim::design::design_json(&s.design),
+            &format!("<placed {label}>"),
+        )?),
         None => None,
     };
     Ok(DesignResult {
@@ -1087,7 +1197,8 @@ fn design(
 /// Runs on the Rust threads with the GIL released. Ctrl-C stops the search within its current
 /// generation (the candidates already handed to the threads) and raises KeyboardInterrupt (no
 /// partial result: the library's search hands back no best-so-far); so does an exception raised
-/// by `progress`, which then propagates.
+/// by `progress`, which then propagates. Raises NoFeasibleDesign when no candidate meets every
+/// constraint.
 ///
 /// Args:
 ///     design: a design-file Glider, or a path or dict of a design file.
@@ -1132,13 +1243,15 @@ fn optimize(
     elements: usize,
     progress: Option<Bound<'_, PyAny>>,
 ) -> PyResult<OptimizeResult> {
-    let d = design_arg(py, design)?;
+    use glidersim::tools::Objective;
+    let _running = errors::Running::function("optimize");
+    let label = design_label(py, design)?;
     let objective = match objective {
-        "range" => glidersim::tools::Objective::Range,
-        "backoff" => glidersim::tools::Objective::Backoff {
+        "range" => Objective::Range,
+        "backoff" => Objective::Backoff {
             backoff_ft_lbf: backoff,
         },
-        "gusts" => glidersim::tools::Objective::Gusts {
+        "gusts" => Objective::Gusts {
             runs: gust_runs,
             percentile,
             seed,
@@ -1153,30 +1266,37 @@ fn optimize(
             ))
         }
     };
-    let options = glidersim::tools::OptimizeOptions {
-        objective,
-        stability: glidersim::tools::Stability {
-            static_margin_min: margin_min,
-            static_margin_max: margin_max,
-            spiral_doubling_min_s: spiral_doubling,
-            cn_beta_min,
-            convergent_modes: !allow_divergent,
+    let input = input_file(py, design)?;
+    let defaults = app::OptimizeRequest::default();
+    let request = app::OptimizeRequest {
+        file: input.path.clone(),
+        options: glidersim::tools::OptimizeOptions {
+            objective,
+            stability: glidersim::tools::Stability {
+                static_margin_min: margin_min,
+                static_margin_max: margin_max,
+                spiral_doubling_min_s: spiral_doubling,
+                cn_beta_min,
+                convergent_modes: !allow_divergent,
+            },
+            de: glidersim::tools::DeOptions {
+                population,
+                generations,
+                seed,
+                ..defaults.options.de.clone()
+            },
+            elements,
+            ..defaults.options.clone()
         },
-        de: glidersim::tools::DeOptions {
-            population,
-            generations,
-            seed,
-            ..Default::default()
-        },
-        elements,
-        ..Default::default()
+        threads,
+        ..defaults
     };
-    let total = (population * (generations + 1)) as u64;
-    let r = interrupt::run(py, progress.as_ref(), total, threads, |tick| {
-        glidersim::tools::optimize(&d, &options, tick)
-    })?;
-    let data = to_value(&r)?;
-    let label = format!("<optimum of {}>", d.file.display());
+    request.validate().map_err(|e| to_py_err(py, e))?;
+    let total = request.candidates() as u64;
+    let outcome = interrupt::run(py, progress.as_ref(), total, |tick| app::optimize(&request, tick))?;
+    let r = &outcome.report;
+    let data = to_value(r)?;
+    let label = format!("<optimum of {label}>");
     let design_ = glider_from_json(py, &r.design_json, &label)?;
     let glider_ = glider_from_json(py, &r.course_json, &label)?;
     Ok(OptimizeResult {
@@ -1201,10 +1321,17 @@ fn report(
     design: &Bound<'_, PyAny>,
     output: PathBuf,
 ) -> PyResult<Report> {
-    let baseline = commands::file_arg(py, baseline)?;
-    let design = commands::file_arg(py, design)?;
-    let data = detached(py, || commands::report(&baseline, &design, &output))?;
-    Ok(Report { data })
+    let _running = errors::Running::function("report");
+    let request = app::ReportRequest {
+        baseline: commands::file_arg(py, baseline)?,
+        design: commands::file_arg(py, design)?,
+        folder: output.clone(),
+        ..Default::default()
+    };
+    let outcome = detached(py, || app::report(&request))?;
+    Ok(Report {
+        data: commands::report_json(&outcome, &output),
+    })
 }
 
 /// Write a flight's logs (MCAP and/or rerun .rrd) sampled at `rate` [Hz]; the same as
@@ -1219,6 +1346,165 @@ fn write_logs(
     rate: f64,
 ) -> PyResult<Vec<String>> {
     flight.get().write_logs(py, mcap, rrd, rate)
+}
+
+/// Every function's keyword defaults, from the command layer's requests (`Default`): the one
+/// source of the signatures' defaults, which the tests compare with them.
+fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    use glidersim::sim::DensityChoice;
+    let out = PyDict::new(py);
+    let put = |name: &str, items: Vec<(&str, Bound<'_, PyAny>)>| -> PyResult<()> {
+        let d = PyDict::new(py);
+        for (k, v) in items {
+            d.set_item(k, v)?;
+        }
+        out.set_item(name, d)
+    };
+    macro_rules! v {
+        ($e:expr) => {
+            $e.into_bound_py_any(py)?
+        };
+    }
+    let f = app::FlyRequest::default();
+    let (atmosphere, density) = match f.density {
+        DensityChoice::FromFile => (None, None),
+        DensityChoice::Standard => (Some("standard"), None),
+        DensityChoice::Constant => (Some("constant"), None),
+        DensityChoice::Given(rho) => (None, Some(rho)),
+    };
+    put(
+        "fly",
+        vec![
+            ("energy", v!(f.energies.first().copied())),
+            ("integrator", v!(name_of(&INTEGRATORS, &f.integrator))),
+            ("dt", v!(f.dt)),
+            ("rtol", v!(f.rtol)),
+            ("atol", v!(f.atol)),
+            ("gust_seed", v!(f.gust_seed)),
+            ("atmosphere", v!(atmosphere)),
+            ("density", v!(density)),
+            ("stall", v!(f.stall)),
+            ("ground_effect", v!(f.ground_effect)),
+            ("ground_effect_model", v!(name_of(&GROUND_MODELS, &f.ground_model))),
+            ("gravity", v!(f.gravity)),
+            ("time_limit", v!(f.time_limit)),
+            ("initial_from_file", v!(f.initial_from_file)),
+            ("mcap", v!(f.mcap.as_ref().map(|p| p.display().to_string()))),
+            ("rrd", v!(f.rrd.as_ref().map(|p| p.display().to_string()))),
+            ("log_rate", v!(f.log_rate)),
+        ],
+    )?;
+    let rate = vec![("rate", v!(f.log_rate))];
+    put("write_logs", rate.clone())?;
+    put("Flight.samples", rate.clone())?;
+    put("Flight.write_logs", rate.clone())?;
+    put("Flight.write_mcap", rate.clone())?;
+    put("Flight.write_rrd", rate)?;
+    let m = app::ModesRequest::default().options;
+    put(
+        "modes",
+        vec![
+            ("gravity", v!(m.gravity)),
+            ("density", v!(m.density)),
+            ("cm0", v!(name_of(&CM0, &m.cm0))),
+        ],
+    )?;
+    let p = app::PolarRequest::default();
+    put(
+        "polar",
+        vec![
+            ("alpha", v!(p.alpha_deg)),
+            ("density", v!(p.density)),
+            ("stall", v!(p.stall)),
+            ("cl_max", v!(p.cl_max)),
+            ("fit_cl", v!(p.fit_cl)),
+            ("flight", v!(p.flight)),
+        ],
+    )?;
+    let c = app::CrosscheckRequest::default().options;
+    put(
+        "crosscheck",
+        vec![
+            ("trim", v!(name_of(&TRIMS, &c.trim))),
+            ("amplitude", v!(c.amplitude)),
+            (
+                "atmosphere",
+                v!(match c.density {
+                    DensityChoice::Standard => "standard",
+                    _ => "constant",
+                }),
+            ),
+            ("stall", v!(c.stall)),
+        ],
+    )?;
+    let s = app::SweepRequest::default().options;
+    put(
+        "sweep",
+        vec![
+            ("energy", v!(s.grid)),
+            ("tol", v!(s.tol)),
+            (
+                "margin",
+                match s.margin {
+                    glidersim::tools::Margin::Percent(p) => v!(format!("{p}%")),
+                    glidersim::tools::Margin::FtLbf(x) => v!(x),
+                },
+            ),
+            ("robust_percentile", v!(s.gust.as_ref().map(|g| g.percentile))),
+            ("robust_runs", v!(s.gust.as_ref().map_or(ROBUST_RUNS, |g| g.runs))),
+            ("seed", v!(s.gust.as_ref().map_or(ROBUST_SEED, |g| g.seed))),
+        ],
+    )?;
+    let mc = app::MontecarloRequest::default();
+    put(
+        "montecarlo",
+        vec![
+            ("runs", v!(mc.runs)),
+            ("seed", v!(mc.seed)),
+            ("energy", v!(mc.energy)),
+            ("threads", v!(mc.threads)),
+            ("rtol", v!(mc.rtol)),
+            ("bank_limit", v!(mc.bank_limit_deg)),
+        ],
+    )?;
+    let d = app::DesignRequest::default();
+    let t = d.steps.clone().unwrap_or_default();
+    put(
+        "design",
+        vec![
+            ("elements", v!(d.elements)),
+            ("steps", v!(d.steps.is_some())),
+            ("target_margin", v!(t.static_margin)),
+            ("target_cn_beta", v!(t.cn_beta)),
+            ("target_cl_beta", v!(t.cl_beta)),
+        ],
+    )?;
+    let o = app::OptimizeRequest::default();
+    let objective = match o.options.objective {
+        glidersim::tools::Objective::Range => "range",
+        glidersim::tools::Objective::Backoff { .. } => "backoff",
+        glidersim::tools::Objective::Gusts { .. } => "gusts",
+    };
+    put(
+        "optimize",
+        vec![
+            ("objective", v!(objective)),
+            ("backoff", v!(app::DEFAULT_BACKOFF)),
+            ("gust_runs", v!(app::DEFAULT_GUST_RUNS)),
+            ("percentile", v!(app::DEFAULT_GUST_PERCENTILE)),
+            ("population", v!(o.options.de.population)),
+            ("generations", v!(o.options.de.generations)),
+            ("seed", v!(o.options.de.seed)),
+            ("threads", v!(o.threads)),
+            ("margin_min", v!(o.options.stability.static_margin_min)),
+            ("margin_max", v!(o.options.stability.static_margin_max)),
+            ("spiral_doubling", v!(o.options.stability.spiral_doubling_min_s)),
+            ("cn_beta_min", v!(o.options.stability.cn_beta_min)),
+            ("allow_divergent", v!(!o.options.stability.convergent_modes)),
+            ("elements", v!(o.options.elements)),
+        ],
+    )?;
+    Ok(out)
 }
 
 #[pymodule]
@@ -1247,6 +1533,7 @@ fn _glidersim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
     m.add_function(wrap_pyfunction!(report, m)?)?;
     m.add_function(wrap_pyfunction!(write_logs, m)?)?;
+    m.add("defaults", defaults(m.py())?)?;
     m.add("G_STANDARD", glidersim::G_STANDARD)?;
     m.add("RERUN_AVAILABLE", glidersim::io::RERUN_AVAILABLE)?;
     m.add("STATE_NAMES", PyTuple::new(m.py(), STATE_NAMES)?)?;

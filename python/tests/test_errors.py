@@ -146,3 +146,34 @@ def test_flight_error_time_limit():
     with pytest.raises(glidersim.FlightError) as e:
         glidersim.fly(BASELINE, energy=8.0, time_limit=0.5)
     assert "time limit" in str(e.value) and e.value.reason
+
+
+def test_output_error_names_the_keyword(cli):
+    # Error::Output { role } names the output's keyword, as the CLI names its flag.
+    with pytest.raises(glidersim.WriteError) as e:
+        glidersim.fly(BASELINE, energy=8.0, mcap=BASELINE)
+    assert e.value.output == "mcap" and e.value.file == str(BASELINE)
+    assert str(e.value) == cli_error(cli, "fly", BASELINE, "-e", "8", "--mcap", BASELINE).replace("--mcap", "mcap", 1)
+
+
+def test_no_feasible_design(cli):
+    with pytest.raises(glidersim.NoFeasibleDesign) as e:
+        glidersim.optimize(BASELINE_DESIGN, population=4, generations=1, elements=6, cn_beta_min=1.0)
+    assert e.value.evaluations == 8 and e.value.blocked
+    assert str(e.value) == cli_error(cli, "optimize", BASELINE_DESIGN, "-p", "4", "-g", "1", "--elements", "6", "--cn-beta-min", "1")
+
+
+def test_parameter_errors_of_the_command_layer_name_the_keyword():
+    # Refused by the command layer's domain table, named by this function's keyword.
+    with pytest.raises(glidersim.ParameterError) as e:
+        glidersim.sweep(BASELINE, energy=(8.0, 9.0, 1.0), robust_percentile=10.0, robust_runs=0)
+    assert e.value.parameter == "robust_runs"
+    with pytest.raises(glidersim.ParameterError) as e:
+        glidersim.optimize(BASELINE_DESIGN, objective="gusts", gust_runs=0)
+    assert e.value.parameter == "gust_runs"
+    with pytest.raises(glidersim.ParameterError) as e:
+        glidersim.fly(BASELINE, log_rate=0.0, mcap="x.mcap")
+    assert e.value.parameter == "log_rate"
+    with pytest.raises(glidersim.ParameterError) as e:
+        glidersim.design(BASELINE_DESIGN, elements=0)
+    assert e.value.parameter == "elements"

@@ -24,6 +24,7 @@ def test_design_study_example(cli, tmp_path):
     for row, path in [(rows[0], BASELINE_DESIGN), (rows[1], tmp_path / "variant-design.json")]:
         expected = cli("sweep", path, "--energy", "1:20:0.5")[0]
         assert row["best_range_ft"] == expected["best"]["range_ft"]
-        assert row["robust_range_ft"] == expected["robust"]["range_ft"]
+        # The robust energy is optional (null when nothing flies clean).
+        assert row["robust_range_ft"] == (expected["robust"] or {}).get("range_ft")
     assert rows[0]["best_range_ft"] != rows[1]["best_range_ft"]
     assert "changes the best range by" in p.stdout

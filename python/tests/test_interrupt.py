@@ -74,8 +74,8 @@ def test_ctrl_c_during_montecarlo():
 
 
 def test_sigint_to_a_python_process_running_optimize(tmp_path):
-    # A real SIGINT, after the process has written a log: the library installs its own
-    # handlers when it first writes a file, and the bindings must hand Ctrl-C back to Python.
+    # A real SIGINT, after the process has written a log: the library installs no signal
+    # handler (that is the CLI binary's policy), so Ctrl-C stays Python's KeyboardInterrupt.
     script = tmp_path / "long_optimize.py"
     script.write_text(textwrap.dedent(f"""
         import sys, time, glidersim

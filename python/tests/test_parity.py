@@ -192,3 +192,11 @@ def test_rrd_log_is_written(cli, tmp_path):
     # rerun's encoding starts with its magic; the recording ids differ per run, the size barely.
     assert py_rrd[:4] == cli_rrd[:4] == b"RRF2"
     assert abs(len(py_rrd) - len(cli_rrd)) < 0.01 * len(cli_rrd)
+
+
+def test_sweep_without_a_clean_energy_has_no_robust_energy(cli):
+    # Every energy of the grid stalls: no robust energy (None), as the CLI's null.
+    sw = glidersim.sweep(BASELINE, energy=(16.0, 20.0, 1.0))
+    expected = cli("sweep", BASELINE, "--energy", "16:20:1")[0]
+    assert sw.to_dict() == expected
+    assert sw.robust is None and expected["robust"] is None

@@ -25,6 +25,9 @@ RERUN_AVAILABLE: bool
 """Whether this build writes rerun .rrd logs."""
 STATE_NAMES: Tuple[str, ...]
 """Names and units of the 13 columns of Flight.states."""
+defaults: Dict[str, Dict[str, Any]]
+"""Every function's keyword defaults (by function name, "Flight.samples" for a method), taken
+from the library's command layer (each request's Default): the signatures' defaults are these."""
 
 class Glider:
     """A glider read from a course file or a design file (see load)."""
@@ -171,7 +174,8 @@ class Sweep(_Result):
     points: List[Dict[str, Any]]
     best: Dict[str, Any]
     cliff: Optional[Dict[str, Any]]
-    robust: Dict[str, Any]
+    robust: Optional[Dict[str, Any]]
+    """The robust energy below the cliff; None when no energy of the grid flies clean."""
     gusty: Optional[Dict[str, Any]]
     warning: Optional[str]
     flights: int
@@ -276,7 +280,7 @@ def polar(
     flight: bool = True,
 ) -> Polar: ...
 def crosscheck(
-    glider: GliderLike, *, trim: str = "glide", amplitude: float = 1e-3, atmosphere: Optional[str] = None, stall: bool = False
+    glider: GliderLike, *, trim: str = "glide", amplitude: float = 1e-3, atmosphere: Optional[str] = "constant", stall: bool = False
 ) -> Crosscheck: ...
 def score(paths: Union[PathLike, Sequence[PathLike]]) -> List[ScoreEntry]: ...
 def sweep(

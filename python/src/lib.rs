@@ -1,11 +1,12 @@
 //! `glidersim._glidersim`: the Python face of the glidersim library (PyO3).
 //!
-//! Every function here is "build the library's options from keyword arguments (the CLI's
-//! defaults) -> call the library with the GIL released -> convert the result". Results are the
-//! library's own serde output, so `to_dict()` holds exactly the numbers of the CLI's `--json`.
-//! Where the work of a command lives only in the CLI (`src/bin/glidersim/main.rs`), the thin
-//! equivalent is in `commands.rs`, one function per command, to be replaced by the library's
-//! command layer when it lands.
+//! Every function here is "build the command's request of the library's command layer
+//! (`glidersim::app`) from keyword arguments -> run it with the GIL released -> convert the
+//! typed outcome". Results are the library's own serde output, so `to_dict()` holds exactly the
+//! numbers of the CLI's `--json`. The keyword defaults are the requests' `Default`s
+//! (`glidersim.defaults`, built below and compared with every signature by the tests);
+//! `commands.rs` holds only the Python spelling of the requests' choices and the input file of a
+//! glider argument.
 
 use std::path::PathBuf;
 use std::sync::{Arc, OnceLock};

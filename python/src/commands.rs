@@ -34,6 +34,8 @@ pub fn load(text: &str, path: &Path) -> Result<(Glider, Option<Design>)> {
 pub struct InputFile {
     pub path: PathBuf,
     temp_dir: Option<PathBuf>,
+    /// The glider's own file label (`<dict>`, `<design of ...>`), when `path` is a copy.
+    label: Option<PathBuf>,
 }
 
 impl Drop for InputFile {
@@ -55,6 +57,7 @@ impl InputFile {
             return Ok(InputFile {
                 path: file.clone(),
                 temp_dir: None,
+                label: None,
             });
         }
         static NEXT: AtomicU64 = AtomicU64::new(0);
@@ -81,7 +84,48 @@ impl InputFile {
         Ok(InputFile {
             path,
             temp_dir: Some(dir),
+            label: Some(file.clone()),
         })
+    }
+
+    /// The glider's label where an error names the temporary copy.
+    pub fn relabel_err(&self, e: glidersim::Error) -> glidersim::Error {
+        use glidersim::Error as E;
+        let Some(label) = &self.label else { return e };
+        let fix = |f: PathBuf| if f == self.path { label.clone() } else { f };
+        match e {
+            E::Io { file, source } => E::Io { file: fix(file), source },
+            E::Field { file, path, reason } => E::Field { file: fix(file), path, reason },
+            E::Flight { file, flight, source } => E::Flight {
+                file: fix(file),
+                flight,
+                source: Box::new(self.relabel_err(*source)),
+            },
+            E::Invalid(text) => E::Invalid(text.replace(
+                &self.path.display().to_string(),
+                &label.display().to_string(),
+            )),
+            e => e,
+        }
+    }
+
+    /// The glider's label where a result names the temporary copy (a `file` field).
+    pub fn relabel(&self, v: &mut Value) {
+        let Some(label) = &self.label else { return };
+        let temp = self.path.display().to_string();
+        match v {
+            Value::String(s) if *s == temp => *s = label.display().to_string(),
+            Value::Array(items) => items.iter_mut().for_each(|x| self.relabel(x)),
+            Value::Object(map) => map.values_mut().for_each(|x| self.relabel(x)),
+            _ => {}
+        }
+    }
+
+    /// A glider the command layer read from the copy, named by its own label again.
+    pub fn relabel_glider(&self, g: &mut Glider) {
+        if let Some(label) = &self.label {
+            g.file = label.clone();
+        }
     }
 }
 

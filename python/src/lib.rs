@@ -727,9 +727,20 @@ fn design_label(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The one result of a single-file command, or its error.
-fn only<T>(py: Python<'_>, results: Vec<(PathBuf, glidersim::Result<T>)>) -> PyResult<T> {
+fn only<T>(
+    py: Python<'_>,
+    input: &commands::InputFile,
+    results: Vec<(PathBuf, glidersim::Result<T>)>,
+) -> PyResult<T> {
     let (_, r) = results.into_iter().next().expect("one file, one result");
-    r.map_err(|e| to_py_err(py, e))
+    r.map_err(|e| to_py_err(py, input.relabel_err(e)))
+}
+
+/// A result's JSON, naming the glider by its own label where the command read a copy.
+fn result_value<T: serde::Serialize>(input: &commands::InputFile, value: &T) -> PyResult<Value> {
+    let mut v = to_value(value)?;
+    input.relabel(&mut v);
+    Ok(v)
 }
 
 const INTEGRATORS: [(&str, app::Integrator); 3] = [
@@ -848,8 +859,9 @@ fn fly(
         log_rate,
         ..Default::default()
     };
-    let outcome = detached(py, || app::fly(&request))?;
-    let glider = outcome.gliders.into_iter().next().expect("one file");
+    let outcome = detached(py, || app::fly(&request).map_err(|e| input.relabel_err(e)))?;
+    let mut glider = outcome.gliders.into_iter().next().expect("one file");
+    input.relabel_glider(&mut glider);
     let run = outcome.runs.into_iter().next().expect("one flight");
     Flight::new(Arc::new(glider), run.flight, run.summary)
 }
@@ -881,9 +893,11 @@ fn modes(
         },
         ..Default::default()
     };
-    let outcome = detached(py, || app::modes(&request))?;
-    let a = only(py, outcome.results)?;
-    Ok(Modes { data: to_value(&a)? })
+    let outcome = detached(py, || app::modes(&request).map_err(|e| input.relabel_err(e)))?;
+    let a = only(py, &input, outcome.results)?;
+    Ok(Modes {
+        data: result_value(&input, &a)?,
+    })
 }
 
 /// The static performance and stability table against angle of attack, as one element of
@@ -925,10 +939,10 @@ fn polar(
         flight,
         ..Default::default()
     };
-    let outcome = detached(py, || app::polar(&request))?;
-    let r = only(py, outcome.results)?;
+    let outcome = detached(py, || app::polar(&request).map_err(|e| input.relabel_err(e)))?;
+    let r = only(py, &input, outcome.results)?;
     Ok(Polar {
-        data: to_value(&r.report)?,
+        data: result_value(&input, &r.report)?,
         // A failed flight leaves the range out, as the CLI prints the table without it.
         simulated_range: r.range_ft.and_then(|r| r.ok()),
     })
@@ -976,9 +990,9 @@ fn crosscheck(
         },
         ..Default::default()
     };
-    let outcome = detached(py, || app::crosscheck(&request))?;
+    let outcome = detached(py, || app::crosscheck(&request).map_err(|e| input.relabel_err(e)))?;
     Ok(Crosscheck {
-        data: to_value(&outcome.crosscheck)?,
+        data: result_value(&input, &outcome.crosscheck)?,
     })
 }
 
@@ -1055,10 +1069,10 @@ fn sweep(
         },
         ..Default::default()
     };
-    let outcome = detached(py, || app::sweep(&request))?;
-    let sw = only(py, outcome.results)?;
+    let outcome = detached(py, || app::sweep(&request).map_err(|e| input.relabel_err(e)))?;
+    let sw = only(py, &input, outcome.results)?;
     Ok(Sweep {
-        data: to_value(&sw)?,
+        data: result_value(&input, &sw)?,
     })
 }
 
@@ -1110,11 +1124,11 @@ fn montecarlo(
     // Refused before any flight, on the calling thread.
     request.validate().map_err(|e| to_py_err(py, e))?;
     let outcome = interrupt::run(py, progress.as_ref(), runs as u64, |tick| {
-        app::montecarlo(&request, &|_| tick())
+        app::montecarlo(&request, &|_| tick()).map_err(|e| input.relabel_err(e))
     })?;
-    let mc = only(py, outcome.results)?;
+    let mc = only(py, &input, outcome.results)?;
     Ok(MonteCarlo {
-        data: to_value(&mc)?,
+        data: result_value(&input, &mc)?,
     })
 }
 
@@ -1173,8 +1187,8 @@ fn design(
         }),
         ..Default::default()
     };
-    let outcome = detached(py, || app::design(&request))?;
-    let data = to_value(&outcome.report)?;
+    let outcome = detached(py, || app::design(&request).map_err(|e| input.relabel_err(e)))?;
+    let data = result_value(&input, &outcome.report)?;
     let glider_ = glider_from_json(py, &outcome.report.course_json, &format!("<design of {label}>"))?;
     let steps_design = match &outcome.steps {
         Some(s) => Some(glider_from_json(
@@ -1294,9 +1308,11 @@ fn optimize(
     };
     request.validate().map_err(|e| to_py_err(py, e))?;
     let total = request.candidates() as u64;
-    let outcome = interrupt::run(py, progress.as_ref(), total, |tick| app::optimize(&request, tick))?;
+    let outcome = interrupt::run(py, progress.as_ref(), total, |tick| {
+        app::optimize(&request, tick).map_err(|e| input.relabel_err(e))
+    })?;
     let r = &outcome.report;
-    let data = to_value(r)?;
+    let data = result_value(&input, r)?;
     let label = format!("<optimum of {label}>");
     let design_ = glider_from_json(py, &r.design_json, &label)?;
     let glider_ = glider_from_json(py, &r.course_json, &label)?;

@@ -200,3 +200,16 @@ def test_sweep_without_a_clean_energy_has_no_robust_energy(cli):
     expected = cli("sweep", BASELINE, "--energy", "16:20:1")[0]
     assert sw.to_dict() == expected
     assert sw.robust is None and expected["robust"] is None
+
+
+def test_a_dict_glider_is_named_as_loaded(cli):
+    # The command layer reads files: a dict is flown from a temporary copy, which no result
+    # or error names.
+    g = glidersim.load(glidersim.load(BASELINE).to_dict())
+    m = glidersim.modes(g).to_dict()
+    expected = cli("modes", BASELINE)[0]
+    assert m["file"] == "<dict>"
+    assert {k: v for k, v in m.items() if k != "file"} == {k: v for k, v in expected.items() if k != "file"}
+    with pytest.raises(glidersim.FlightError) as e:
+        glidersim.fly(g, energy=8.0, time_limit=0.5)
+    assert "glidersim-py-" not in str(e.value)

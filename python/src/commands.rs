@@ -27,10 +27,10 @@ pub fn load(text: &str, path: &Path) -> Result<(Glider, Option<Design>)> {
 }
 
 /// The input file of a glider argument for a request of the command layer (which reads
-/// files): the file it was loaded from when that still holds the same document, else the
-/// document written to a temporary file (a dict, a derived course file, an optimum, or a
-/// file changed since), named by the glider's label so that a name taken from the file stem
-/// stays the same. The temporary folder is removed when this is dropped.
+/// files): the file it was loaded from while it is unchanged (same size and modification
+/// time), else the document written to a temporary file (a dict, a derived course file, an
+/// optimum, or a file changed since), named by the glider's label so that a name taken from
+/// the file stem stays the same. The temporary folder is removed when this is dropped.
 pub struct InputFile {
     pub path: PathBuf,
     temp_dir: Option<PathBuf>,
@@ -49,10 +49,7 @@ impl Drop for InputFile {
 impl InputFile {
     pub fn of(g: &crate::Glider) -> PyResult<InputFile> {
         let file = &g.glider.file;
-        let unchanged = std::fs::read_to_string(file)
-            .ok()
-            .and_then(|t| serde_json::from_str::<Value>(&t).ok())
-            .is_some_and(|doc| doc == g.source);
+        let unchanged = g.stamp.is_some() && g.stamp == stamp(file);
         if unchanged {
             return Ok(InputFile {
                 path: file.clone(),
@@ -127,6 +124,14 @@ impl InputFile {
             g.file = label.clone();
         }
     }
+}
+
+/// A file's size and modification time.
+pub type Stamp = (u64, std::time::SystemTime);
+
+pub fn stamp(path: &Path) -> Option<Stamp> {
+    let m = std::fs::metadata(path).ok()?;
+    Some((m.len(), m.modified().ok()?))
 }
 
 /// `atmosphere` with `density`: a given density is a constant-density model.

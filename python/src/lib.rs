@@ -51,6 +51,9 @@ pub struct Glider {
     pub(crate) design: Option<Arc<glidersim::design::Design>>,
     /// The source document as read (course or design layout), for `to_dict()`.
     pub(crate) source: Value,
+    /// Size and modification time of the file when it was read (None: not read from a file),
+    /// so that a request can name the file while it is unchanged.
+    pub(crate) stamp: Option<commands::Stamp>,
 }
 
 #[pymethods]
@@ -144,11 +147,13 @@ pub(crate) fn glider_arg(py: Python<'_>, obj: &Bound<'_, PyAny>) -> PyResult<Py<
 
 /// Read a path (str or os.PathLike) or a dict into a [`Glider`].
 fn load_glider(py: Python<'_>, source: &Bound<'_, PyAny>) -> PyResult<Glider> {
-    let (text, path) = if source.cast::<PyDict>().is_ok() {
+    let (text, path, stamp) = if source.cast::<PyDict>().is_ok() {
         let json = py.import("json")?;
         let text: String = json.call_method1("dumps", (source,))?.extract()?;
-        (text, PathBuf::from("<dict>"))
+        (text, PathBuf::from("<dict>"), None)
     } else if let Ok(path) = source.extract::<PathBuf>() {
+        // Before the read: a change after it then shows as a different stamp.
+        let stamp = commands::stamp(&path);
         let text = std::fs::read_to_string(&path).map_err(|e| {
             to_py_err(
                 py,
@@ -158,7 +163,7 @@ fn load_glider(py: Python<'_>, source: &Bound<'_, PyAny>) -> PyResult<Glider> {
                 },
             )
         })?;
-        (text, path)
+        (text, path, stamp)
     } else {
         return Err(PyTypeError::new_err(format!(
             "a glider is a glidersim.Glider, a path (str or os.PathLike) or a dict, not {}",
@@ -179,6 +184,7 @@ fn load_glider(py: Python<'_>, source: &Bound<'_, PyAny>) -> PyResult<Glider> {
         glider: Arc::new(glider.0),
         design: glider.1.map(Arc::new),
         source,
+        stamp,
     })
 }
 
@@ -1144,6 +1150,7 @@ fn glider_from_json(py: Python<'_>, doc: &Value, label: &str) -> PyResult<Py<Gli
             glider: Arc::new(glider),
             design: design.map(Arc::new),
             source: doc.clone(),
+            stamp: None,
         },
     )
 }

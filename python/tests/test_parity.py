@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import io
 import struct
 
@@ -213,3 +214,16 @@ def test_a_dict_glider_is_named_as_loaded(cli):
     with pytest.raises(glidersim.FlightError) as e:
         glidersim.fly(g, energy=8.0, time_limit=0.5)
     assert "glidersim-py-" not in str(e.value)
+
+
+def test_a_glider_flies_as_loaded_after_its_file_changes(tmp_path):
+    path = tmp_path / "mine.json"
+    path.write_text(BASELINE.read_text())
+    g = glidersim.load(path)
+    before = glidersim.fly(g, energy=8.0).to_dict()
+    doc = g.to_dict()
+    doc["aircraft"]["weight[lbf]"] *= 1.5
+    path.write_text(json.dumps(doc))
+    # The Glider is the document as read; the changed file is a new glider.
+    assert glidersim.fly(g, energy=8.0).to_dict() == before
+    assert glidersim.fly(path, energy=8.0).range_ft != before["range_ft"]

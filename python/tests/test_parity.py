@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import io
 import struct
 
@@ -192,3 +193,37 @@ def test_rrd_log_is_written(cli, tmp_path):
     # rerun's encoding starts with its magic; the recording ids differ per run, the size barely.
     assert py_rrd[:4] == cli_rrd[:4] == b"RRF2"
     assert abs(len(py_rrd) - len(cli_rrd)) < 0.01 * len(cli_rrd)
+
+
+def test_sweep_without_a_clean_energy_has_no_robust_energy(cli):
+    # Every energy of the grid stalls: no robust energy (None), as the CLI's null.
+    sw = glidersim.sweep(BASELINE, energy=(16.0, 20.0, 1.0))
+    expected = cli("sweep", BASELINE, "--energy", "16:20:1")[0]
+    assert sw.to_dict() == expected
+    assert sw.robust is None and expected["robust"] is None
+
+
+def test_a_dict_glider_is_named_as_loaded(cli):
+    # The command layer reads files: a dict is flown from a temporary copy, which no result
+    # or error names.
+    g = glidersim.load(glidersim.load(BASELINE).to_dict())
+    m = glidersim.modes(g).to_dict()
+    expected = cli("modes", BASELINE)[0]
+    assert m["file"] == "<dict>"
+    assert {k: v for k, v in m.items() if k != "file"} == {k: v for k, v in expected.items() if k != "file"}
+    with pytest.raises(glidersim.FlightError) as e:
+        glidersim.fly(g, energy=8.0, time_limit=0.5)
+    assert "glidersim-py-" not in str(e.value)
+
+
+def test_a_glider_flies_as_loaded_after_its_file_changes(tmp_path):
+    path = tmp_path / "mine.json"
+    path.write_text(BASELINE.read_text())
+    g = glidersim.load(path)
+    before = glidersim.fly(g, energy=8.0).to_dict()
+    doc = g.to_dict()
+    doc["aircraft"]["weight[lbf]"] *= 1.5
+    path.write_text(json.dumps(doc))
+    # The Glider is the document as read; the changed file is a new glider.
+    assert glidersim.fly(g, energy=8.0).to_dict() == before
+    assert glidersim.fly(path, energy=8.0).range_ft != before["range_ft"]

@@ -1192,6 +1192,8 @@ fn design(
             cl_beta: target_cl_beta,
             ..Default::default()
         }),
+        // The result does not carry the model-choice spread yet: skip its derivations.
+        spread: false,
         ..Default::default()
     };
     let outcome = detached(py, || app::design(&request).map_err(|e| input.relabel_err(e)))?;

@@ -311,3 +311,36 @@ fn hostile_files_and_streams_end_cleanly() {
         );
     }
 }
+
+/// Two inputs with the same file stem (`a/good.json b/good.json`) are told apart by their
+/// paths in tables, legends, file names and the gliders' names.
+#[test]
+fn inputs_with_one_stem_are_labelled_by_path() {
+    let dir = common::temp_dir("same-stem");
+    for sub in ["a", "b"] {
+        std::fs::create_dir_all(dir.join(sub)).unwrap();
+        std::fs::copy(
+            common::repo().join("scenarios/baseline.json"),
+            dir.join(sub).join("good.json"),
+        )
+        .unwrap();
+    }
+    let args: Vec<String> = ["fly", "a/good.json", "b/good.json", "-e", "8", "--no-ground-effect", "--csv", "t.csv"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let o = run(&dir, &args);
+    assert_eq!(o.code, Some(0), "{}", o.stderr);
+    assert!(o.stdout.contains("a/good @ 8 ft-lbf") && o.stdout.contains("b/good @ 8 ft-lbf"), "{}", o.stdout);
+    assert!(dir.join("t_a_good_8ftlbf.csv").exists() && dir.join("t_b_good_8ftlbf.csv").exists());
+    let args: Vec<String> = ["sweep", "a/good.json", "b/good.json", "--energy", "4:8:4", "--json"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let o = run(&dir, &args);
+    assert_eq!(o.code, Some(0), "{}", o.stderr);
+    let v: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    let names: Vec<&str> = v.as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["a/good", "b/good"]);
+    std::fs::remove_dir_all(&dir).ok();
+}

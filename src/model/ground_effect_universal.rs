@@ -83,7 +83,7 @@ impl Grid {
         sqrt_taper: Axis {
             lo: 0.0,
             hi: 1.0,
-            count: 9,
+            count: 17,
         },
         elements: TABLE_ELEMENTS,
     };

@@ -86,6 +86,7 @@ pub fn output_keyword(role: OutputRole) -> &'static str {
         OutputRole::PlacedDesign => "design_output",
         OutputRole::History => "history",
         OutputRole::ManPage => "man",
+        OutputRole::MachUpXFolder => "export_machupx",
     }
 }
 
@@ -178,7 +179,10 @@ pub fn to_py_err(py: Python<'_>, e: Error) -> PyErr {
                 ],
             ),
         },
-        Error::Diverged { .. } | Error::TimeLimit { .. } | Error::Integrator(_) => raise(
+        Error::Diverged { .. }
+        | Error::TimeLimit { .. }
+        | Error::Integrator(_)
+        | Error::AllFlightsFailed { .. } => raise(
             py,
             "FlightError",
             message.clone(),

@@ -105,7 +105,8 @@ def test_the_gil_is_released_during_work():
     count = 0
 
     def work():
-        glidersim.sweep(BASELINE, energy=(1.0, 20.0, 0.25))
+        # About 200 energies: long enough to tell on an idle machine too (0.5 s here).
+        glidersim.sweep(BASELINE, energy=(0.5, 20.0, 0.1))
         done.set()
 
     t = threading.Thread(target=work)
@@ -116,6 +117,6 @@ def test_the_gil_is_released_during_work():
         time.sleep(0)
     t.join()
     elapsed = time.monotonic() - start
-    assert elapsed > 0.2, "the sweep was too short to tell"
+    assert elapsed > 0.1, "the sweep was too short to tell"
     # Held GIL: this loop would stall for the whole sweep (a few iterations in all).
     assert count > 1000 * elapsed

@@ -1024,8 +1024,8 @@ fn score(py: Python<'_>, paths: &Bound<'_, PyAny>) -> PyResult<Vec<ScoreEntry>> 
 
 /// Gust flights per energy and seed of the sweep's gusty criterion by default: the CLI's
 /// `--robust-runs` and `--seed` (the command layer's SweepRequest has no default criterion).
-const ROBUST_RUNS: usize = 200;
-const ROBUST_SEED: u64 = 1;
+const ROBUST_RUNS: usize = glidersim::app::DEFAULT_ROBUST_RUNS;
+const ROBUST_SEED: u64 = glidersim::app::DEFAULT_ROBUST_SEED;
 
 /// Range against launch energy, and the energy of the longest range, as one element of
 /// `glidersim sweep FILE --json`. `robust` is None when no energy of the grid flies clean.

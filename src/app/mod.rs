@@ -35,7 +35,7 @@ pub use outputs::{check_outputs, run_labels, Written};
 pub use polar::{polar, PolarOutcome, PolarRequest, PolarResult};
 pub use report::{report, ReportOutcome, ReportRequest};
 pub use score::{score, ScoreRequest};
-pub use sweep::{sweep, SweepOutcome, SweepRequest};
+pub use sweep::{sweep, SweepOutcome, SweepRequest, DEFAULT_ROBUST_RUNS, DEFAULT_ROBUST_SEED};
 
 /// A pool of `threads` workers (`None`: one per core) for a command's parallel flights.
 pub(crate) fn thread_pool(threads: Option<usize>) -> crate::Result<rayon::ThreadPool> {

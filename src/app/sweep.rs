@@ -7,6 +7,11 @@ use crate::error::{Error, OutputRole, Result};
 use crate::sim::FlightOptions;
 use crate::tools::{self, Sweep, SweepOptions};
 
+/// Monte Carlo flights per energy of the gusty (percentile) criterion, by default.
+pub const DEFAULT_ROBUST_RUNS: usize = 200;
+/// Seed of the gusty criterion's gust fields, by default.
+pub const DEFAULT_ROBUST_SEED: u64 = 1;
+
 /// What `sweep` is asked to do; set `files`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SweepRequest {

@@ -7,6 +7,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use glidersim::app::{
     DesignRequest, MontecarloRequest, DEFAULT_BACKOFF, DEFAULT_GUST_PERCENTILE, DEFAULT_GUST_RUNS,
+    DEFAULT_ROBUST_RUNS, DEFAULT_ROBUST_SEED,
 };
 use glidersim::design::StepTargets;
 use glidersim::sim::DEFAULT_LOG_RATE;
@@ -152,10 +153,10 @@ pub enum Command {
         robust_percentile: Option<f64>,
         /// Monte Carlo flights per energy of the percentile search (the same seeds at every
         /// energy).
-        #[arg(long, default_value_t = 200, requires = "robust_percentile")]
+        #[arg(long, default_value_t = DEFAULT_ROBUST_RUNS, requires = "robust_percentile")]
         robust_runs: usize,
         /// Seed of the percentile search's gust fields.
-        #[arg(long, default_value_t = 1, requires = "robust_percentile")]
+        #[arg(long, default_value_t = DEFAULT_ROBUST_SEED, requires = "robust_percentile")]
         seed: u64,
         /// Write an SVG of range and flight time against energy (one file only).
         #[arg(short = 'o', long)]

@@ -9,8 +9,8 @@
 use glidersim::model::ground_effect_universal::{Grid, UniversalTable};
 
 fn main() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("src/model/ground_effect_ratios.bin");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/model/ground_effect_ratios.bin");
     let grid = Grid::SHIPPED;
     let start = std::time::Instant::now();
     let table = UniversalTable::generate(grid).unwrap_or_else(|e| panic!("{e}"));

@@ -109,29 +109,53 @@ pub fn domain(parameter: Parameter) -> Domain {
     match parameter {
         P::LaunchEnergy => Domain::positive(20.0, "the competition's 20 ft-lbf launch rule"),
         P::EnergyGrid => Domain::positive(20.0, "the competition's 20 ft-lbf launch rule"),
-        P::SweepTolerance => Domain::closed(1e-6, 1.0, "finer than 1e-6 ft-lbf is below the flight's own precision"),
-        P::Gravity => Domain::closed(1.0, 100.0, "from the Moon (5.3 ft/s^2) to Jupiter (81) and a margin"),
+        P::SweepTolerance => Domain::closed(
+            1e-6,
+            1.0,
+            "finer than 1e-6 ft-lbf is below the flight's own precision",
+        ),
+        P::Gravity => Domain::closed(
+            1.0,
+            100.0,
+            "from the Moon (5.3 ft/s^2) to Jupiter (81) and a margin",
+        ),
         P::Density => Domain::closed(
             DENSITY_RANGE.0,
             DENSITY_RANGE.1,
             "any atmosphere a glider flies in: 65,000 ft to 1.7 times sea level [slug/ft^3]",
         ),
-        P::TimeStep => Domain::positive(1.0, "an RK4 step above 1 s cannot resolve the short period"),
+        P::TimeStep => {
+            Domain::positive(1.0, "an RK4 step above 1 s cannot resolve the short period")
+        }
         P::RelativeTolerance | P::AbsoluteTolerance => Domain::closed(
             1e-14,
             1e-3,
             "below 1e-14 is below double precision; above 1e-3 the range is not meaningful",
         ),
-        P::TimeLimit => Domain::positive(86_400.0, "one day of flight; a glide from 50 ft lasts minutes"),
+        P::TimeLimit => Domain::positive(
+            86_400.0,
+            "one day of flight; a glide from 50 ft lasts minutes",
+        ),
         P::LogRate => Domain::positive(1000.0, "1000 Hz resolves every mode of the glider"),
         P::AlphaGrid => Domain::closed(-90.0, 90.0, "angles of attack of the course model"),
         P::ClMax => Domain::positive(5.0, "no section or aircraft exceeds CL = 5"),
         P::FitClRange => Domain::closed(-5.0, 5.0, "lift coefficients of the course model"),
-        P::Runs => Domain::closed(1.0, MAX_RUNS as f64, "100,000 gusty flights take minutes on 2 cores"),
+        P::Runs => Domain::closed(
+            1.0,
+            MAX_RUNS as f64,
+            "100,000 gusty flights take minutes on 2 cores",
+        ),
         P::Threads => Domain::closed(1.0, 1024.0, "at most 8 per core"),
-        P::EnergyMargin => Domain::closed(0.0, 20.0, "below the 20 ft-lbf rule (or a percentage below 100)"),
+        P::EnergyMargin => Domain::closed(
+            0.0,
+            20.0,
+            "below the 20 ft-lbf rule (or a percentage below 100)",
+        ),
         P::Percentile | P::ObjectivePercentile => Domain::closed(0.0, 100.0, "a percentile"),
-        P::Amplitude => Domain::positive(0.05, "a linear model holds for small perturbations (rad, or relative speed)"),
+        P::Amplitude => Domain::positive(
+            0.05,
+            "a linear model holds for small perturbations (rad, or relative speed)",
+        ),
         P::RrdLog => Domain::closed(0.0, 0.0, "not a number"),
         P::StaticMarginMin | P::StaticMarginMax => Domain::closed(
             -1.0,
@@ -152,8 +176,16 @@ pub fn domain(parameter: Parameter) -> Domain {
             MAX_EVALUATIONS as f64,
             "population x (generations + 1): 50,000 candidates take about half an hour on 2 cores",
         ),
-        P::Backoff => Domain::closed(0.0, 19.0, "an energy below the 20 ft-lbf rule [ft-lbf]; 0 is the best energy"),
-        P::GustRuns => Domain::closed(1.0, MAX_GUST_RUNS as f64, "gust flights per candidate or energy"),
+        P::Backoff => Domain::closed(
+            0.0,
+            19.0,
+            "an energy below the 20 ft-lbf rule [ft-lbf]; 0 is the best energy",
+        ),
+        P::GustRuns => Domain::closed(
+            1.0,
+            MAX_GUST_RUNS as f64,
+            "gust flights per candidate or energy",
+        ),
         P::Elements => Domain::closed(
             1.0,
             MAX_ELEMENTS_PER_SEMISPAN as f64,
@@ -220,7 +252,9 @@ mod tests {
     #[test]
     fn open_and_closed_ends() {
         let e = domain(Parameter::LaunchEnergy);
-        assert!(!e.contains(0.0) && e.contains(1e-12) && e.contains(20.0) && !e.contains(20.000001));
+        assert!(
+            !e.contains(0.0) && e.contains(1e-12) && e.contains(20.0) && !e.contains(20.000001)
+        );
         assert!(!e.contains(f64::NAN) && !e.contains(f64::INFINITY));
         let p = domain(Parameter::Percentile);
         assert!(p.contains(0.0) && p.contains(100.0) && !p.contains(100.5));
@@ -230,7 +264,12 @@ mod tests {
     fn errors_name_value_and_range() {
         let e = check(Parameter::Percentile, 150.0).unwrap_err().to_string();
         assert!(e.contains("150") && e.contains("[0, 100]"), "{e}");
-        let e = check_count(Parameter::Runs, usize::MAX).unwrap_err().to_string();
-        assert!(e.contains("18446744073709551615") && e.contains("100000"), "{e}");
+        let e = check_count(Parameter::Runs, usize::MAX)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("18446744073709551615") && e.contains("100000"),
+            "{e}"
+        );
     }
 }

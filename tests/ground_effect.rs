@@ -225,7 +225,9 @@ fn universal_table_matches_direct_solutions_off_its_nodes_and_converges() {
             max_difference(&fine.node_ratios(ar, taper).unwrap(), &direct),
             max_difference(&coarse.node_ratios(ar, taper).unwrap(), &direct),
         );
-        eprintln!("aspect ratio {ar}, taper {taper}: node ratios within {f:.2e} (half grid {c:.2e})");
+        eprintln!(
+            "aspect ratio {ar}, taper {taper}: node ratios within {f:.2e} (half grid {c:.2e})"
+        );
         (worst_fine, worst_coarse) = (worst_fine.max(f), worst_coarse.max(c));
         let (t, d) = (
             GroundEffectTable::for_wing(ar, taper).unwrap(),
@@ -246,7 +248,10 @@ fn universal_table_matches_direct_solutions_off_its_nodes_and_converges() {
         }
     }
     assert!(worst_fine < 3e-4, "{worst_fine:e}");
-    assert!(worst_coarse > 4.0 * worst_fine, "{worst_coarse:e} vs {worst_fine:e}");
+    assert!(
+        worst_coarse > 4.0 * worst_fine,
+        "{worst_coarse:e} vs {worst_fine:e}"
+    );
 }
 
 /// Outside the grid (aspect ratio below 3 or above 60, taper above 1) a wing's table is the
@@ -254,7 +259,10 @@ fn universal_table_matches_direct_solutions_off_its_nodes_and_converges() {
 #[test]
 fn wings_outside_the_universal_grid_are_solved_directly() {
     for (ar, taper) in [(2.5, 0.5), (75.0, 0.5), (12.0, 1.2)] {
-        assert!(UniversalTable::shipped().unwrap().node_ratios(ar, taper).is_none());
+        assert!(UniversalTable::shipped()
+            .unwrap()
+            .node_ratios(ar, taper)
+            .is_none());
         assert_eq!(
             GroundEffectTable::for_wing(ar, taper).unwrap(),
             GroundEffectTable::direct(ar, taper).unwrap()

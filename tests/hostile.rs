@@ -98,16 +98,29 @@ fn run(dir: &Path, args: &[String]) -> Outcome {
 fn base(sub: &str, repo: &Path) -> (Vec<String>, Vec<(&'static str, &'static str)>) {
     let s = |p: &str| repo.join("scenarios").join(p).display().to_string();
     match sub {
-        "fly" => (vec![s("baseline.json")], vec![("--energy", "8"), ("--no-ground-effect", "")]),
+        "fly" => (
+            vec![s("baseline.json")],
+            vec![("--energy", "8"), ("--no-ground-effect", "")],
+        ),
         "modes" => (vec![s("baseline.json")], vec![]),
-        "polar" => (vec![s("baseline.json")], vec![("--no-flight", ""), ("--alpha", "-4:8:4")]),
+        "polar" => (
+            vec![s("baseline.json")],
+            vec![("--no-flight", ""), ("--alpha", "-4:8:4")],
+        ),
         "crosscheck" => (vec![s("baseline.json")], vec![]),
-        "sweep" => (vec![s("baseline.json")], vec![("--energy", "4:12:4"), ("--tol", "0.05")]),
+        "sweep" => (
+            vec![s("baseline.json")],
+            vec![("--energy", "4:12:4"), ("--tol", "0.05")],
+        ),
         "montecarlo" => (vec![s("baseline-10ftlbf.json")], vec![("--runs", "3")]),
         "design" => (vec![s("baseline-design.json")], vec![("--elements", "6")]),
         "optimize" => (
             vec![s("baseline-design.json")],
-            vec![("--population", "4"), ("--generations", "1"), ("--elements", "4")],
+            vec![
+                ("--population", "4"),
+                ("--generations", "1"),
+                ("--elements", "4"),
+            ],
         ),
         _ => (Vec::new(), Vec::new()),
     }
@@ -117,10 +130,14 @@ fn base(sub: &str, repo: &Path) -> (Vec<String>, Vec<(&'static str, &'static str
 fn needs(sub: &str, flag: &str) -> Vec<(&'static str, &'static str)> {
     match (sub, flag) {
         ("design", f) if f.starts_with("--target") => vec![("--steps", "")],
-        ("sweep", "--robust-runs" | "--seed") => vec![("--robust-percentile", "10"), ("--energy", "8:12:4")],
+        ("sweep", "--robust-runs" | "--seed") => {
+            vec![("--robust-percentile", "10"), ("--energy", "8:12:4")]
+        }
         ("sweep", "--robust-percentile") => vec![("--robust-runs", "2"), ("--energy", "8:12:4")],
         ("optimize", "--backoff") => vec![("--objective", "backoff")],
-        ("optimize", "--gust-runs" | "--percentile") => vec![("--objective", "gusts"), ("--gust-runs", "2")],
+        ("optimize", "--gust-runs" | "--percentile") => {
+            vec![("--objective", "gusts"), ("--gust-runs", "2")]
+        }
         _ => Vec::new(),
     }
 }
@@ -217,7 +234,10 @@ fn run_all(dir: &Path, cases: Vec<(String, Vec<String>)>) -> Vec<String> {
                 })
             })
             .collect();
-        workers.into_iter().flat_map(|w| w.join().unwrap()).collect()
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().unwrap())
+            .collect()
     })
 }
 
@@ -227,11 +247,28 @@ fn every_numeric_option_refuses_hostile_values_by_name() {
     let dir = common::temp_dir("hostile-flags");
     let all = cases(&repo);
     // Every subcommand with inputs has numeric options, so the walk found them.
-    for sub in ["fly", "modes", "polar", "crosscheck", "sweep", "montecarlo", "design", "optimize"] {
-        assert!(all.iter().any(|(s, _, _)| s == sub), "no numeric option found for {sub}");
+    for sub in [
+        "fly",
+        "modes",
+        "polar",
+        "crosscheck",
+        "sweep",
+        "montecarlo",
+        "design",
+        "optimize",
+    ] {
+        assert!(
+            all.iter().any(|(s, _, _)| s == sub),
+            "no numeric option found for {sub}"
+        );
     }
     let n = all.len();
-    let failures = run_all(&dir, all.into_iter().map(|(_, flag, args)| (flag, args)).collect());
+    let failures = run_all(
+        &dir,
+        all.into_iter()
+            .map(|(_, flag, args)| (flag, args))
+            .collect(),
+    );
     assert!(
         failures.is_empty(),
         "{} of {n} hostile runs failed:\n{}",
@@ -242,7 +279,8 @@ fn every_numeric_option_refuses_hostile_values_by_name() {
 
 /// A design file edited by `edit`, written into `dir`.
 fn design_variant(dir: &Path, name: &str, edit: impl Fn(&mut serde_json::Value)) -> PathBuf {
-    let text = std::fs::read_to_string(common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let text =
+        std::fs::read_to_string(common::repo().join("scenarios/baseline-design.json")).unwrap();
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
     edit(&mut v);
     let p = dir.join(format!("{name}.json"));
@@ -268,16 +306,52 @@ fn hostile_files_and_streams_end_cleanly() {
     let field = dir.join("field");
     std::fs::create_dir_all(&field).unwrap();
     std::fs::copy(repo.join("scenarios/baseline.json"), field.join("a.json")).unwrap();
-    Command::new("mkfifo").arg(field.join("b.json")).status().unwrap();
-    cases.push(("b.json".into(), vec!["score".into(), field.display().to_string(), "--json".into()]));
+    Command::new("mkfifo")
+        .arg(field.join("b.json"))
+        .status()
+        .unwrap();
+    cases.push((
+        "b.json".into(),
+        vec!["score".into(), field.display().to_string(), "--json".into()],
+    ));
     // Negative values parse and are refused by their flag.
-    cases.push(("--dt".into(), vec!["fly".into(), baseline.clone(), "--integrator".into(), "rk4".into(), "--dt".into(), "-0.01".into()]));
+    cases.push((
+        "--dt".into(),
+        vec![
+            "fly".into(),
+            baseline.clone(),
+            "--integrator".into(),
+            "rk4".into(),
+            "--dt".into(),
+            "-0.01".into(),
+        ],
+    ));
     // Absurd geometry is refused by its field before any solver runs.
     for (name, path, key, value) in [
-        ("span", "/surfaces/0/sections/0", "span[ft]", serde_json::json!(1e30)),
-        ("dihedral", "/surfaces/0/sections/0", "dihedral[deg]", serde_json::json!(180.0)),
-        ("chord", "/surfaces/1/sections/0", "root_chord[ft]", serde_json::json!(-0.5)),
-        ("twist", "/surfaces/0/sections/0", "tip_twist[deg]", serde_json::json!(90.0)),
+        (
+            "span",
+            "/surfaces/0/sections/0",
+            "span[ft]",
+            serde_json::json!(1e30),
+        ),
+        (
+            "dihedral",
+            "/surfaces/0/sections/0",
+            "dihedral[deg]",
+            serde_json::json!(180.0),
+        ),
+        (
+            "chord",
+            "/surfaces/1/sections/0",
+            "root_chord[ft]",
+            serde_json::json!(-0.5),
+        ),
+        (
+            "twist",
+            "/surfaces/0/sections/0",
+            "tip_twist[deg]",
+            serde_json::json!(90.0),
+        ),
     ] {
         let p = design_variant(&dir, name, |v| {
             v.pointer_mut(path).unwrap()[key] = value.clone();
@@ -295,7 +369,10 @@ fn hostile_files_and_streams_end_cleanly() {
         vec!["--version"],
         vec!["--help"],
     ] {
-        let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
         let out = Command::new(env!("CARGO_BIN_EXE_glidersim"))
             .args(&args)
             .stdout(full)
@@ -325,22 +402,47 @@ fn inputs_with_one_stem_are_labelled_by_path() {
         )
         .unwrap();
     }
-    let args: Vec<String> = ["fly", "a/good.json", "b/good.json", "-e", "8", "--no-ground-effect", "--csv", "t.csv"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let args: Vec<String> = [
+        "fly",
+        "a/good.json",
+        "b/good.json",
+        "-e",
+        "8",
+        "--no-ground-effect",
+        "--csv",
+        "t.csv",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     let o = run(&dir, &args);
     assert_eq!(o.code, Some(0), "{}", o.stderr);
-    assert!(o.stdout.contains("a/good @ 8 ft-lbf") && o.stdout.contains("b/good @ 8 ft-lbf"), "{}", o.stdout);
+    assert!(
+        o.stdout.contains("a/good @ 8 ft-lbf") && o.stdout.contains("b/good @ 8 ft-lbf"),
+        "{}",
+        o.stdout
+    );
     assert!(dir.join("t_a_good_8ftlbf.csv").exists() && dir.join("t_b_good_8ftlbf.csv").exists());
-    let args: Vec<String> = ["sweep", "a/good.json", "b/good.json", "--energy", "4:8:4", "--json"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let args: Vec<String> = [
+        "sweep",
+        "a/good.json",
+        "b/good.json",
+        "--energy",
+        "4:8:4",
+        "--json",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     let o = run(&dir, &args);
     assert_eq!(o.code, Some(0), "{}", o.stderr);
     let v: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
-    let names: Vec<&str> = v.as_array().unwrap().iter().map(|s| s["name"].as_str().unwrap()).collect();
+    let names: Vec<&str> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["name"].as_str().unwrap())
+        .collect();
     assert_eq!(names, ["a/good", "b/good"]);
     std::fs::remove_dir_all(&dir).ok();
 }

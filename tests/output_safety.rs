@@ -215,11 +215,28 @@ fn two_outputs_on_one_file_are_refused() {
     // design's two outputs, checked against each other before the steps run.
     let design = common::repo().join("scenarios/baseline-design.json");
     let d = design.to_str().unwrap();
-    let out = glidersim(&dir, &["design", d, "--steps", "-o", "x", "--design-output", "x"]);
+    let out = glidersim(
+        &dir,
+        &["design", d, "--steps", "-o", "x", "--design-output", "x"],
+    );
     assert_refused(&out, &["--design-output", "same file as the output x"]);
     assert_eq!(std::fs::read(dir.join("x")).unwrap(), OLD);
     // optimize's four, likewise.
-    let out = glidersim(&dir, &["optimize", d, "-p", "4", "-g", "0", "-o", "x", "--history", "./x"]);
+    let out = glidersim(
+        &dir,
+        &[
+            "optimize",
+            d,
+            "-p",
+            "4",
+            "-g",
+            "0",
+            "-o",
+            "x",
+            "--history",
+            "./x",
+        ],
+    );
     assert_refused(&out, &["--history", "same file as the output x"]);
     assert_eq!(names(&dir), ["g.json", "x"]);
     std::fs::remove_dir_all(&dir).ok();
@@ -421,16 +438,32 @@ fn folder_outputs_replace_only_our_own_files() {
     let figures = dir.join("figs");
     std::fs::create_dir_all(&figures).unwrap();
     std::fs::write(figures.join("theta.svg"), OLD).unwrap();
-    let fly_plot = ["fly", "g.json", "-e", "8", "--no-ground-effect", "--plot", "figs"];
+    let fly_plot = [
+        "fly",
+        "g.json",
+        "-e",
+        "8",
+        "--no-ground-effect",
+        "--plot",
+        "figs",
+    ];
     let out = glidersim(&dir, &fly_plot);
     assert_refused(&out, &["--plot", "theta.svg", "not written by glidersim"]);
     assert_eq!(std::fs::read(figures.join("theta.svg")).unwrap(), OLD);
-    assert_eq!(names(&figures), ["theta.svg"], "a refused run wrote figures");
+    assert_eq!(
+        names(&figures),
+        ["theta.svg"],
+        "a refused run wrote figures"
+    );
     // Without the user's file the run writes, and a second run replaces its own figures.
     std::fs::remove_file(figures.join("theta.svg")).unwrap();
     for _ in 0..2 {
         let out = glidersim(&dir, &fly_plot);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
     assert_eq!(names(&figures).len(), 7, "{:?}", names(&figures));
     // One of ours edited since: refused, as a user's file is.
@@ -443,7 +476,10 @@ fn folder_outputs_replace_only_our_own_files() {
     // The logs folder follows the same rule.
     std::fs::create_dir_all(dir.join("logs")).unwrap();
     std::fs::write(dir.join("logs/g.mcap"), OLD).unwrap();
-    let out = glidersim(&dir, &["fly", "g.json", "-e", "8", "--no-ground-effect", "--log"]);
+    let out = glidersim(
+        &dir,
+        &["fly", "g.json", "-e", "8", "--no-ground-effect", "--log"],
+    );
     assert_refused(&out, &["--log", "g.mcap"]);
     assert_eq!(std::fs::read(dir.join("logs/g.mcap")).unwrap(), OLD);
     std::fs::remove_dir_all(&dir).ok();
@@ -468,7 +504,17 @@ fn a_full_disk_is_reported_by_file_and_leaves_nothing() {
     }
     let out = glidersim(
         &dir,
-        &["fly", "g.json", "-e", "8", "--no-ground-effect", "--log-rate", "1000", "--csv", "tiny/t.csv"],
+        &[
+            "fly",
+            "g.json",
+            "-e",
+            "8",
+            "--no-ground-effect",
+            "--log-rate",
+            "1000",
+            "--csv",
+            "tiny/t.csv",
+        ],
     );
     let listed = names(&mnt);
     let _ = Command::new("umount").arg(&mnt).status();

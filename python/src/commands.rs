@@ -91,9 +91,20 @@ impl InputFile {
         let Some(label) = &self.label else { return e };
         let fix = |f: PathBuf| if f == self.path { label.clone() } else { f };
         match e {
-            E::Io { file, source } => E::Io { file: fix(file), source },
-            E::Field { file, path, reason } => E::Field { file: fix(file), path, reason },
-            E::Flight { file, flight, source } => E::Flight {
+            E::Io { file, source } => E::Io {
+                file: fix(file),
+                source,
+            },
+            E::Field { file, path, reason } => E::Field {
+                file: fix(file),
+                path,
+                reason,
+            },
+            E::Flight {
+                file,
+                flight,
+                source,
+            } => E::Flight {
                 file: fix(file),
                 flight,
                 source: Box::new(self.relabel_err(*source)),
@@ -206,7 +217,11 @@ pub fn margin(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<glidersim::tools
             "is not a number of ft-lbf or a percentage such as \"5%\"",
         )
     })?;
-    Ok(if percent { Margin::Percent(v) } else { Margin::FtLbf(v) })
+    Ok(if percent {
+        Margin::Percent(v)
+    } else {
+        Margin::FtLbf(v)
+    })
 }
 
 /// A file argument of `report`: a path, or a Glider read from a file (the report names its

@@ -98,14 +98,22 @@ fn raise(py: Python<'_>, class: &str, message: String, attrs: &[(&str, Option<St
         for (k, v) in attrs {
             kwargs.set_item(*k, v.as_deref())?;
         }
-        Ok(PyErr::from_value(cls.call((message.clone(),), Some(&kwargs))?))
+        Ok(PyErr::from_value(
+            cls.call((message.clone(),), Some(&kwargs))?,
+        ))
     };
     // Only if the package's own module is missing (a broken install): the error, still raised.
     build().unwrap_or_else(|e| e)
 }
 
 /// A ParameterError for a keyword argument of the bindings (an unknown choice, say).
-pub fn param_error(py: Python<'_>, parameter: &str, quantity: &str, value: &str, allowed: &str) -> PyErr {
+pub fn param_error(
+    py: Python<'_>,
+    parameter: &str,
+    quantity: &str,
+    value: &str,
+    allowed: &str,
+) -> PyErr {
     raise(
         py,
         "ParameterError",
@@ -134,11 +142,19 @@ pub fn to_py_err(py: Python<'_>, e: Error) -> PyErr {
                 ("reason", Some(format!("cannot read file: {source}"))),
             ],
         ),
-        Error::Field { file, path: field, reason } => raise(
+        Error::Field {
+            file,
+            path: field,
+            reason,
+        } => raise(
             py,
             "InputError",
             message,
-            &[("file", path(&file)), ("field", Some(field)), ("reason", Some(reason))],
+            &[
+                ("file", path(&file)),
+                ("field", Some(field)),
+                ("reason", Some(reason)),
+            ],
         ),
         Error::OutOfRange {
             parameter,
@@ -165,7 +181,11 @@ pub fn to_py_err(py: Python<'_>, e: Error) -> PyErr {
             message,
             &[("file", path(&file)), ("reason", Some(reason))],
         ),
-        Error::Flight { file, flight, source } => match *source {
+        Error::Flight {
+            file,
+            flight,
+            source,
+        } => match *source {
             // A file's field named inside a flight's error is still an input error.
             inner @ (Error::Field { .. } | Error::Io { .. }) => to_py_err(py, inner),
             inner => raise(
@@ -213,7 +233,9 @@ pub fn to_py_err(py: Python<'_>, e: Error) -> PyErr {
                 let kwargs = PyDict::new(py);
                 kwargs.set_item("evaluations", evaluations)?;
                 kwargs.set_item("blocked", blocked)?;
-                Ok(PyErr::from_value(cls.call((message.clone(),), Some(&kwargs))?))
+                Ok(PyErr::from_value(
+                    cls.call((message.clone(),), Some(&kwargs))?,
+                ))
             };
             build().unwrap_or_else(|e| e)
         }

@@ -30,7 +30,12 @@ const POLL: Duration = Duration::from_millis(100);
 /// Run `work(tick)` (a command of `glidersim::app`, which runs on its own thread pool) on a
 /// thread of its own, calling `progress(done, total)` about every [`POLL`] and at the end,
 /// and stopping on Ctrl-C or an exception of `progress` (which is raised).
-pub fn run<T, F>(py: Python<'_>, progress: Option<&Bound<'_, PyAny>>, total: u64, work: F) -> PyResult<T>
+pub fn run<T, F>(
+    py: Python<'_>,
+    progress: Option<&Bound<'_, PyAny>>,
+    total: u64,
+    work: F,
+) -> PyResult<T>
 where
     T: Send,
     F: FnOnce(&(dyn Fn() + Sync)) -> glidersim::Result<T> + Send,

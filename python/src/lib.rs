@@ -11,10 +11,10 @@
 use std::path::PathBuf;
 use std::sync::{Arc, OnceLock};
 
+use glidersim::app;
 use pyo3::exceptions::{PyAttributeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-use glidersim::app;
 use pyo3::IntoPyObjectExt;
 use serde_json::Value;
 
@@ -170,7 +170,9 @@ fn load_glider(py: Python<'_>, source: &Bound<'_, PyAny>) -> PyResult<Glider> {
             source.get_type().name()?
         )));
     };
-    let glider = py.detach(|| commands::load(&text, &path)).map_err(|e| to_py_err(py, e))?;
+    let glider = py
+        .detach(|| commands::load(&text, &path))
+        .map_err(|e| to_py_err(py, e))?;
     if !glider.0.warnings.is_empty() {
         let warnings = py.import("warnings")?;
         let category = py.import("glidersim.errors")?.getattr("InputWarning")?;
@@ -755,8 +757,14 @@ const INTEGRATORS: [(&str, app::Integrator); 3] = [
     ("rk4", app::Integrator::Rk4),
 ];
 const GROUND_MODELS: [(&str, glidersim::model::GroundEffectModel); 3] = [
-    ("lifting-line", glidersim::model::GroundEffectModel::LiftingLine),
-    ("lifting_line", glidersim::model::GroundEffectModel::LiftingLine),
+    (
+        "lifting-line",
+        glidersim::model::GroundEffectModel::LiftingLine,
+    ),
+    (
+        "lifting_line",
+        glidersim::model::GroundEffectModel::LiftingLine,
+    ),
     ("mccormick", glidersim::model::GroundEffectModel::McCormick),
 ];
 const CM0: [(&str, glidersim::linear::Cm0Convention); 2] = [
@@ -770,7 +778,11 @@ const TRIMS: [(&str, glidersim::sim::TrimKind); 2] = [
 
 /// The name of a choice's value (for `glidersim.defaults`).
 fn name_of<T: PartialEq>(choices: &[(&'static str, T)], v: &T) -> &'static str {
-    choices.iter().find(|(_, c)| c == v).map(|(n, _)| *n).unwrap_or("")
+    choices
+        .iter()
+        .find(|(_, c)| c == v)
+        .map(|(n, _)| *n)
+        .unwrap_or("")
 }
 
 /// Fly a glider: the scored competition flight (50 ft platform, 0 deg alpha and elevation,
@@ -832,7 +844,11 @@ fn fly(
     if initial_from_file && (energy.is_some() || gust_seed.is_some()) {
         return Err(param_error(
             py,
-            if energy.is_some() { "energy" } else { "gust_seed" },
+            if energy.is_some() {
+                "energy"
+            } else {
+                "gust_seed"
+            },
             "",
             "given",
             "cannot go with initial_from_file=True (a free flight from the file's initial state)",
@@ -842,7 +858,13 @@ fn fly(
     let request = app::FlyRequest {
         files: vec![input.path.clone()],
         energies: energy.into_iter().collect(),
-        integrator: commands::choice(py, "integrator", "integration method", integrator, &INTEGRATORS)?,
+        integrator: commands::choice(
+            py,
+            "integrator",
+            "integration method",
+            integrator,
+            &INTEGRATORS,
+        )?,
         dt,
         rtol,
         atol,
@@ -899,7 +921,9 @@ fn modes(
         },
         ..Default::default()
     };
-    let outcome = detached(py, || app::modes(&request).map_err(|e| input.relabel_err(e)))?;
+    let outcome = detached(py, || {
+        app::modes(&request).map_err(|e| input.relabel_err(e))
+    })?;
     let a = only(py, &input, outcome.results)?;
     Ok(Modes {
         data: result_value(&input, &a)?,
@@ -945,7 +969,9 @@ fn polar(
         flight,
         ..Default::default()
     };
-    let outcome = detached(py, || app::polar(&request).map_err(|e| input.relabel_err(e)))?;
+    let outcome = detached(py, || {
+        app::polar(&request).map_err(|e| input.relabel_err(e))
+    })?;
     let r = only(py, &input, outcome.results)?;
     Ok(Polar {
         data: result_value(&input, &r.report)?,
@@ -996,7 +1022,9 @@ fn crosscheck(
         },
         ..Default::default()
     };
-    let outcome = detached(py, || app::crosscheck(&request).map_err(|e| input.relabel_err(e)))?;
+    let outcome = detached(py, || {
+        app::crosscheck(&request).map_err(|e| input.relabel_err(e))
+    })?;
     Ok(Crosscheck {
         data: result_value(&input, &outcome.crosscheck)?,
     })
@@ -1075,7 +1103,9 @@ fn sweep(
         },
         ..Default::default()
     };
-    let outcome = detached(py, || app::sweep(&request).map_err(|e| input.relabel_err(e)))?;
+    let outcome = detached(py, || {
+        app::sweep(&request).map_err(|e| input.relabel_err(e))
+    })?;
     let sw = only(py, &input, outcome.results)?;
     Ok(Sweep {
         data: result_value(&input, &sw)?,
@@ -1142,8 +1172,9 @@ fn montecarlo(
 fn glider_from_json(py: Python<'_>, doc: &Value, label: &str) -> PyResult<Py<Glider>> {
     let text = serde_json::to_string_pretty(doc).expect("JSON serializes");
     let path = PathBuf::from(label);
-    let (glider, design) =
-        py.detach(|| commands::load(&text, &path)).map_err(|e| to_py_err(py, e))?;
+    let (glider, design) = py
+        .detach(|| commands::load(&text, &path))
+        .map_err(|e| to_py_err(py, e))?;
     Py::new(
         py,
         Glider {
@@ -1196,9 +1227,15 @@ fn design(
         spread: false,
         ..Default::default()
     };
-    let outcome = detached(py, || app::design(&request).map_err(|e| input.relabel_err(e)))?;
+    let outcome = detached(py, || {
+        app::design(&request).map_err(|e| input.relabel_err(e))
+    })?;
     let data = result_value(&input, &outcome.report)?;
-    let glider_ = glider_from_json(py, &outcome.report.course_json, &format!("<design of {label}>"))?;
+    let glider_ = glider_from_json(
+        py,
+        &outcome.report.course_json,
+        &format!("<design of {label}>"),
+    )?;
     let steps_design = match &outcome.steps {
         Some(s) => Some(glider_from_json(
             py,
@@ -1411,7 +1448,10 @@ fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
             ("density", v!(density)),
             ("stall", v!(f.stall)),
             ("ground_effect", v!(f.ground_effect)),
-            ("ground_effect_model", v!(name_of(&GROUND_MODELS, &f.ground_model))),
+            (
+                "ground_effect_model",
+                v!(name_of(&GROUND_MODELS, &f.ground_model)),
+            ),
             ("gravity", v!(f.gravity)),
             ("time_limit", v!(f.time_limit)),
             ("initial_from_file", v!(f.initial_from_file)),
@@ -1476,8 +1516,14 @@ fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
                     glidersim::tools::Margin::FtLbf(x) => v!(x),
                 },
             ),
-            ("robust_percentile", v!(s.gust.as_ref().map(|g| g.percentile))),
-            ("robust_runs", v!(s.gust.as_ref().map_or(ROBUST_RUNS, |g| g.runs))),
+            (
+                "robust_percentile",
+                v!(s.gust.as_ref().map(|g| g.percentile)),
+            ),
+            (
+                "robust_runs",
+                v!(s.gust.as_ref().map_or(ROBUST_RUNS, |g| g.runs)),
+            ),
             ("seed", v!(s.gust.as_ref().map_or(ROBUST_SEED, |g| g.seed))),
         ],
     )?;
@@ -1524,7 +1570,10 @@ fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
             ("threads", v!(o.threads)),
             ("margin_min", v!(o.options.stability.static_margin_min)),
             ("margin_max", v!(o.options.stability.static_margin_max)),
-            ("spiral_doubling", v!(o.options.stability.spiral_doubling_min_s)),
+            (
+                "spiral_doubling",
+                v!(o.options.stability.spiral_doubling_min_s),
+            ),
             ("cn_beta_min", v!(o.options.stability.cn_beta_min)),
             ("allow_divergent", v!(!o.options.stability.convergent_modes)),
             ("elements", v!(o.options.elements)),

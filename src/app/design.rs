@@ -77,7 +77,10 @@ pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
     req.validate()?;
     let outputs: Vec<(OutputRole, &std::path::Path)> = [
         (OutputRole::CourseFile, req.course_output.as_deref()),
-        (OutputRole::PlacedDesign, req.design_output.as_deref().filter(|_| req.steps.is_some())),
+        (
+            OutputRole::PlacedDesign,
+            req.design_output.as_deref().filter(|_| req.steps.is_some()),
+        ),
     ]
     .into_iter()
     .filter_map(|(r, p)| p.map(|p| (r, p)))
@@ -128,7 +131,10 @@ pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
         }
     }
     if let (Some(p), Some(r)) = (&req.design_output, &steps) {
-        batch.write_bytes(p, pretty_json(&crate::design::design_json(&r.design)).as_bytes())?;
+        batch.write_bytes(
+            p,
+            pretty_json(&crate::design::design_json(&r.design)).as_bytes(),
+        )?;
         written.push(Written {
             role: OutputRole::PlacedDesign,
             path: p.clone(),

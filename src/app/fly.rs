@@ -6,7 +6,7 @@ use crate::app::outputs::{check_outputs, run_labels, slug, Written};
 use crate::domain::{check, check_opt};
 use crate::error::{Error, OutputRole, Parameter, Result};
 use crate::io::{self as gio, LogRequest};
-use crate::model::{GroundEffectModel, Glider};
+use crate::model::{Glider, GroundEffectModel};
 use crate::sim::{self, DensityChoice, Flight, FlightOptions, FlightSummary, Method};
 
 /// Most flights of one `fly` command: each is kept with its dense trajectory (about 1 MB)
@@ -328,8 +328,16 @@ impl OutputPlan {
                 }
             }
         }
-        given.extend(self.csv.iter().map(|p| (OutputRole::TrajectoryCsv, p.as_path())));
-        owned.extend(self.figures.iter().map(|p| (OutputRole::FigureFolder, p.as_path())));
+        given.extend(
+            self.csv
+                .iter()
+                .map(|p| (OutputRole::TrajectoryCsv, p.as_path())),
+        );
+        owned.extend(
+            self.figures
+                .iter()
+                .map(|p| (OutputRole::FigureFolder, p.as_path())),
+        );
         if !given.is_empty() || !owned.is_empty() {
             check_outputs(&inputs, &given, &owned)?;
         }
@@ -361,13 +369,16 @@ pub fn fly(req: &FlyRequest) -> Result<FlyOutcome> {
         let opts = req.flight_options(glider);
         let (flight, summary) = fly_one(glider, p.energy, req.gust_seed, &opts)?;
         let looped = flight.flew_backwards() || summary.landed_behind_launch;
-        runs.push((p.slug, FlownRun {
-            file: p.file,
-            label: p.label,
-            flight,
-            summary,
-            looped,
-        }));
+        runs.push((
+            p.slug,
+            FlownRun {
+                file: p.file,
+                label: p.label,
+                flight,
+                summary,
+                looped,
+            },
+        ));
     }
     let (written, figures) = write_outputs(req, &plan, &runs, &gliders)?;
     Ok(FlyOutcome {
@@ -431,7 +442,11 @@ fn write_outputs(
         }
         let logs = &plan.logs[k];
         if !logs.paths().is_empty() {
-            let in_folder: Vec<PathBuf> = logs.folder_paths().iter().map(|p| p.to_path_buf()).collect();
+            let in_folder: Vec<PathBuf> = logs
+                .folder_paths()
+                .iter()
+                .map(|p| p.to_path_buf())
+                .collect();
             for p in gio::stage_flight_logs(&mut batch, logs, glider, &run.flight, &run.summary)? {
                 let role = if in_folder.contains(&p) {
                     OutputRole::LogFolder

@@ -46,7 +46,12 @@ pub fn modes(req: &ModesRequest) -> Result<ModesOutcome> {
         .files
         .iter()
         .zip(gliders)
-        .map(|(f, g)| (f.clone(), g.and_then(|g| crate::linear::analyze(&g, &req.options))))
+        .map(|(f, g)| {
+            (
+                f.clone(),
+                g.and_then(|g| crate::linear::analyze(&g, &req.options)),
+            )
+        })
         .collect();
     let mut written = Vec::new();
     if let Some(p) = &req.plot {

@@ -97,7 +97,15 @@ pub fn montecarlo(
         let result = g.and_then(|g| {
             let e = crate::sim::resolve_energy(req.energy, &g)?;
             pool.install(|| {
-                tools::montecarlo_with(&g, e.energy, req.runs, req.seed, req.bank_limit_deg, &opts, &tick)
+                tools::montecarlo_with(
+                    &g,
+                    e.energy,
+                    req.runs,
+                    req.seed,
+                    req.bank_limit_deg,
+                    &opts,
+                    &tick,
+                )
             })
         });
         if let Err(e @ Error::OutOfRange { .. }) = result {

@@ -108,10 +108,7 @@ pub fn optimize(req: &OptimizeRequest, progress: &(dyn Fn() + Sync)) -> Result<O
             path: p.to_path_buf(),
         })
         .collect();
-    Ok(OptimizeOutcome {
-        report: r,
-        written,
-    })
+    Ok(OptimizeOutcome { report: r, written })
 }
 
 /// Best and median feasible objective against generation.

@@ -82,7 +82,11 @@ fn figure_paths(dir: &Path) -> Vec<PathBuf> {
 /// one batch.
 pub fn polar(req: &PolarRequest) -> Result<PolarOutcome> {
     crate::app::validate::polar(req.alpha_deg, req.density, req.cl_max, req.fit_cl)?;
-    let figures = req.plot_dir.as_deref().map(figure_paths).unwrap_or_default();
+    let figures = req
+        .plot_dir
+        .as_deref()
+        .map(figure_paths)
+        .unwrap_or_default();
     let inputs: Vec<&Path> = req.files.iter().map(|f| f.as_path()).collect();
     let owned: Vec<(OutputRole, &Path)> = figures
         .iter()

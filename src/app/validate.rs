@@ -68,7 +68,9 @@ pub fn threads(threads: Option<usize>) -> Result<()> {
 pub fn optimize(o: &OptimizeOptions) -> Result<()> {
     check_count(Parameter::Population, o.de.population)?;
     check_count(Parameter::Generations, o.de.generations)?;
-    let candidates = o.de.population.saturating_mul(o.de.generations.saturating_add(1));
+    let candidates =
+        o.de.population
+            .saturating_mul(o.de.generations.saturating_add(1));
     check_count(Parameter::Candidates, candidates)?;
     match o.objective {
         Objective::Range => {}
@@ -111,7 +113,12 @@ pub fn modes(gravity: f64, density: Option<f64>) -> Result<()> {
 }
 
 /// `polar`: the alpha grid, density override, CLmax and the fit range.
-pub fn polar(alpha_deg: (f64, f64, f64), density: Option<f64>, cl_max: Option<f64>, fit_cl: Option<(f64, f64)>) -> Result<()> {
+pub fn polar(
+    alpha_deg: (f64, f64, f64),
+    density: Option<f64>,
+    cl_max: Option<f64>,
+    fit_cl: Option<(f64, f64)>,
+) -> Result<()> {
     let (lo, hi, step) = alpha_deg;
     let grid = || {
         Error::out_of_range(

@@ -31,8 +31,7 @@ pub use machupx::{
 pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};
 pub use rules::{
     check_rules, planform_area, structural_checks, surface_overlaps, DesignRule, RuleId,
-    StructuralCheck,
-    FOAM_SHEET_AREA, MAX_TUBE_LENGTH,
+    StructuralCheck, FOAM_SHEET_AREA, MAX_TUBE_LENGTH,
 };
 pub use steps::{
     bracketed_root, check_targets, design_json, design_steps, tail_indices, StepResult,

@@ -35,7 +35,11 @@ impl LogRequest {
     pub fn folder_paths(&self) -> Vec<&Path> {
         self.paths()
             .into_iter()
-            .filter(|p| self.folder.as_deref().is_some_and(|d| p.parent() == Some(d)))
+            .filter(|p| {
+                self.folder
+                    .as_deref()
+                    .is_some_and(|d| p.parent() == Some(d))
+            })
             .collect()
     }
 

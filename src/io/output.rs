@@ -408,14 +408,26 @@ impl OutputBatch {
         }
         for dir in folders {
             let mut record = read_record(&dir);
-            for s in self.staged.iter().filter(|s| s.owned && folder(&s.target) == dir) {
-                let name = s.target.file_name().unwrap_or_default().to_string_lossy().into_owned();
-                let (h, n) = content_hash(&s.tmp).map_err(|e| write_err(&s.target, io_reason(&e)))?;
+            for s in self
+                .staged
+                .iter()
+                .filter(|s| s.owned && folder(&s.target) == dir)
+            {
+                let name = s
+                    .target
+                    .file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy()
+                    .into_owned();
+                let (h, n) =
+                    content_hash(&s.tmp).map_err(|e| write_err(&s.target, io_reason(&e)))?;
                 record.retain(|(r, _, _)| *r != name);
                 record.push((name, h, n));
             }
             // Entries of files that are gone say nothing.
-            record.retain(|(r, _, _)| dir.join(r).exists() || self.staged.iter().any(|s| s.target == dir.join(r)));
+            record.retain(|(r, _, _)| {
+                dir.join(r).exists() || self.staged.iter().any(|s| s.target == dir.join(r))
+            });
             record.sort();
             let text: String = record
                 .iter()

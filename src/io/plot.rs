@@ -7,8 +7,8 @@ use super::figure::{
     color, style, Axis, Bar, Figure, Mark, Markers, Outline, Panel, RefLine, Series, Style,
 };
 use crate::error::{Error, Result};
-use crate::linear::modes::{Character, ModeName};
 use crate::linear::analysis::ModalAnalysis;
+use crate::linear::modes::{Character, ModeName};
 use crate::tools::polar::{PolarPoint, PolarReport};
 
 fn short(name: ModeName) -> &'static str {

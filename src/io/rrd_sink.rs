@@ -219,8 +219,9 @@ fn write_to(
     summary: &FlightSummary,
 ) -> Result<()> {
     let err = rr_err(path);
-    let e =
-        |r: std::result::Result<(), rerun::RecordingStreamError>| r.map_err(|e| err(crate::io::output::error_reason(&e)));
+    let e = |r: std::result::Result<(), rerun::RecordingStreamError>| {
+        r.map_err(|e| err(crate::io::output::error_reason(&e)))
+    };
     let energy = summary
         .launch_energy_ft_lbf
         .map(|e| format!(" at {e:.2} ft-lbf"))
@@ -293,7 +294,8 @@ fn write_to(
             ),
     ))?;
 
-    world(&rec, glider, samples, summary, ground).map_err(|e| err(crate::io::output::error_reason(&e)))?;
+    world(&rec, glider, samples, summary, ground)
+        .map_err(|e| err(crate::io::output::error_reason(&e)))?;
     side.log(&rec, samples, ground)
         .map_err(|e| err(crate::io::output::error_reason(&e)))?;
 
@@ -352,7 +354,8 @@ fn write_to(
             ))?;
         }
     }
-    rec.flush_blocking().map_err(|e| err(crate::io::output::error_reason(&e)))?;
+    rec.flush_blocking()
+        .map_err(|e| err(crate::io::output::error_reason(&e)))?;
     drop(rec);
     Ok(())
 }

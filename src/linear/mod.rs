@@ -3,6 +3,7 @@
 //! all of it against the nonlinear simulator (numerical Jacobian, perturbation flights fitted by
 //! the matrix pencil). Depends on [`crate::model`] and [`crate::sim`].
 
+pub(crate) mod analysis;
 pub(crate) mod approximations;
 pub(crate) mod crosscheck;
 pub(crate) mod handling;
@@ -10,8 +11,8 @@ pub(crate) mod identification;
 pub(crate) mod jacobian;
 pub(crate) mod model;
 pub(crate) mod modes;
-pub(crate) mod analysis;
 
+pub use analysis::{analyze, analyze_model, GroupReport, ModalAnalysis, ModeReport, ModesOptions};
 pub use approximations::{
     approximations, dutch_roll_roots, phugoid_roots, quadratic_roots, roll_root,
     short_period_roots, spiral_root, Approximation, PercentError,
@@ -24,4 +25,3 @@ pub use model::{
     Derivatives, Eigenpair, LinearModel, Ratios, Reference,
 };
 pub use modes::{lateral, longitudinal, Character, GroupModes, Mode, ModeName, Root};
-pub use analysis::{analyze, analyze_model, GroupReport, ModalAnalysis, ModeReport, ModesOptions};

@@ -82,8 +82,9 @@ pub fn node_ratios(aspect_ratio: f64, taper: f64, elements: usize) -> Result<Nod
     };
     let mut out = Vec::with_capacity(NodeRatios::LEN);
     for alpha in TABLE_ALPHAS {
-        let r = straight_wing_ground_table(1.0, 1.0 / aspect_ratio, taper, alpha, &heights, &options)
-            .map_err(|e| format!("ground-effect lifting line: {e}"))?;
+        let r =
+            straight_wing_ground_table(1.0, 1.0 / aspect_ratio, taper, alpha, &heights, &options)
+                .map_err(|e| format!("ground-effect lifting line: {e}"))?;
         out.extend(r.iter().flat_map(|x| [x.lift, x.induced_drag]));
     }
     if !out.iter().all(|x| x.is_finite() && *x > 0.0) {

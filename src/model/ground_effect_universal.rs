@@ -47,7 +47,15 @@ impl Axis {
         let j = interval.saturating_sub(1).min(self.count - 4);
         let s = u - j as f64;
         let (a, b, c, d) = (s, s - 1.0, s - 2.0, s - 3.0);
-        Some((j, [-b * c * d / 6.0, a * c * d / 2.0, -a * b * d / 2.0, a * b * c / 6.0]))
+        Some((
+            j,
+            [
+                -b * c * d / 6.0,
+                a * c * d / 2.0,
+                -a * b * d / 2.0,
+                a * b * c / 6.0,
+            ],
+        ))
     }
 
     /// Every other node (the count must be odd and at least 7, so that four remain).

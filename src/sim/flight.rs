@@ -194,7 +194,10 @@ impl Note {
     /// A note about the models applied (ground effect, gusts, time), as opposed to the
     /// flight itself.
     pub fn is_model_note(&self) -> bool {
-        matches!(self.kind, NoteKind::GroundEffect | NoteKind::Gusts | NoteKind::Time)
+        matches!(
+            self.kind,
+            NoteKind::GroundEffect | NoteKind::Gusts | NoteKind::Time
+        )
     }
 }
 

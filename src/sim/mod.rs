@@ -17,8 +17,7 @@ pub use dynamics::{
 pub use flight::{
     atmosphere_for, competition_flight, describe_method, fly, fly_in_wind, rigid_body, time_limit,
     DensityChoice, Flight, FlightOptions, FlightSummary, GroundContact, Note, NoteKind,
-    DEFAULT_TIME_LIMIT,
-    DEFAULT_TOLERANCE, SCORED_TIME_CAP,
+    DEFAULT_TIME_LIMIT, DEFAULT_TOLERANCE, SCORED_TIME_CAP,
 };
 pub use integration::{
     integrate, integrate_with_breaks, state_at, Event, Method, Never, Solution, Stats, Termination,

@@ -88,8 +88,16 @@ pub fn run_fly(a: FlyArgs) -> Result<(), Error> {
             .collect();
         render::fly_comparison(&rows);
     }
-    for w in outcome.written.iter().filter(|w| w.role != app::OutputRole::FigureFolder) {
-        let what = if w.role == app::OutputRole::TrajectoryCsv { "CSV" } else { "log" };
+    for w in outcome
+        .written
+        .iter()
+        .filter(|w| w.role != app::OutputRole::FigureFolder)
+    {
+        let what = if w.role == app::OutputRole::TrajectoryCsv {
+            "CSV"
+        } else {
+            "log"
+        };
         outln!("  {what} written to {}", w.path.display());
     }
     if let (Some(dir), false) = (&a.plot, outcome.figures.is_empty()) {
@@ -173,9 +181,9 @@ pub fn run_polar(a: PolarArgs) -> Result<(), Error> {
         for r in outcome.results.iter().filter_map(|(_, r)| r.as_ref().ok()) {
             out!("{}", r.report.render_text());
             match &r.range_ft {
-                Some(Ok(x)) => outln!(
-                    "  simulated competition flight (6-DOF, launch rules): range {x:.3} ft"
-                ),
+                Some(Ok(x)) => {
+                    outln!("  simulated competition flight (6-DOF, launch rules): range {x:.3} ft")
+                }
                 Some(Err(e)) => outln!("  simulated competition flight failed: {}", describe(e)),
                 None => {}
             }
@@ -241,7 +249,8 @@ pub fn run_sweep(req: app::SweepRequest, json: bool) -> Result<(), Error> {
 pub fn run_montecarlo(req: app::MontecarloRequest, json: bool) -> Result<(), Error> {
     req.validate()?;
     let bar = indicatif::ProgressBar::new((req.runs * req.files.len()) as u64);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} flights {eta}") {
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} flights {eta}")
+    {
         bar.set_style(style);
     }
     let outcome = app::montecarlo(&req, &|_| bar.inc(1));

@@ -14,13 +14,11 @@ use std::process::ExitCode;
 
 use clap::CommandFactory;
 
-use args::{
-    Atmosphere, Cli, Cm0Arg, Command, TrimArg,
-};
+use args::{Atmosphere, Cli, Cm0Arg, Command, TrimArg};
+use glidersim::app;
 use glidersim::io as gio;
 use glidersim::linear::{self, Cm0Convention, ModesOptions};
 use glidersim::sim::{self, DensityChoice};
-use glidersim::app;
 use glidersim::tools;
 use glidersim::{Error, Parameter};
 
@@ -64,7 +62,10 @@ fn parse_args() -> Result<Cli, ExitCode> {
         match (informational, printed) {
             (true, Ok(())) => ExitCode::SUCCESS,
             (true, Err(err)) => {
-                errln!("error: cannot write to standard output: {}", io_reason(&err));
+                errln!(
+                    "error: cannot write to standard output: {}",
+                    io_reason(&err)
+                );
                 ExitCode::FAILURE
             }
             (false, _) => ExitCode::from(2),
@@ -143,7 +144,11 @@ fn describe(e: &Error) -> String {
     match e {
         Error::OutOfRange { parameter, .. } => format!("{}: {e}", flag(*parameter)),
         Error::Output { role, source } => format!("{}: {}", role_flag(*role), describe(source)),
-        Error::Flight { file, flight, source } => {
+        Error::Flight {
+            file,
+            flight,
+            source,
+        } => {
             format!("{}: {flight}: {}", file.display(), describe(source))
         }
         _ => e.to_string(),
@@ -338,4 +343,3 @@ fn run(cli: Cli) -> Result<(), Error> {
         }
     }
 }
-

@@ -105,7 +105,9 @@ pub fn flight_summary(s: &FlightSummary, c: &FlyContext) {
     );
     outln!(
         "  integrator        {}: {} steps, {} rhs evaluations",
-        s.integrator, s.steps, s.rhs_evaluations
+        s.integrator,
+        s.steps,
+        s.rhs_evaluations
     );
     if c.verbose {
         for n in &s.notes {
@@ -128,7 +130,13 @@ pub fn fly_comparison(rows: &[(&str, &FlightSummary, bool)]) {
     let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(6).max(6);
     outln!(
         "  {:<w$}  {:>10}  {:>9}  {:>14}  {:>12}  {:>7}  {:>6}",
-        "flight", "range [ft]", "time [s]", "max AGL [ft]", "min V [ft/s]", "stalled", "looped"
+        "flight",
+        "range [ft]",
+        "time [s]",
+        "max AGL [ft]",
+        "min V [ft/s]",
+        "stalled",
+        "looped"
     );
     let yn = |b: bool| if b { "yes" } else { "no" };
     for (label, s, looped) in rows {
@@ -208,7 +216,10 @@ pub fn sweep(sw: &Sweep) {
     let b = sw.best;
     outln!(
         "  longest range {:.4} ft at {:.5} ft-lbf (flight time {:.3} s), refined to {} ft-lbf",
-        b.range_ft, b.energy_ft_lbf, b.flight_time_s, sw.tol
+        b.range_ft,
+        b.energy_ft_lbf,
+        b.flight_time_s,
+        sw.tol
     );
     match (sw.cliff, sw.margin_ft_lbf, sw.robust) {
         (Some(c), Some(m), robust) => {
@@ -267,7 +278,12 @@ pub fn sweep_comparison(all: &[Sweep]) {
     outln!("glidersim sweep: {} files side by side", all.len());
     outln!(
         "  {:<24} {:>12} {:>11} {:>12} {:>13} {:>11}",
-        "name", "best [ft-lbf]", "range [ft]", "cliff", "robust", "range [ft]"
+        "name",
+        "best [ft-lbf]",
+        "range [ft]",
+        "cliff",
+        "robust",
+        "range [ft]"
     );
     for sw in all {
         outln!(
@@ -291,7 +307,11 @@ pub fn sweep_comparison(all: &[Sweep]) {
 pub fn montecarlo(mc: &MonteCarlo, file: &std::path::Path, rtol: f64) {
     outln!(
         "glidersim montecarlo: {} ({} flights, seed {}, gusts {} ft/s, launch {} ft-lbf)",
-        mc.name, mc.flights, mc.seed, mc.gust_magnitude_ft_s, mc.launch_energy_ft_lbf
+        mc.name,
+        mc.flights,
+        mc.seed,
+        mc.gust_magnitude_ft_s,
+        mc.launch_energy_ft_lbf
     );
     for (what, s) in [
         ("range [ft]", &mc.range_ft),
@@ -333,7 +353,9 @@ pub fn montecarlo(mc: &MonteCarlo, file: &std::path::Path, rtol: f64) {
         );
         outln!(
             "  longest:  run {} (gust seed {}) {:.3} ft",
-            hi.index, hi.seed, hi.range_ft
+            hi.index,
+            hi.seed,
+            hi.range_ft
         );
     }
     if !mc.failures.is_empty() {
@@ -354,7 +376,16 @@ pub fn montecarlo_comparison(all: &[&MonteCarlo]) {
     outln!("glidersim montecarlo: {} files side by side", all.len());
     outln!(
         "  {:<24} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>8} {:>8} {:>7}",
-        "name", "mean [ft]", "p5", "p10", "p50", "p95", "cross std", "stalled", "spiral", "failed"
+        "name",
+        "mean [ft]",
+        "p5",
+        "p10",
+        "p50",
+        "p95",
+        "cross std",
+        "stalled",
+        "spiral",
+        "failed"
     );
     for mc in all {
         let r = &mc.range_ft;
@@ -524,9 +555,7 @@ pub fn optimize(r: &glidersim::tools::OptimizeReport) {
     if let Some(ee) = r.design.launch_energy {
         outln!("  written launch energy {ee:.4} ft-lbf");
     }
-    outln!(
-        "  rules and constraints of the optimum (margin: positive inside; * active, within 2%)"
-    );
+    outln!("  rules and constraints of the optimum (margin: positive inside; * active, within 2%)");
     for x in &r.optimum.rules {
         let active = x.margin.abs() <= 0.02 * x.margin.abs().max(1.0) && !x.unit.is_empty();
         outln!(

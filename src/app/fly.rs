@@ -305,6 +305,18 @@ fn output_plan(req: &FlyRequest, runs: &[Planned]) -> OutputPlan {
     OutputPlan { logs, csv, figures }
 }
 
+/// The role of one of a log request's paths: a file named in the log folder, or the MCAP or
+/// rerun log the caller named.
+fn log_role(logs: &LogRequest, p: &Path) -> OutputRole {
+    if logs.folder_paths().contains(&p) {
+        OutputRole::LogFolder
+    } else if logs.mcap.as_deref() == Some(p) {
+        OutputRole::Mcap
+    } else {
+        OutputRole::Rrd
+    }
+}
+
 impl OutputPlan {
     /// Every output checked, and every folder created and probed, before any flight.
     fn check(&self, req: &FlyRequest) -> Result<()> {
@@ -312,19 +324,10 @@ impl OutputPlan {
         let mut given: Vec<(OutputRole, &Path)> = Vec::new();
         let mut owned: Vec<(OutputRole, &Path)> = Vec::new();
         for logs in &self.logs {
-            let in_folder = logs.folder_paths();
             for p in logs.paths() {
-                let role = if in_folder.contains(&p) {
-                    OutputRole::LogFolder
-                } else if logs.mcap.as_deref() == Some(p) {
-                    OutputRole::Mcap
-                } else {
-                    OutputRole::Rrd
-                };
-                if in_folder.contains(&p) {
-                    owned.push((role, p));
-                } else {
-                    given.push((role, p));
+                match log_role(logs, p) {
+                    OutputRole::LogFolder => owned.push((OutputRole::LogFolder, p)),
+                    role => given.push((role, p)),
                 }
             }
         }
@@ -442,19 +445,8 @@ fn write_outputs(
         }
         let logs = &plan.logs[k];
         if !logs.paths().is_empty() {
-            let in_folder: Vec<PathBuf> = logs
-                .folder_paths()
-                .iter()
-                .map(|p| p.to_path_buf())
-                .collect();
             for p in gio::stage_flight_logs(&mut batch, logs, glider, &run.flight, &run.summary)? {
-                let role = if in_folder.contains(&p) {
-                    OutputRole::LogFolder
-                } else if logs.mcap.as_ref() == Some(&p) {
-                    OutputRole::Mcap
-                } else {
-                    OutputRole::Rrd
-                };
+                let role = log_role(logs, &p);
                 written.push(Written { role, path: p });
             }
         }

@@ -134,19 +134,20 @@ fn write_figures(outcome: &mut PolarOutcome, dir: &Path) -> Result<()> {
     let reports: Vec<PolarReport> = outcome.reports().into_iter().cloned().collect();
     let mut batch = crate::io::OutputBatch::new();
     let mut staged = Vec::new();
-    for q in crate::io::polar_quantities() {
-        let p = dir.join(format!("polar_{}.svg", q.key));
-        batch.write_bytes(&p, crate::io::polar_plot_svg(&reports, &q)?.as_bytes())?;
+    // The paths checked before the work: one per quantity, then the aerodynamic centers.
+    let mut paths = figure_paths(dir).into_iter();
+    for (q, p) in crate::io::polar_quantities().iter().zip(paths.by_ref()) {
+        batch.write_bytes(&p, crate::io::polar_plot_svg(&reports, q)?.as_bytes())?;
         staged.push(p);
     }
     // The locus of aerodynamic centers (handout A21), where the table defines one.
-    match crate::io::aero_center_plot_svg(&reports) {
-        Ok(svg) => {
-            let p = dir.join("polar_aero_center.svg");
+    match (crate::io::aero_center_plot_svg(&reports), paths.next()) {
+        (Ok(svg), Some(p)) => {
             batch.write_bytes(&p, svg.as_bytes())?;
             staged.push(p);
         }
-        Err(e) => outcome.aero_center_skipped = Some(e),
+        (Err(e), _) => outcome.aero_center_skipped = Some(e),
+        (Ok(_), None) => unreachable!("figure_paths ends with the aerodynamic centers"),
     }
     for p in &staged {
         batch.own(p);

@@ -38,7 +38,10 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
         (Ok(()), Some(e)) => {
-            errln!("error: cannot write to standard output: {}", io_reason(&e));
+            errln!(
+                "error: cannot write to standard output: {}",
+                gio::io_reason(&e)
+            );
             ExitCode::FAILURE
         }
     }
@@ -64,7 +67,7 @@ fn parse_args() -> Result<Cli, ExitCode> {
             (true, Err(err)) => {
                 errln!(
                     "error: cannot write to standard output: {}",
-                    io_reason(&err)
+                    gio::io_reason(&err)
                 );
                 ExitCode::FAILURE
             }
@@ -92,11 +95,6 @@ fn allow_negative_values(command: clap::Command) -> clap::Command {
             }
         })
         .mut_subcommands(allow_negative_values)
-}
-
-/// An I/O error as a person reads it: "no space left on device".
-fn io_reason(e: &std::io::Error) -> String {
-    glidersim::io::io_reason(e)
 }
 
 /// The command-line flag of a library parameter.

@@ -99,7 +99,7 @@ fn search_course_json() -> String {
         },
     )
     .unwrap();
-    r.course_json.to_string()
+    r.course.to_json_text()
 }
 
 fn search_glider() -> glidersim::Glider {

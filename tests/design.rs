@@ -299,3 +299,49 @@ fn reported_trim_matches_the_simulators_trim() {
     );
     assert!(((t.airspeed - v) / v).abs() < 1e-4, "{} vs {v}", t.airspeed);
 }
+
+/// The course layout is one definition for reading and writing: a designed glider built in
+/// memory is the glider its written course file reads back as (every model field, no
+/// unknown-key warning), on the baseline and on a two-section swept wing, and the written
+/// file carries the glider's own source.
+#[test]
+fn designed_glider_is_its_written_course_file() {
+    let mut two = baseline_design();
+    two["surfaces"][0]["sections"] = serde_json::json!([
+        {"span[ft]": 2.5, "root_chord[ft]": 0.8, "tip_chord[ft]": 0.7, "sweep[deg]": 0,
+         "dihedral[deg]": 4, "root_twist[deg]": 0, "tip_twist[deg]": -1, "airfoil": "NACA 2412"},
+        {"span[ft]": 1.8, "root_chord[ft]": 0.7, "tip_chord[ft]": 0.45, "sweep[deg]": 12,
+         "dihedral[deg]": 9, "root_twist[deg]": -1, "tip_twist[deg]": -2.5, "airfoil": "NACA 2412"}
+    ]);
+    for (name, value) in [("baseline", baseline_design()), ("two-section", two)] {
+        let file = Path::new("d.json");
+        let d = parse_design(&value.to_string(), file).unwrap();
+        let report = derive(&d).unwrap();
+        let built = report.glider(file).unwrap();
+        let text = built.source_json().into_owned();
+        let read = glidersim::parse(&text, file).unwrap();
+        assert!(read.warnings.is_empty(), "{name}: {:?}", read.warnings);
+        // Every model field; the source differs in kind (built layout against read text).
+        let model = |g: &glidersim::Glider| {
+            format!(
+                "{} {} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
+                g.name,
+                g.wing_area,
+                g.wing_span,
+                g.mass,
+                g.aero,
+                g.simulation,
+                g.initial,
+                g.analysis_density,
+                g.launch_energy,
+                g.control_derivatives
+            )
+        };
+        assert_eq!(model(&built), model(&read), "{name}");
+        assert_eq!(
+            serde_json::from_str::<Value>(&text).unwrap(),
+            report.course.to_value(),
+            "{name}"
+        );
+    }
+}

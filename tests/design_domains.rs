@@ -475,7 +475,9 @@ fn the_shipped_designs_pass_every_check() {
     for e in std::fs::read_dir(&dir).unwrap() {
         let p = e.unwrap().path();
         let text = std::fs::read_to_string(&p).unwrap();
-        if p.extension().is_some_and(|x| x == "json") && glidersim::design::is_design(&text) {
+        if p.extension().is_some_and(|x| x == "json")
+            && glidersim::design::file_kind(&text) == glidersim::design::FileKind::Design
+        {
             let d = load_design(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
             let (overlaps, clearance) = glidersim::design::surface_overlaps(&d.surfaces);
             assert!(

@@ -203,8 +203,5 @@ fn design_json_reads_back_as_the_same_design() {
     let (a, b) = (derive(&r.design).unwrap(), derive(&back).unwrap());
     assert!((a.derivatives.cm_alpha - b.derivatives.cm_alpha).abs() < 1e-12);
     assert!((a.total.weight_lbf - b.total.weight_lbf).abs() < 1e-15);
-    assert_eq!(
-        a.course_json["aircraft"]["wing_area[ft^2]"],
-        b.course_json["aircraft"]["wing_area[ft^2]"]
-    );
+    assert_eq!(a.course.aircraft.wing_area, b.course.aircraft.wing_area);
 }

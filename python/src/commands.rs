@@ -18,11 +18,9 @@ use crate::errors::param_error;
 /// a path and drops it; a dict has no path). The design is converted with the library's
 /// defaults, as `fly design.json`.
 pub fn load(text: &str, path: &Path) -> Result<(Glider, Option<Design>)> {
-    if design::is_design(text) {
-        let d = design::parse_design(text, path)?;
-        Ok((design::to_glider(&d)?, Some(d)))
-    } else {
-        Ok((glidersim::parse(text, path)?, None))
+    match design::parse_input(text, path)? {
+        design::Input::Design(d) => Ok((design::to_glider(&d)?, Some(d))),
+        design::Input::Course(g) => Ok((g, None)),
     }
 }
 

@@ -1233,7 +1233,7 @@ fn design(
     let data = result_value(&input, &outcome.report)?;
     let glider_ = glider_from_json(
         py,
-        &outcome.report.course_json,
+        &outcome.report.course.to_value(),
         &format!("<design of {label}>"),
     )?;
     let steps_design = match &outcome.steps {

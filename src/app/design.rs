@@ -141,7 +141,7 @@ pub fn design(req: &DesignRequest) -> Result<DesignOutcome> {
         });
     }
     if let Some(p) = &req.course_output {
-        batch.write_bytes(p, pretty_json(&report.course_json).as_bytes())?;
+        batch.write_bytes(p, report.course.to_json_text().as_bytes())?;
         written.push(Written {
             role: OutputRole::CourseFile,
             path: p.clone(),

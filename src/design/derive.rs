@@ -2,8 +2,8 @@
 //! aerodynamic derivative the simulator reads, by the numerical lifting line.
 
 use serde::Serialize;
-use serde_json::{json, Value};
 
+use crate::design::course::{course_file, CourseInputs, BLENDING_FACTOR};
 use crate::design::file::{Design, DesignPoint};
 use crate::design::geometry::{Side, Surface};
 use crate::design::lifting_line::{
@@ -13,7 +13,7 @@ use crate::design::lifting_line::{
 use crate::design::mass::{aircraft_mass_properties, AircraftMass, Materials};
 use crate::design::rules::{check_rules, DesignRule};
 use crate::error::{Error, Result};
-use crate::model::{steady_airspeed, Glider, G_STANDARD};
+use crate::model::{steady_airspeed, CourseFile, G_STANDARD};
 
 /// Angle step of the alpha and beta central differences [rad] (0.5 deg, design.md section 4).
 const ANGLE_STEP: f64 = 0.5 * std::f64::consts::PI / 180.0;
@@ -27,10 +27,6 @@ const FIT_ALPHAS: [f64; 3] = [
     0.0,
     5.0 * std::f64::consts::PI / 180.0,
 ];
-/// The course files' stall blending factor M (baseline.json).
-const BLENDING_FACTOR: f64 = 40.0;
-/// The course files' gust magnitude (used by `montecarlo` only) [ft/s].
-const GUST_MAGNITUDE: f64 = 2.0;
 
 /// Cylinder drag increment of handout Eq. 9 (with Eqs. 3-8): a closed cylinder of radius R and
 /// length L aligned with the flow, Delta CD0 = (1.12 A_f + 1.15 C_f A_s) / S_w with
@@ -114,8 +110,9 @@ pub struct DesignReport {
     pub reference_chord_ft: f64,
     pub elements: usize,
     pub derivatives: DerivativeSet,
-    /// The course JSON, ready for `fly`, `modes`, `polar`.
-    pub course_json: Value,
+    /// The course file, ready for `fly`, `modes`, `polar` ([`DesignReport::glider`] flies it).
+    #[serde(rename = "course_json", serialize_with = "sorted_course")]
+    pub course: CourseFile,
 }
 
 /// Mass properties of one part, in the course's units and sign convention.
@@ -399,57 +396,19 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
         .map(|(a, c)| (a, c, steady_airspeed(weight, rho, reference.area, c)));
     let main = d.surfaces.iter().find(|s| s.is_main).expect("validated");
     let taper = main.sections.last().expect("validated").tip_chord / main.sections[0].root_chord;
-    let t = &mass.total;
-    let mut aircraft = json!({
-        "name": d.name,
-        "wing_area[ft^2]": reference.area,
-        "wing_span[ft]": reference.span,
-        "weight[lbf]": weight,
-        "Ixx[slug-ft^2]": t.ixx(),
-        "Iyy[slug-ft^2]": t.iyy(),
-        "Izz[slug-ft^2]": t.izz(),
-        "Ixy[slug-ft^2]": t.ixy(),
-        "Ixz[slug-ft^2]": t.ixz(),
-        "Iyz[slug-ft^2]": t.iyz(),
-        "hx[slug-ft^2/s]": 0.0,
-        "hy[slug-ft^2/s]": 0.0,
-        "hz[slug-ft^2/s]": 0.0,
-    });
-    if let Some(e) = d.launch_energy {
-        aircraft["launch_kinetic_energy[ft-lbf]"] = json!(e);
-    }
-    let x = &derivatives;
-    let course_json = json!({
-        "tag": {"generated_by": format!("glidersim {} design", env!("CARGO_PKG_VERSION"))},
-        "simulation": {
-            "constant_density": false,
-            "ground_altitude[ft]": d.ground_altitude,
+    let course = course_file(
+        &CourseInputs {
+            design: d,
+            total: &mass.total,
+            weight,
+            area: reference.area,
+            span: reference.span,
+            airspeed,
+            density: rho,
+            taper,
         },
-        "aircraft": aircraft,
-        "initial": {
-            "airspeed[ft/s]": airspeed,
-            "altitude[ft]": d.ground_altitude + crate::model::PLATFORM_HEIGHT,
-            "heading[deg]": 0.0,
-            "type": "state",
-            "state": {"elevation_angle[deg]": 0.0, "bank_angle[deg]": 0.0, "alpha[deg]": 0.0,
-                      "beta[deg]": 0.0, "p[deg/s]": 0.0, "q[deg/s]": 0.0, "r[deg/s]": 0.0}
-        },
-        "analysis": {"density[slugs/ft^3]": rho},
-        "aerodynamics": {
-            "ground_effect": {"use_ground_effect": true, "taper_ratio": taper},
-            "gust_magnitude[ft/s]": GUST_MAGNITUDE,
-            "stall": {"use_stall_model": true, "alpha_blend[deg]": x.alpha_blend_deg,
-                      "blending_factor": BLENDING_FACTOR},
-            "CL": {"0": x.cl0, "alpha": x.cl_alpha, "alpha_hat": x.cl_alpha_hat, "qbar": x.cl_qbar},
-            "CS": {"beta": x.cs_beta, "pbar": x.cs_pbar, "Lpbar": x.cs_lpbar, "rbar": x.cs_rbar},
-            "CD": {"L0": x.cd_l0, "L": x.cd_l, "L2": x.cd_l2, "S2": x.cd_s2, "qbar": x.cd_qbar,
-                   "Lqbar": x.cd_lqbar, "L2qbar": x.cd_l2qbar},
-            "Cl": {"beta": x.croll_beta, "pbar": x.croll_pbar, "rbar": x.croll_rbar,
-                   "Lrbar": x.croll_lrbar},
-            "Cm": {"0": x.cm0, "alpha": x.cm_alpha, "alpha_hat": x.cm_alpha_hat, "qbar": x.cm_qbar},
-            "Cn": {"beta": x.cn_beta, "pbar": x.cn_pbar, "Lpbar": x.cn_lpbar, "rbar": x.cn_rbar}
-        }
-    });
+        &derivatives,
+    );
     let parts: Vec<PartReport> = mass
         .parts
         .iter()
@@ -472,14 +431,16 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
         reference_chord_ft: reference.chord,
         elements: ll.len(),
         derivatives,
-        course_json,
+        course,
     })
 }
 
-/// The glider a design describes, as if read from its course JSON.
-pub fn to_glider(d: &Design) -> Result<Glider> {
-    let report = derive(d)?;
-    crate::model::parse(&report.course_json.to_string(), &d.file)
+/// The course file in the key order it is written in (sorted, as a JSON map).
+fn sorted_course<S: serde::Serializer>(
+    c: &CourseFile,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    c.to_value().serialize(s)
 }
 
 /// Exact quadratic through three points: y = a0 + a1 x + a2 x^2, returned as [a0, a1, a2].

@@ -16,7 +16,8 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
 
 use crate::design::domains::*;
 use crate::design::geometry::{Airfoil, Section, Side, Surface};
@@ -35,7 +36,7 @@ pub const HANDOUT_VISCOSITY: f64 = 3.6366e-7;
 /// Logan, Utah field elevation of the course file [ft].
 pub const LOGAN_GROUND_ALTITUDE: f64 = 4711.0;
 
-#[derive(Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawDesign {
     name: String,
@@ -43,21 +44,37 @@ struct RawDesign {
     tube: RawTube,
     ballast: RawBallast,
     design: RawDesignPoint,
-    #[serde(rename = "density[slugs/ft^3]", default)]
+    #[serde(
+        rename = "density[slugs/ft^3]",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     density: Option<f64>,
-    #[serde(rename = "viscosity[slugs/ft/s]", default)]
+    #[serde(
+        rename = "viscosity[slugs/ft/s]",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     viscosity: Option<f64>,
-    #[serde(rename = "ground_altitude[ft]", default)]
+    #[serde(
+        rename = "ground_altitude[ft]",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     ground_altitude: Option<f64>,
-    #[serde(rename = "launch_kinetic_energy[ft-lbf]", default)]
+    #[serde(
+        rename = "launch_kinetic_energy[ft-lbf]",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     launch_energy: Option<f64>,
 }
 
-#[derive(Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSurface {
     name: String,
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_false")]
     main: bool,
     side: RawSide,
     #[serde(rename = "root_quarter_chord[ft]")]
@@ -67,7 +84,7 @@ struct RawSurface {
     sections: Vec<RawSection>,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+#[derive(Serialize, Deserialize, Clone, Copy)]
 #[serde(rename_all = "lowercase")]
 enum RawSide {
     Both,
@@ -75,7 +92,7 @@ enum RawSide {
     One,
 }
 
-#[derive(Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSection {
     #[serde(rename = "span[ft]")]
@@ -95,7 +112,7 @@ struct RawSection {
     airfoil: String,
 }
 
-#[derive(Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawTube {
     #[serde(rename = "length[ft]")]
@@ -104,7 +121,7 @@ struct RawTube {
     aft_end_x: f64,
 }
 
-#[derive(Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawBallast {
     #[serde(rename = "outer_diameter[ft]")]
@@ -115,13 +132,21 @@ struct RawBallast {
     aft_face_x: f64,
 }
 
-#[derive(Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawDesignPoint {
-    #[serde(rename = "airspeed[ft/s]", default)]
+    #[serde(
+        rename = "airspeed[ft/s]",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
     airspeed: Option<f64>,
-    #[serde(rename = "CL", default)]
+    #[serde(rename = "CL", default, skip_serializing_if = "Option::is_none")]
     cl: Option<f64>,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// The design point: the state the derivatives are taken about (alpha = 0).
@@ -158,29 +183,96 @@ pub fn load_design(path: &Path) -> Result<Design> {
     parse_design(&crate::model::read_input(path)?, path)
 }
 
-/// Whether a JSON text is a design file (it has a top-level `surfaces` list) rather than a
-/// course file.
-pub fn is_design(text: &str) -> bool {
-    // The first JSON value decides, so that trailing data is reported by the design reader.
-    serde_json::Deserializer::from_str(text.trim_start_matches('\u{feff}'))
-        .into_iter::<serde_json::Value>()
-        .next()
-        .and_then(|v| v.ok())
-        .is_some_and(|v| v.get("surfaces").is_some_and(|s| s.is_array()))
-}
-
 /// Parse a design file's text; `file` names it in errors.
 pub fn parse_design(text: &str, file: &Path) -> Result<Design> {
-    let field = |path: String, reason: String| Error::Field {
+    let mut de = serde_json::Deserializer::from_str(text.trim_start_matches('\u{feff}'));
+    let raw: RawDesign = serde_path_to_error::deserialize(&mut de)
+        .map_err(|e| field_error(file, e.path().to_string(), e.into_inner().to_string()))?;
+    de.end().map_err(|e| {
+        field_error(
+            file,
+            ".".into(),
+            format!("trailing data after the design: {e}"),
+        )
+    })?;
+    validate(raw, file)
+}
+
+/// A design file's layout already parsed into a JSON value (a converted MachUpX airplane):
+/// the same checks as [`parse_design`]; `file` names it in errors.
+pub fn design_from_value(value: Value, file: &Path) -> Result<Design> {
+    let raw: RawDesign = serde_path_to_error::deserialize(value)
+        .map_err(|e| field_error(file, e.path().to_string(), e.into_inner().to_string()))?;
+    validate(raw, file)
+}
+
+/// A design as a design file (the layout [`parse_design`] reads; angles in degrees), keys
+/// sorted.
+pub fn design_json(d: &Design) -> Value {
+    serde_json::to_value(raw_of(d)).expect("a design file is plain data")
+}
+
+fn field_error(file: &Path, path: String, reason: String) -> Error {
+    Error::Field {
         file: file.to_path_buf(),
         path,
         reason,
+    }
+}
+
+/// The file layout of a validated design (the inverse of [`validate`]).
+fn raw_of(d: &Design) -> RawDesign {
+    let section = |x: &Section| RawSection {
+        span: x.span,
+        root_chord: x.root_chord,
+        tip_chord: x.tip_chord,
+        sweep: x.sweep.to_degrees(),
+        dihedral: x.dihedral.to_degrees(),
+        root_twist: x.root_twist.to_degrees(),
+        tip_twist: x.tip_twist.to_degrees(),
+        airfoil: match x.airfoil {
+            Airfoil::Naca2412 => "NACA 2412",
+            Airfoil::Naca0012 => "NACA 0012",
+        }
+        .into(),
     };
-    let mut de = serde_json::Deserializer::from_str(text.trim_start_matches('\u{feff}'));
-    let raw: RawDesign = serde_path_to_error::deserialize(&mut de)
-        .map_err(|e| field(e.path().to_string(), e.into_inner().to_string()))?;
-    de.end()
-        .map_err(|e| field(".".into(), format!("trailing data after the design: {e}")))?;
+    let surface = |s: &Surface| RawSurface {
+        name: s.name.clone(),
+        main: s.is_main,
+        side: match s.side {
+            Side::Both => RawSide::Both,
+            Side::Right => RawSide::One,
+        },
+        root_quarter_chord: s.root_quarter_chord,
+        mounting_angle: s.mounting_angle.to_degrees(),
+        sections: s.sections.iter().map(section).collect(),
+    };
+    let (airspeed, cl) = match d.design_point {
+        DesignPoint::Airspeed(a) => (Some(a), None),
+        DesignPoint::LiftCoefficient(c) => (None, Some(c)),
+    };
+    RawDesign {
+        name: d.name.clone(),
+        surfaces: d.surfaces.iter().map(surface).collect(),
+        tube: RawTube {
+            length: d.tube.length,
+            aft_end_x: d.tube.aft_end_x,
+        },
+        ballast: RawBallast {
+            outer_diameter: d.ballast.outer_diameter,
+            thickness: d.ballast.thickness,
+            aft_face_x: d.ballast.aft_face_x,
+        },
+        design: RawDesignPoint { airspeed, cl },
+        density: Some(d.density),
+        viscosity: Some(d.viscosity),
+        ground_altitude: Some(d.ground_altitude),
+        launch_energy: d.launch_energy,
+    }
+}
+
+/// Check a parsed design file against the domains of [`crate::design::domains`].
+fn validate(raw: RawDesign, file: &Path) -> Result<Design> {
     let f = Fields { file };
     check_counts(
         &f,

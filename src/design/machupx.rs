@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 use serde_json::{json, Map, Value};
 
 use crate::design::derive::mass_properties;
-use crate::design::file::{parse_design, Design, DesignPoint};
+use crate::design::file::{design_from_value, Design, DesignPoint};
 use crate::design::geometry::{Airfoil, AirfoilData, Side, Surface};
 use crate::error::{Error, Result};
 use crate::model::{steady_airspeed, G_STANDARD};
@@ -207,13 +207,6 @@ pub fn export_machupx(d: &Design, dir: &Path, n: usize) -> Result<MachUpXFiles> 
     std::fs::write(&airplane, text(&machupx_airplane(d, n)?)).map_err(io(airplane.clone()))?;
     std::fs::write(&scene, text(&machupx_scene(d, "airplane.json")?)).map_err(io(scene.clone()))?;
     Ok(MachUpXFiles { airplane, scene })
-}
-
-/// Whether a JSON text is a MachUpX airplane file (a top-level `wings` object).
-pub fn is_machupx_airplane(text: &str) -> bool {
-    serde_json::from_str::<Value>(text.trim_start_matches('\u{feff}'))
-        .map(|v| v.get("wings").is_some_and(Value::is_object))
-        .unwrap_or(false)
 }
 
 fn bad(file: &Path, path: &str, reason: impl Into<String>) -> Error {
@@ -405,5 +398,5 @@ pub fn design_from_machupx(text: &str, file: &Path) -> Result<Design> {
         "surfaces".into(),
         Value::Array(surfaces.into_iter().map(Value::Object).collect()),
     );
-    parse_design(&Value::Object(block).to_string(), file)
+    design_from_value(Value::Object(block), file)
 }

@@ -19,7 +19,6 @@
 //! CG by x only. Derivatives are central differences of 0.5 deg, as in [`super::derive`].
 
 use serde::Serialize;
-use serde_json::{json, Value};
 
 use crate::design::derive::mass_properties;
 use crate::design::file::{Design, DesignPoint};
@@ -592,58 +591,4 @@ pub fn design_steps(
         design_airspeed_ft_s: v_d,
         cg_x_ft: cg_x,
     })
-}
-
-/// A design as a design file (the layout [`super::parse_design`] reads; angles in degrees).
-pub fn design_json(d: &Design) -> Value {
-    let surfaces: Vec<Value> = d
-        .surfaces
-        .iter()
-        .map(|s| {
-            let mut v = json!({
-                "name": s.name,
-                "side": if s.side == Side::Both { "both" } else { "one" },
-                "root_quarter_chord[ft]": s.root_quarter_chord,
-                "mounting_angle[deg]": s.mounting_angle.to_degrees(),
-                "sections": s.sections.iter().map(|x| json!({
-                    "span[ft]": x.span,
-                    "root_chord[ft]": x.root_chord,
-                    "tip_chord[ft]": x.tip_chord,
-                    "sweep[deg]": x.sweep.to_degrees(),
-                    "dihedral[deg]": x.dihedral.to_degrees(),
-                    "root_twist[deg]": x.root_twist.to_degrees(),
-                    "tip_twist[deg]": x.tip_twist.to_degrees(),
-                    "airfoil": match x.airfoil {
-                        crate::design::geometry::Airfoil::Naca2412 => "NACA 2412",
-                        crate::design::geometry::Airfoil::Naca0012 => "NACA 0012",
-                    },
-                })).collect::<Vec<_>>(),
-            });
-            if s.is_main {
-                v["main"] = json!(true);
-            }
-            v
-        })
-        .collect();
-    let mut v = json!({
-        "name": d.name,
-        "surfaces": surfaces,
-        "tube": {"length[ft]": d.tube.length, "aft_end_x[ft]": d.tube.aft_end_x},
-        "ballast": {
-            "outer_diameter[ft]": d.ballast.outer_diameter,
-            "thickness[ft]": d.ballast.thickness,
-            "aft_face_x[ft]": d.ballast.aft_face_x,
-        },
-        "design": match d.design_point {
-            DesignPoint::Airspeed(a) => json!({"airspeed[ft/s]": a}),
-            DesignPoint::LiftCoefficient(c) => json!({"CL": c}),
-        },
-        "density[slugs/ft^3]": d.density,
-        "viscosity[slugs/ft/s]": d.viscosity,
-        "ground_altitude[ft]": d.ground_altitude,
-    });
-    if let Some(e) = d.launch_energy {
-        v["launch_kinetic_energy[ft-lbf]"] = json!(e);
-    }
-    v
 }

@@ -696,7 +696,7 @@ fn write_to(
         create_time: 0,
         name: file_name.clone(),
         media_type: "application/json".into(),
-        data: std::borrow::Cow::Borrowed(glider.source_text.as_bytes()),
+        data: std::borrow::Cow::Owned(glider.source_json().into_owned().into_bytes()),
     })
     .map_err(&err)?;
     let mut meta = BTreeMap::new();

@@ -126,8 +126,8 @@ pub struct Glider {
     pub name: String,
     /// Where it was read from.
     pub file: PathBuf,
-    /// The file's text, kept so that logs can carry it.
-    pub source_text: String,
+    /// What it was read from, kept so that logs can carry it.
+    pub source: GliderSource,
     /// Reference area S [ft^2].
     pub wing_area: f64,
     /// Reference span b [ft].
@@ -148,7 +148,24 @@ pub struct Glider {
     pub warnings: Vec<String>,
 }
 
+/// Where a [`Glider`] came from: a course file's text as read, or a course file built in
+/// memory (a designed glider), which is written out only when a log asks for it.
+#[derive(Debug, Clone)]
+pub enum GliderSource {
+    Text(String),
+    Course(Box<crate::model::course_file::CourseFile>),
+}
+
 impl Glider {
+    /// The course file behind this glider as JSON text: the file's own bytes when it was read
+    /// from one, else the built layout (pretty-printed, keys sorted as `design` writes them).
+    pub fn source_json(&self) -> std::borrow::Cow<'_, str> {
+        match &self.source {
+            GliderSource::Text(t) => std::borrow::Cow::Borrowed(t),
+            GliderSource::Course(c) => std::borrow::Cow::Owned(c.to_json_text()),
+        }
+    }
+
     /// Mean chord c = S/b [ft].
     pub fn mean_chord(&self) -> f64 {
         self.wing_area / self.wing_span

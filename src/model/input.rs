@@ -11,249 +11,18 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
-
 use crate::error::{Error, Result};
 use crate::model::aerodynamics::{
     AeroModel, DragCoefficients, GroundEffect, LiftCoefficients, PitchCoefficients,
     RollCoefficients, SideCoefficients, Stall, YawCoefficients,
 };
-use crate::model::aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
+use crate::model::aircraft::{
+    Glider, GliderSource, InitialState, MassProperties, SimulationSettings,
+};
+use crate::model::course_file::{Aerodynamics, CourseFile};
 use crate::model::PLATFORM_HEIGHT;
 
 use crate::model::atmosphere::{ATMOSPHERE_BOTTOM, ATMOSPHERE_TOP, CLIMB_ALLOWANCE};
-
-#[derive(Debug, Deserialize)]
-struct RawFile {
-    #[serde(default)]
-    simulation: RawSimulation,
-    aircraft: RawAircraft,
-    #[serde(default)]
-    initial: Option<RawInitial>,
-    #[serde(default)]
-    analysis: Option<RawAnalysis>,
-    aerodynamics: RawAerodynamics,
-}
-
-#[derive(Debug, Deserialize, Default)]
-struct RawSimulation {
-    #[serde(rename = "time_step[sec]", default)]
-    time_step: Option<f64>,
-    #[serde(rename = "total_time[sec]", default)]
-    total_time: Option<f64>,
-    #[serde(default)]
-    constant_density: bool,
-    #[serde(rename = "ground_altitude[ft]", default)]
-    ground_altitude: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawAircraft {
-    #[serde(default)]
-    name: Option<String>,
-    #[serde(rename = "wing_area[ft^2]")]
-    wing_area: f64,
-    #[serde(rename = "wing_span[ft]")]
-    wing_span: f64,
-    #[serde(rename = "weight[lbf]")]
-    weight: f64,
-    #[serde(rename = "Ixx[slug-ft^2]", alias = "Ixx[slugs*ft^2]")]
-    ixx: f64,
-    #[serde(rename = "Iyy[slug-ft^2]", alias = "Iyy[slugs*ft^2]")]
-    iyy: f64,
-    #[serde(rename = "Izz[slug-ft^2]", alias = "Izz[slugs*ft^2]")]
-    izz: f64,
-    #[serde(rename = "Ixy[slug-ft^2]", alias = "Ixy[slugs*ft^2]", default)]
-    ixy: f64,
-    #[serde(rename = "Ixz[slug-ft^2]", alias = "Ixz[slugs*ft^2]", default)]
-    ixz: f64,
-    #[serde(rename = "Iyz[slug-ft^2]", alias = "Iyz[slugs*ft^2]", default)]
-    iyz: f64,
-    #[serde(rename = "hx[slug-ft^2/s]", alias = "hx[slugs*ft^2/s]", default)]
-    hx: f64,
-    #[serde(rename = "hy[slug-ft^2/s]", alias = "hy[slugs*ft^2/s]", default)]
-    hy: f64,
-    #[serde(rename = "hz[slug-ft^2/s]", alias = "hz[slugs*ft^2/s]", default)]
-    hz: f64,
-    #[serde(rename = "launch_kinetic_energy[ft-lbf]", default)]
-    launch_kinetic_energy: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawInitial {
-    #[serde(rename = "airspeed[ft/s]")]
-    airspeed: f64,
-    #[serde(rename = "altitude[ft]")]
-    altitude: f64,
-    #[serde(rename = "heading[deg]", default)]
-    heading: f64,
-    #[serde(default)]
-    state: RawInitialState,
-}
-
-#[derive(Debug, Deserialize, Default)]
-struct RawInitialState {
-    #[serde(rename = "elevation_angle[deg]", default)]
-    elevation_angle: f64,
-    #[serde(rename = "bank_angle[deg]", default)]
-    bank_angle: f64,
-    #[serde(rename = "alpha[deg]", default)]
-    alpha: f64,
-    #[serde(rename = "beta[deg]", default)]
-    beta: f64,
-    #[serde(rename = "p[deg/s]", default)]
-    p: f64,
-    #[serde(rename = "q[deg/s]", default)]
-    q: f64,
-    #[serde(rename = "r[deg/s]", default)]
-    r: f64,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawAnalysis {
-    #[serde(rename = "density[slugs/ft^3]", default)]
-    density: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawAerodynamics {
-    #[serde(default)]
-    ground_effect: RawGroundEffect,
-    #[serde(rename = "gust_magnitude[ft/s]", default)]
-    gust_magnitude: f64,
-    #[serde(default)]
-    stall: RawStall,
-    #[serde(rename = "CL")]
-    cl: RawCL,
-    #[serde(rename = "CS", alias = "CY", default)]
-    cs: RawCS,
-    #[serde(rename = "CD")]
-    cd: RawCD,
-    #[serde(rename = "Cl", default)]
-    roll: RawRoll,
-    #[serde(rename = "Cm")]
-    cm: RawCm,
-    #[serde(rename = "Cn", default)]
-    cn: RawCn,
-}
-
-#[derive(Debug, Deserialize, Default)]
-struct RawGroundEffect {
-    #[serde(default)]
-    use_ground_effect: bool,
-    #[serde(default)]
-    taper_ratio: Option<f64>,
-}
-
-#[derive(Debug, Deserialize, Default)]
-struct RawStall {
-    #[serde(default)]
-    use_stall_model: bool,
-    #[serde(rename = "alpha_blend[deg]", default)]
-    alpha_blend: Option<f64>,
-    #[serde(default)]
-    blending_factor: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawCL {
-    #[serde(rename = "0")]
-    zero: f64,
-    alpha: f64,
-    #[serde(default)]
-    alpha_hat: f64,
-    #[serde(default)]
-    qbar: f64,
-    #[serde(default)]
-    de: f64,
-}
-
-#[derive(Debug, Deserialize, Default)]
-struct RawCS {
-    #[serde(default)]
-    beta: f64,
-    #[serde(default)]
-    pbar: f64,
-    #[serde(rename = "Lpbar", default)]
-    lpbar: f64,
-    #[serde(default)]
-    rbar: f64,
-    #[serde(default)]
-    da: f64,
-    #[serde(default)]
-    dr: f64,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawCD {
-    #[serde(rename = "L0")]
-    l0: f64,
-    #[serde(rename = "L", default)]
-    l: f64,
-    #[serde(rename = "L2", default)]
-    l2: f64,
-    #[serde(rename = "S2", default)]
-    s2: f64,
-    #[serde(default)]
-    qbar: f64,
-    #[serde(rename = "Lqbar", default)]
-    lqbar: f64,
-    #[serde(rename = "L2qbar", default)]
-    l2qbar: f64,
-    #[serde(default)]
-    de: f64,
-    #[serde(rename = "Lde", default)]
-    lde: f64,
-    #[serde(default)]
-    de2: f64,
-}
-
-#[derive(Debug, Deserialize, Default)]
-struct RawRoll {
-    #[serde(default)]
-    beta: f64,
-    #[serde(default)]
-    pbar: f64,
-    #[serde(default)]
-    rbar: f64,
-    #[serde(rename = "Lrbar", default)]
-    lrbar: f64,
-    #[serde(default)]
-    da: f64,
-    #[serde(default)]
-    dr: f64,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawCm {
-    #[serde(rename = "0", default)]
-    zero: f64,
-    alpha: f64,
-    #[serde(default)]
-    alpha_hat: f64,
-    #[serde(default)]
-    qbar: f64,
-    #[serde(default)]
-    de: f64,
-}
-
-#[derive(Debug, Deserialize, Default)]
-struct RawCn {
-    #[serde(default)]
-    beta: f64,
-    #[serde(default)]
-    pbar: f64,
-    #[serde(rename = "Lpbar", default)]
-    lpbar: f64,
-    #[serde(default)]
-    rbar: f64,
-    #[serde(default)]
-    da: f64,
-    #[serde(rename = "Lda", default)]
-    lda: f64,
-    #[serde(default)]
-    dr: f64,
-}
 
 /// Largest input file read [bytes]: a course or design file is a few kB; 16 MiB bounds the
 /// memory of a mistaken path (a log, an image) while leaving room for any real glider.
@@ -340,7 +109,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Glider> {
         _ => None,
     };
     let mut de = serde_json::Deserializer::from_str(text);
-    let raw: RawFile = serde_path_to_error::deserialize(&mut de)
+    let raw: CourseFile = serde_path_to_error::deserialize(&mut de)
         .map_err(|e| field(&e.path().to_string(), e.into_inner().to_string()))?;
     de.end().map_err(|e| {
         field(
@@ -351,7 +120,7 @@ pub fn parse(text: &str, file: &Path) -> Result<Glider> {
     let mut glider = Validator {
         file: file.to_path_buf(),
     }
-    .build(raw, text)?;
+    .build(&raw, GliderSource::Text(text.to_string()))?;
     if let Some(tree) = tree {
         glider.warnings = unknown_keys(&tree)
             .into_iter()
@@ -359,6 +128,16 @@ pub fn parse(text: &str, file: &Path) -> Result<Glider> {
             .collect();
     }
     Ok(glider)
+}
+
+/// Validate a course file already in typed form (a designed glider's): the same checks as
+/// [`parse`] without the JSON text; `file` names it in errors and logs, and the glider keeps
+/// `course` as its source.
+pub fn from_course(course: &CourseFile, file: &Path) -> Result<Glider> {
+    let validator = Validator {
+        file: file.to_path_buf(),
+    };
+    validator.build(&course, GliderSource::Course(Box::new(course.clone())))
 }
 
 /// "an array", "a number", ...: what a JSON value is, for messages.
@@ -639,7 +418,7 @@ impl Validator {
         }
     }
 
-    fn build(&self, raw: RawFile, text: &str) -> Result<Glider> {
+    fn build(&self, raw: &CourseFile, source: GliderSource) -> Result<Glider> {
         let a = &raw.aircraft;
         let wing_area = self.positive("aircraft.wing_area[ft^2]", a.wing_area)?;
         let wing_span = self.positive("aircraft.wing_span[ft]", a.wing_span)?;
@@ -772,7 +551,8 @@ impl Validator {
             ("aerodynamics.Cn.dr", r.cn.dr),
         ]
         .into_iter()
-        .map(|(p, v)| self.finite(p, v).map(|v| (p.to_string(), v)))
+        // Absent is zero: the rules ask whether a control derivative is nonzero.
+        .map(|(p, v)| self.finite(p, v.unwrap_or(0.0)).map(|v| (p.to_string(), v)))
         .collect::<Result<_>>()?;
         Ok(Glider {
             name: a.name.clone().unwrap_or_else(|| {
@@ -782,7 +562,7 @@ impl Validator {
                     .unwrap_or_else(|| "glider".into())
             }),
             file: self.file.clone(),
-            source_text: text.to_string(),
+            source,
             wing_area,
             wing_span,
             mass,
@@ -802,7 +582,7 @@ impl Validator {
         })
     }
 
-    fn aero(&self, r: &RawAerodynamics, span: f64, area: f64) -> Result<AeroModel> {
+    fn aero(&self, r: &Aerodynamics, span: f64, area: f64) -> Result<AeroModel> {
         // Every coefficient must be finite; list them with their JSON paths.
         let list: [(&str, f64); 31] = [
             ("aerodynamics.gust_magnitude[ft/s]", r.gust_magnitude),

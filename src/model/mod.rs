@@ -5,6 +5,7 @@
 pub(crate) mod aerodynamics;
 pub(crate) mod aircraft;
 pub(crate) mod atmosphere;
+pub mod course_file;
 pub(crate) mod ground_effect;
 pub mod ground_effect_universal;
 pub(crate) mod input;
@@ -17,13 +18,14 @@ pub use aerodynamics::{
     RollCoefficients, SideCoefficients, Stall, YawCoefficients, GROUND_EFFECT_SOURCE,
     LIFTING_LINE_GROUND_EFFECT_SOURCE,
 };
-pub use aircraft::{Glider, InitialState, MassProperties, SimulationSettings};
+pub use aircraft::{Glider, GliderSource, InitialState, MassProperties, SimulationSettings};
 pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_DENSITY_5000FT};
+pub use course_file::CourseFile;
 pub use ground_effect::{
     node_heights, node_ratios, GroundEffectTable, NodeRatios, MAX_HEIGHT_OVER_SPAN,
     MIN_HEIGHT_OVER_SPAN, NODES, TABLE_ALPHAS, TABLE_ELEMENTS,
 };
-pub use input::{load, parse, read_input, MAX_INPUT_BYTES};
+pub use input::{from_course, load, parse, read_input, MAX_INPUT_BYTES};
 pub use steady::steady_airspeed;
 pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};
 

@@ -190,23 +190,17 @@ fn score_one(path: &Path, opts: &FlightOptions) -> Entry {
     };
     // A design file is converted in memory, and its geometry decides the rules a course file
     // leaves unchecked.
-    let design = crate::model::read_input(path)
-        .ok()
-        .filter(|t| crate::design::is_design(t))
-        .map(|t| crate::design::parse_design(&t, path));
-    let (glider, design_rules) = match design {
-        Some(Ok(d)) => match crate::design::derive(&d).and_then(|r| {
-            let g = crate::model::parse(&r.course_json.to_string(), path)?;
+    let input = crate::model::read_input(path).and_then(|t| crate::design::parse_input(&t, path));
+    let (glider, design_rules) = match input {
+        Ok(crate::design::Input::Design(d)) => match crate::design::derive(&d).and_then(|r| {
+            let g = r.glider(path)?;
             Ok((g, r.rules))
         }) {
             Ok((g, rules)) => (g, Some(rules)),
             Err(e) => return dq(stem, format!("unusable design: {e}"), Vec::new()),
         },
-        Some(Err(e)) => return dq(stem, format!("unreadable file: {e}"), Vec::new()),
-        None => match crate::model::input::load(path) {
-            Ok(g) => (g, None),
-            Err(e) => return dq(stem, format!("unreadable file: {e}"), Vec::new()),
-        },
+        Ok(crate::design::Input::Course(g)) => (g, None),
+        Err(e) => return dq(stem, format!("unreadable file: {e}"), Vec::new()),
     };
     let mut rules = rule_checks(&glider);
     if let Some(design_rules) = design_rules {

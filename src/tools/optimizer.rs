@@ -1005,7 +1005,7 @@ impl GliderProblem {
             ..Default::default()
         };
         let glider = derive_with(d, options).and_then(|r| {
-            let g = crate::model::parse(&r.course_json.to_string(), &d.file)?;
+            let g = r.glider(&d.file)?;
             Ok((r, g))
         });
         let (report, glider) = match glider {
@@ -1400,7 +1400,7 @@ pub fn optimize(
         optimum,
         baseline,
         design_json: crate::design::design_json(&design),
-        course_json: report.course_json,
+        course_json: report.course.to_value(),
         design,
     })
 }

@@ -146,13 +146,13 @@ pub fn build_report(baseline: &Path, new_glider: &Path, opts: &ReportOptions) ->
 pub fn gather_glider(file: &Path, role: Role, opts: &ReportOptions) -> Result<GliderData> {
     // One read and, for a design file, one derivation: its course JSON is the glider.
     let text = crate::model::read_input(file)?;
-    let (glider, design) = if design::is_design(&text) {
-        let d = design::parse_design(&text, file)?;
-        let derived = design::derive(&d)?;
-        let glider = crate::model::parse(&derived.course_json.to_string(), file)?;
-        (glider, Some(design_data(d, derived)?))
-    } else {
-        (crate::model::parse(&text, file)?, None)
+    let (glider, design) = match design::parse_input(&text, file)? {
+        design::Input::Design(d) => {
+            let derived = design::derive(&d)?;
+            let glider = derived.glider(file)?;
+            (glider, Some(design_data(d, derived)?))
+        }
+        design::Input::Course(g) => (g, None),
     };
     let density = linear::analysis_density(&glider, None)?;
     let altitude = glider.simulation.ground_altitude + sim::PLATFORM_HEIGHT;

@@ -16,7 +16,7 @@
 //!
 //! Units are the course's: slug, ft, s, lbf, with angles in radians inside the code.
 //!
-//! ```no_run
+//! ```
 //! // Fly the course baseline at 8 ft-lbf under the competition rules and print its range.
 //! let glider = glidersim::load("scenarios/baseline.json".as_ref())?;
 //! let options = glidersim::FlightOptions::default();

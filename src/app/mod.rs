@@ -5,6 +5,27 @@
 //! spelling (a flag, a keyword). The only defaults of a command are its request's `Default`.
 //!
 //! Depends on every layer below; nothing below depends on it.
+//!
+//! ```
+//! use glidersim::app::{fly, FlyRequest};
+//!
+//! // `glidersim fly scenarios/baseline.json -e 8`: the defaults are the request's.
+//! let request = FlyRequest {
+//!     files: vec!["scenarios/baseline.json".into()],
+//!     energies: vec![8.0],
+//!     ..FlyRequest::default()
+//! };
+//! let outcome = fly(&request)?;
+//! let run = &outcome.runs[0];
+//! assert!(run.summary.range_ft > 1000.0, "{}", run.summary.range_ft);
+//! assert!(outcome.written.is_empty()); // no output was asked for
+//!
+//! // A bad value is refused before any file is read, naming the parameter and its range.
+//! let bad = FlyRequest { energies: vec![-1.0], ..request };
+//! let err = fly(&bad).unwrap_err();
+//! assert!(matches!(err, glidersim::Error::OutOfRange { .. }), "{err}");
+//! # Ok::<(), glidersim::Error>(())
+//! ```
 
 pub(crate) mod crosscheck;
 pub(crate) mod design;

@@ -2,6 +2,24 @@
 //! by the closed forms of Moulton & Hunsaker, the competition's geometric rules, and the
 //! aerodynamic derivatives by the numerical lifting line of [`crate::aero`]. Depends on
 //! [`crate::aero`] and [`crate::model`] only: what it produces is a [`crate::Glider`] like any read from a file.
+//!
+//! ```
+//! use glidersim::design::{derive, load_design};
+//!
+//! // The course baseline as geometry and materials, its derivatives by the lifting line.
+//! let design = load_design("scenarios/baseline-design.json".as_ref())?;
+//! let report = derive(&design)?;
+//! let x = &report.derivatives;
+//! // A stable glider: Cm_alpha < 0, weathercock stable, dihedral effect negative.
+//! assert!(x.cm_alpha < 0.0 && x.cn_beta > 0.0 && x.croll_beta < 0.0);
+//! assert!(report.rules.iter().all(|r| r.passed), "the baseline qualifies");
+//!
+//! // Its course file flies like any file read from disk.
+//! let glider = report.glider("baseline-design.json".as_ref())?;
+//! let (_, summary) = glidersim::competition_flight(&glider, 8.0, &Default::default())?;
+//! assert!(summary.range_ft > 1000.0);
+//! # Ok::<(), glidersim::Error>(())
+//! ```
 
 pub(crate) mod course;
 pub(crate) mod derive;

@@ -16,15 +16,17 @@ pub use course_report::{
     check_report_outputs, render_report, report_documents, write_report, RenderedReport,
     REPORT_HTML, REPORT_MARKDOWN, REPORT_MARKER,
 };
-pub use logs::{stage_flight_logs, write_flight_logs, LogRequest, RERUN_AVAILABLE};
+pub use logs::{write_flight_logs, LogRequest, RERUN_AVAILABLE};
 pub use output::{
-    abandon_outputs, check_outputs, check_owned, check_writable, create_dir, error_reason,
-    io_reason, temp_path, write_atomic, write_via_temp, AbandonedOutputs, OutputBatch,
-    OWNED_RECORD,
+    abandon_outputs, check_outputs, create_dir, io_reason, temp_path, write_atomic, write_via_temp,
+    AbandonedOutputs, OutputBatch, OWNED_RECORD,
 };
 pub use plot::{
     aero_center_plot_svg, eigenvalue_plot_svg, histogram_svg, history_plot_svg, polar_plot_svg,
     polar_quantities, response_plot_svg, sweep_plot_svg, trajectory_plots_svg, PolarAxis,
     PolarMark, PolarQuantity, TrajectoryRun, TRAJECTORY_FIGURES,
 };
-pub use trajectory::{csv_number, trajectory_csv, trajectory_row, TRAJECTORY_COLUMNS};
+pub use trajectory::{trajectory_csv, trajectory_row, TRAJECTORY_COLUMNS};
+
+pub(crate) use logs::stage_flight_logs;
+pub(crate) use output::{check_owned, check_writable};

@@ -12,12 +12,14 @@ pub(crate) mod jacobian;
 pub(crate) mod model;
 pub(crate) mod modes;
 
-pub use analysis::{analyze, analyze_model, GroupReport, ModalAnalysis, ModeReport, ModesOptions};
+pub use analysis::{analyze, GroupReport, ModalAnalysis, ModeReport, ModesOptions};
 pub use approximations::{
     approximations, dutch_roll_roots, phugoid_roots, quadratic_roots, roll_root,
     short_period_roots, spiral_root, Approximation, PercentError,
 };
-pub use crosscheck::{as_flight, crosscheck, render_text, Crosscheck, CrosscheckOptions};
+pub use crosscheck::{crosscheck, render_text, Crosscheck, CrosscheckOptions};
+
+pub(crate) use crosscheck::as_flight;
 pub use handling::{assess, Cap, Criterion, HandlingQuality};
 pub use identification::matrix_pencil;
 pub use model::{

@@ -21,10 +21,7 @@ pub use aerodynamics::{
 pub use aircraft::{Glider, GliderSource, InitialState, MassProperties, SimulationSettings};
 pub use atmosphere::{standard, standard_density, AirState, Atmosphere, HANDOUT_DENSITY_5000FT};
 pub use course_file::CourseFile;
-pub use ground_effect::{
-    node_heights, node_ratios, GroundEffectTable, NodeRatios, MAX_HEIGHT_OVER_SPAN,
-    MIN_HEIGHT_OVER_SPAN, NODES, TABLE_ALPHAS, TABLE_ELEMENTS,
-};
+pub use ground_effect::{node_ratios, GroundEffectTable, NodeRatios, TABLE_ELEMENTS};
 pub use input::{from_course, load, parse, read_input, MAX_INPUT_BYTES};
 pub use steady::steady_airspeed;
 pub use wind::{GustEvent, GustField, LinearShear, SplitMix64, SteadyWind, Wind};

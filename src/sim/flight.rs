@@ -7,7 +7,9 @@ use crate::model::aerodynamics::{AeroSwitches, GroundEffectModel};
 use crate::model::aircraft::{Glider, InitialState};
 use crate::model::atmosphere::{Atmosphere, HANDOUT_DENSITY_5000FT};
 use crate::sim::dynamics::{body_to_earth, idx, initial_state, unit_quaternion, RigidBody, State};
-use crate::sim::integration::{integrate_with_breaks, Event, Method, Solution, Stats, Termination};
+use crate::sim::integration::{
+    integrate_with_breaks, Event, IntegrationStats, Method, Solution, Termination,
+};
 use crate::sim::launch::{check_energy, launch_state, LaunchEnergy};
 
 /// Default rtol and atol of the adaptive integrators: on the baseline competition flight
@@ -494,7 +496,7 @@ impl Flight {
             stalled |= stall_angle.is_some_and(|ab| e.flow.alpha.abs() > ab);
             v_end = e.airspeed;
         }
-        let Stats {
+        let IntegrationStats {
             steps,
             rhs_evaluations,
             ..

@@ -50,7 +50,7 @@ impl Method {
 
 /// Work done by one integration.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Stats {
+pub struct IntegrationStats {
     /// Accepted steps (event location not included).
     pub steps: u64,
     /// Rejected steps of the adaptive methods.
@@ -101,7 +101,7 @@ impl Trajectory {
 #[derive(Debug, Clone)]
 pub struct Solution {
     pub trajectory: Trajectory,
-    pub stats: Stats,
+    pub stats: IntegrationStats,
     pub termination: Termination,
 }
 
@@ -180,7 +180,7 @@ where
     }
     let mut traj = Trajectory::default();
     traj.push(t0, y0);
-    let mut stats = Stats::default();
+    let mut stats = IntegrationStats::default();
 
     let crossed = match method {
         Method::Rk4 { dt } => {

@@ -11,23 +11,25 @@ pub(crate) mod sampling;
 pub(crate) mod trim;
 
 pub use dynamics::{
-    body_state, body_to_earth, euler_to_quaternion, idx, initial_state, normalize_quaternion,
-    quaternion_to_euler, unit_quaternion, Evaluation, RigidBody, State,
+    body_to_earth, idx, initial_state, quaternion_to_euler, unit_quaternion, Evaluation, RigidBody,
+    State,
 };
 pub use flight::{
-    atmosphere_for, competition_flight, describe_method, fly, fly_in_wind, rigid_body, time_limit,
-    DensityChoice, Flight, FlightOptions, FlightSummary, GroundContact, Note, NoteKind,
-    DEFAULT_TIME_LIMIT, DEFAULT_TOLERANCE, SCORED_TIME_CAP,
+    competition_flight, fly, fly_in_wind, rigid_body, time_limit, DensityChoice, Flight,
+    FlightOptions, FlightSummary, GroundContact, Note, NoteKind, DEFAULT_TIME_LIMIT,
+    DEFAULT_TOLERANCE, SCORED_TIME_CAP,
 };
 pub use integration::{
-    integrate, integrate_with_breaks, state_at, Event, Method, Never, Solution, Stats, Termination,
-    Trajectory, DEFAULT_RK4_STEP,
+    integrate, Event, IntegrationStats, Method, Never, Solution, Termination, Trajectory,
+    DEFAULT_RK4_STEP,
 };
 pub use launch::{
-    check_energy, competition_start, file_start, launch_airspeed, launch_state, resolve_energy,
-    EnergySource, LaunchEnergy, MAX_LAUNCH_ENERGY, PLATFORM_HEIGHT,
+    competition_start, launch_airspeed, launch_state, resolve_energy, EnergySource, LaunchEnergy,
 };
-pub use sampling::{
-    events, sample, sample_times, EventKind, FlightEvent, Sample, DEFAULT_LOG_RATE,
-};
+pub use sampling::{events, sample, EventKind, FlightEvent, Sample, DEFAULT_LOG_RATE};
 pub use trim::{trim, Trim, TrimKind};
+
+// Helpers of the layers above, not part of the public API.
+pub(crate) use launch::file_start;
+// The rule constants live in `model`; these names keep the simulator's own paths short.
+pub(crate) use launch::{MAX_LAUNCH_ENERGY, PLATFORM_HEIGHT};

@@ -936,7 +936,7 @@ fn gusty_best(
 
 /// Statistics of a sample.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Stats {
+pub struct SampleStats {
     pub mean: f64,
     /// Sample standard deviation (n - 1).
     pub std_dev: f64,
@@ -965,8 +965,8 @@ pub fn percentile(sorted: &[f64], p: f64) -> f64 {
     }
 }
 
-impl Stats {
-    pub fn of(data: &[f64]) -> Stats {
+impl SampleStats {
+    pub fn of(data: &[f64]) -> SampleStats {
         let n = data.len() as f64;
         let mean = data.iter().sum::<f64>() / n;
         let var = if data.len() > 1 {
@@ -976,7 +976,7 @@ impl Stats {
         };
         let mut s = data.to_vec();
         s.sort_by(f64::total_cmp);
-        Stats {
+        SampleStats {
             mean,
             std_dev: var.sqrt(),
             p5: percentile(&s, 5.0),
@@ -1032,10 +1032,10 @@ pub struct MonteCarlo {
     pub seed: u64,
     pub gust_magnitude_ft_s: f64,
     pub launch_energy_ft_lbf: f64,
-    pub range_ft: Stats,
-    pub crossrange_ft: Stats,
-    pub final_heading_deg: Stats,
-    pub flight_time_s: Stats,
+    pub range_ft: SampleStats,
+    pub crossrange_ft: SampleStats,
+    pub final_heading_deg: SampleStats,
+    pub flight_time_s: SampleStats,
     /// Share of the landed flights whose |alpha| passed the stall blend angle.
     pub stall_share: f64,
     /// Share of the landed flights whose |bank| passed `spiral_bank_limit_deg`.
@@ -1215,7 +1215,9 @@ pub fn montecarlo_with(
         });
     }
     let n = done.len() as f64;
-    let col = |f: fn(&Run) -> f64| -> Stats { Stats::of(&done.iter().map(f).collect::<Vec<_>>()) };
+    let col = |f: fn(&Run) -> f64| -> SampleStats {
+        SampleStats::of(&done.iter().map(f).collect::<Vec<_>>())
+    };
     let share = |f: fn(&Run) -> bool| done.iter().filter(|r| f(r)).count() as f64 / n;
     Ok(MonteCarlo {
         name: glider.name.clone(),

@@ -8,13 +8,13 @@ pub(crate) mod polar;
 pub(crate) mod report_data;
 
 pub use competition::{
-    check_sweep, check_threads, collect_files, flight_at, gust_flight, montecarlo, montecarlo_with,
-    percentile, point, rule_checks, run_seed, score, score_csv, sweep, sweep_with,
-    sweep_with_budget, Cliff, Entry, GustCriterion, GustyBest, Margin, MonteCarlo, RuleCheck, Run,
-    RunFailure, Stats, Status, Sweep, SweepFailure, SweepOptions, SweepPoint, GUST_HORIZON,
-    MAX_RUNS, MAX_SWEEP_POINTS, MAX_THREADS_PER_CORE, MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD,
-    MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG, SWEEP_EVALUATION_BUDGET,
+    check_sweep, collect_files, flight_at, gust_flight, montecarlo, montecarlo_with, percentile,
+    point, run_seed, score, score_csv, sweep, sweep_with, sweep_with_budget, Cliff, Entry,
+    GustCriterion, GustyBest, Margin, MonteCarlo, RuleCheck, Run, RunFailure, SampleStats, Status,
+    Sweep, SweepFailure, SweepOptions, SweepPoint, GUST_HORIZON, MAX_RUNS, MAX_SWEEP_POINTS,
+    MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD, SPIRAL_BANK_LIMIT_DEG, SWEEP_EVALUATION_BUDGET,
 };
+pub(crate) use competition::{check_threads, MONTECARLO_TOLERANCE};
 pub use optimizer::{
     better, check_objective, check_search, differential_evolution, energy_search,
     evaluate_for_report, history_csv, optimize, Assessment, ConstraintMargin, DeOptions, DeResult,
@@ -26,7 +26,7 @@ pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,
     SteadyFlight,
 };
+
 pub use report_data::{
-    build_report, gather_glider, CompetitionRun, DesignData, GliderData, PlanformArea, Report,
-    ReportOptions, Role,
+    build_report, CompetitionRun, DesignData, GliderData, PlanformArea, Report, ReportOptions, Role,
 };

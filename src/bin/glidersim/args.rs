@@ -10,8 +10,9 @@ use glidersim::app::{
     DEFAULT_ROBUST_RUNS, DEFAULT_ROBUST_SEED,
 };
 use glidersim::design::StepTargets;
+use glidersim::linear::{CrosscheckOptions, ModesOptions};
 use glidersim::sim::DEFAULT_LOG_RATE;
-use glidersim::tools::{DeOptions, OptimizeOptions, Stability};
+use glidersim::tools::{DeOptions, OptimizeOptions, Stability, SweepOptions};
 use glidersim::G_STANDARD;
 
 #[derive(Parser)]
@@ -45,6 +46,23 @@ impl std::str::FromStr for Num {
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         s.trim().parse().map(Num)
     }
+}
+
+/// A flag's spelling of a library choice, mapped both ways: the flag's value becomes the
+/// library's, and the library's default becomes the flag's (no default spelled twice).
+macro_rules! choice {
+    ($cli:ident <=> $lib:path { $($v:ident <=> $l:path),* $(,)? }) => {
+        impl From<$cli> for $lib {
+            fn from(c: $cli) -> $lib {
+                match c { $($cli::$v => $l),* }
+            }
+        }
+        impl From<$lib> for $cli {
+            fn from(l: $lib) -> $cli {
+                match l { $($l => $cli::$v),* }
+            }
+        }
+    };
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -81,6 +99,35 @@ pub enum Cm0Arg {
     Zero,
 }
 
+choice!(Integrator <=> glidersim::app::Integrator {
+    Rk4 <=> glidersim::app::Integrator::Rk4,
+    Dopri5 <=> glidersim::app::Integrator::Dopri5,
+    Dop853 <=> glidersim::app::Integrator::Dop853,
+});
+choice!(GroundModelArg <=> glidersim::model::GroundEffectModel {
+    LiftingLine <=> glidersim::model::GroundEffectModel::LiftingLine,
+    Mccormick <=> glidersim::model::GroundEffectModel::McCormick,
+});
+choice!(TrimArg <=> glidersim::sim::TrimKind {
+    Glide <=> glidersim::sim::TrimKind::Glide,
+    Level <=> glidersim::sim::TrimKind::LevelWithThrust,
+});
+choice!(Cm0Arg <=> glidersim::linear::Cm0Convention {
+    File <=> glidersim::linear::Cm0Convention::File,
+    Zero <=> glidersim::linear::Cm0Convention::Zero,
+});
+
+/// MIN:MAX:STEP, printed as it is written.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid(pub (f64, f64, f64));
+
+impl std::fmt::Display for Grid {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (a, b, c) = self.0;
+        write!(f, "{}:{}:{}", Num(a), Num(b), Num(c))
+    }
+}
+
 /// `--atmosphere` and `--density`, the same in every command that has them.
 #[derive(Args, Clone, Copy)]
 pub struct AirArgs {
@@ -109,7 +156,8 @@ pub enum Command {
         #[arg(long)]
         density: Option<f64>,
         /// Pitching moment in A31: the file's Cm.0 (course convention) or zero (trim).
-        #[arg(long, value_enum, ignore_case = true, default_value = "file")]
+        #[arg(long, value_enum, ignore_case = true,
+              default_value_t = Cm0Arg::from(ModesOptions::default().cm0))]
         cm0: Cm0Arg,
         /// Write a complex-plane SVG of the dimensional eigenvalues of every file.
         #[arg(short = 'o', long)]
@@ -139,13 +187,15 @@ pub enum Command {
         files: Vec<PathBuf>,
         /// Energy grid MIN:MAX:STEP [ft-lbf], within the 20 ft-lbf rule (at most 10,000
         /// energies).
-        #[arg(short, long, value_parser = parse_grid, default_value = "0.5:20:0.5")]
-        energy: (f64, f64, f64),
+        #[arg(short, long, value_parser = parse_grid,
+              default_value_t = Grid(SweepOptions::default().grid))]
+        energy: Grid,
         /// Tolerance of the refined optimum and of the cliff [ft-lbf] (at least 1e-6).
-        #[arg(long, default_value_t = Num(1e-4))]
+        #[arg(long, default_value_t = Num(SweepOptions::default().tol))]
         tol: Num,
         /// Margin of the robust energy below the cliff: ft-lbf, or percent with a % sign.
-        #[arg(long, value_parser = parse_margin, default_value = "5%")]
+        #[arg(long, value_parser = parse_margin,
+              default_value_t = MarginArg(SweepOptions::default().margin))]
         margin: MarginArg,
         /// Also find the energy that maximizes this percentile of the gusty Monte Carlo range
         /// (e.g. 10).
@@ -170,10 +220,11 @@ pub enum Command {
         /// Glider file in the course JSON layout.
         file: PathBuf,
         /// Reference trim: the steady glide, or level flight with thrust equal to drag.
-        #[arg(long, value_enum, ignore_case = true, default_value = "glide")]
+        #[arg(long, value_enum, ignore_case = true,
+              default_value_t = TrimArg::from(CrosscheckOptions::default().trim))]
         trim: TrimArg,
         /// Perturbation size (largest angle in rad, or relative speed).
-        #[arg(long, default_value_t = Num(1e-3))]
+        #[arg(long, default_value_t = Num(CrosscheckOptions::default().amplitude))]
         amplitude: Num,
         /// Density model [default: constant, the linear model's assumption].
         #[arg(long, value_enum, ignore_case = true)]
@@ -306,7 +357,8 @@ pub struct FlyArgs {
     #[arg(short, long, value_delimiter = ',', allow_negative_numbers = true)]
     pub energy: Vec<f64>,
     /// Integration method.
-    #[arg(long, value_enum, ignore_case = true, default_value = "dop853")]
+    #[arg(long, value_enum, ignore_case = true,
+          default_value_t = Integrator::from(glidersim::app::Integrator::default()))]
     pub integrator: Integrator,
     /// RK4 time step [s] [default: the file's time_step, else 0.01].
     #[arg(long)]
@@ -332,7 +384,8 @@ pub struct FlyArgs {
     pub no_ground_effect: bool,
     /// Ground-effect model: glidersim's lifting line (lift and induced drag) or McCormick's
     /// induced-drag factor.
-    #[arg(long, value_enum, ignore_case = true, default_value = "lifting-line")]
+    #[arg(long, value_enum, ignore_case = true,
+          default_value_t = GroundModelArg::from(glidersim::FlightOptions::default().ground_model))]
     pub ground_effect_model: GroundModelArg,
     /// Gravity [ft/s^2].
     #[arg(long, default_value_t = G_STANDARD)]
@@ -378,8 +431,9 @@ pub struct PolarArgs {
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Angle-of-attack grid MIN:MAX:STEP [deg].
-    #[arg(long, value_parser = parse_grid, default_value = "-10:10:1", allow_hyphen_values = true)]
-    pub alpha: (f64, f64, f64),
+    #[arg(long, value_parser = parse_grid, allow_hyphen_values = true,
+          default_value_t = Grid(glidersim::app::PolarRequest::default().alpha_deg))]
+    pub alpha: Grid,
     /// Density [slug/ft^3] [default: the file's analysis.density, else the 1976 standard
     /// atmosphere at the launch altitude].
     #[arg(long)]
@@ -507,13 +561,13 @@ pub struct OptimizeArgs {
 }
 
 /// Parse MIN:MAX:STEP.
-fn parse_grid(s: &str) -> Result<(f64, f64, f64), String> {
+fn parse_grid(s: &str) -> Result<Grid, String> {
     let parts: Vec<&str> = s.split(':').collect();
     if parts.len() != 3 {
         return Err(format!("expected MIN:MAX:STEP, got `{s}`"));
     }
     let n = |x: &str| x.trim().parse::<f64>().map_err(|e| format!("`{x}`: {e}"));
-    Ok((n(parts[0])?, n(parts[1])?, n(parts[2])?))
+    Ok(Grid((n(parts[0])?, n(parts[1])?, n(parts[2])?)))
 }
 
 /// Parse MIN:MAX.
@@ -528,6 +582,15 @@ fn parse_interval(s: &str) -> Result<(f64, f64), String> {
 /// `--margin`: ft-lbf, or percent with a trailing %.
 #[derive(Clone, Copy, Debug)]
 pub struct MarginArg(pub glidersim::tools::Margin);
+
+impl std::fmt::Display for MarginArg {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            glidersim::tools::Margin::Percent(v) => write!(f, "{v}%"),
+            glidersim::tools::Margin::FtLbf(v) => write!(f, "{v}"),
+        }
+    }
+}
 
 pub fn parse_margin(s: &str) -> Result<MarginArg, String> {
     let t = s.trim();

@@ -154,7 +154,7 @@ pub fn run_modes(req: app::ModesRequest, json: bool) -> Result<(), Error> {
 pub fn run_polar(a: PolarArgs) -> Result<(), Error> {
     let req = app::PolarRequest {
         files: a.files,
-        alpha_deg: a.alpha,
+        alpha_deg: a.alpha.0,
         density: a.density,
         stall: !a.no_stall,
         cl_max: a.cl_max,

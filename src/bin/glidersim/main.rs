@@ -14,11 +14,11 @@ use std::process::ExitCode;
 
 use clap::CommandFactory;
 
-use args::{Atmosphere, Cli, Cm0Arg, Command, TrimArg};
+use args::{Atmosphere, Cli, Command};
 use glidersim::app;
 use glidersim::io as gio;
-use glidersim::linear::{self, Cm0Convention, ModesOptions};
-use glidersim::sim::{self, DensityChoice};
+use glidersim::linear::{self, ModesOptions};
+use glidersim::sim::DensityChoice;
 use glidersim::tools;
 use glidersim::{Error, Parameter};
 
@@ -199,10 +199,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 options: ModesOptions {
                     gravity,
                     density,
-                    cm0: match cm0 {
-                        Cm0Arg::File => Cm0Convention::File,
-                        Cm0Arg::Zero => Cm0Convention::Zero,
-                    },
+                    cm0: cm0.into(),
                 },
                 plot,
             },
@@ -223,10 +220,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             app::CrosscheckRequest {
                 file,
                 options: linear::CrosscheckOptions {
-                    trim: match trim {
-                        TrimArg::Glide => sim::TrimKind::Glide,
-                        TrimArg::Level => sim::TrimKind::LevelWithThrust,
-                    },
+                    trim: trim.into(),
                     amplitude: amplitude.0,
                     density: match atmosphere {
                         Some(Atmosphere::Standard) => DensityChoice::Standard,
@@ -254,7 +248,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             app::SweepRequest {
                 files,
                 options: tools::SweepOptions {
-                    grid: energy,
+                    grid: energy.0,
                     tol: tol.0,
                     margin: margin.0,
                     gust: robust_percentile.map(|p| tools::GustCriterion {

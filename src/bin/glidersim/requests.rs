@@ -7,7 +7,7 @@ use glidersim::sim::DensityChoice;
 use glidersim::tools;
 use glidersim::Error;
 
-use crate::args::{self, Atmosphere, FlyArgs, GroundModelArg, Integrator};
+use crate::args::{self, Atmosphere, FlyArgs};
 
 /// `--atmosphere` with `--density`: a given density is a constant-density model.
 pub fn density_choice(
@@ -30,11 +30,7 @@ pub fn fly_request(a: &FlyArgs) -> Result<app::FlyRequest, Error> {
     Ok(app::FlyRequest {
         files: a.files.clone(),
         energies: a.energy.clone(),
-        integrator: match a.integrator {
-            Integrator::Rk4 => app::Integrator::Rk4,
-            Integrator::Dopri5 => app::Integrator::Dopri5,
-            Integrator::Dop853 => app::Integrator::Dop853,
-        },
+        integrator: a.integrator.into(),
         dt: a.dt,
         rtol: a.rtol.map(|n| n.0),
         atol: a.atol.map(|n| n.0),
@@ -42,10 +38,7 @@ pub fn fly_request(a: &FlyArgs) -> Result<app::FlyRequest, Error> {
         density: density_choice(a.air.atmosphere, a.air.density)?,
         stall: !a.no_stall,
         ground_effect: !a.no_ground_effect,
-        ground_model: match a.ground_effect_model {
-            GroundModelArg::LiftingLine => glidersim::model::GroundEffectModel::LiftingLine,
-            GroundModelArg::Mccormick => glidersim::model::GroundEffectModel::McCormick,
-        },
+        ground_model: a.ground_effect_model.into(),
         gravity: a.gravity,
         time_limit: a.time_limit,
         initial_from_file: a.initial_from_file,

@@ -59,6 +59,24 @@ pub(super) fn flights(doc: &mut Doc, r: &Report) -> Result<()> {
         ],
     );
     doc.table("Competition flights", &header2("quantity", r), rows);
+    let runs = trajectory_runs(doc, r);
+    if runs.is_empty() {
+        return Ok(());
+    }
+    for (file, svg) in plot::trajectory_plots_svg(&runs)? {
+        let what = match file.trim_end_matches(".svg") {
+            "height_downrange" => "Height above ground against downrange".to_string(),
+            "top_view" => "Top view: crossrange against downrange".to_string(),
+            other => format!("{} against time", other.replace('_', " ")),
+        };
+        doc.figure(&file, svg, &format!("{what}, the competition flights"));
+    }
+    Ok(())
+}
+
+/// The flights drawn on the trajectory figures: each glider's competition flight and its
+/// flight at the sweep's robust energy; what failed or stalls is said in the text.
+fn trajectory_runs<'a>(doc: &mut Doc, r: &'a Report) -> Vec<plot::TrajectoryRun<'a>> {
     let mut runs = Vec::new();
     for g in r.gliders() {
         match &g.flight {
@@ -119,18 +137,7 @@ pub(super) fn flights(doc: &mut Doc, r: &Report) -> Result<()> {
             )),
         }
     }
-    if runs.is_empty() {
-        return Ok(());
-    }
-    for (file, svg) in plot::trajectory_plots_svg(&runs)? {
-        let what = match file.trim_end_matches(".svg") {
-            "height_downrange" => "Height above ground against downrange".to_string(),
-            "top_view" => "Top view: crossrange against downrange".to_string(),
-            other => format!("{} against time", other.replace('_', " ")),
-        };
-        doc.figure(&file, svg, &format!("{what}, the competition flights"));
-    }
-    Ok(())
+    runs
 }
 
 pub(super) fn sweeps(doc: &mut Doc, r: &Report) -> Result<()> {

@@ -2,7 +2,7 @@
 
 use super::doc::{header2, rows2, Doc};
 use super::format::{deg, fixed, sig, yes_no};
-use crate::tools::{GliderData, Report};
+use crate::tools::{DesignData, GliderData, Report};
 
 fn kind(g: &GliderData) -> &'static str {
     if g.design.is_some() {
@@ -61,110 +61,125 @@ pub(super) fn geometry(doc: &mut Doc, r: &Report) {
             continue;
         };
         doc.subsection(&format!("{}: {}", g.role.label(), d.design.name));
-        let surfaces = d
-            .design
-            .surfaces
-            .iter()
-            .map(|s| {
-                vec![
-                    s.name.clone(),
-                    if s.side == crate::design::Side::Both {
-                        "both".into()
-                    } else {
-                        "one (fin)".into()
-                    },
-                    yes_no(s.is_main),
-                    fixed(s.root_quarter_chord[0], 4),
-                    fixed(s.root_quarter_chord[1], 4),
-                    fixed(s.root_quarter_chord[2], 4),
-                    deg(s.mounting_angle),
-                ]
-            })
-            .collect();
-        doc.table(
-            &format!("{}: lifting surfaces", g.role.label()),
-            &[
-                "surface",
-                "sides",
-                "main wing",
-                "root quarter chord x [ft]",
-                "y [ft]",
-                "z [ft]",
-                "mounting angle [deg]",
-            ],
-            surfaces,
-        );
-        let mut sections = Vec::new();
-        for s in &d.design.surfaces {
-            for (k, x) in s.sections.iter().enumerate() {
-                sections.push(vec![
-                    s.name.clone(),
-                    (k + 1).to_string(),
-                    fixed(x.span, 4),
-                    fixed(x.root_chord, 4),
-                    fixed(x.tip_chord, 4),
-                    deg(x.sweep),
-                    deg(x.dihedral),
-                    deg(x.root_twist),
-                    deg(x.tip_twist),
-                    match x.airfoil {
-                        crate::design::Airfoil::Naca2412 => "NACA 2412".into(),
-                        crate::design::Airfoil::Naca0012 => "NACA 0012".into(),
-                    },
-                ]);
-            }
+        surfaces(doc, g, d);
+        sections(doc, g, d);
+        tube_and_ballast(doc, g, d);
+    }
+}
+
+/// The lifting surfaces of a design: sides, root quarter chord and mounting angle.
+fn surfaces(doc: &mut Doc, g: &GliderData, d: &DesignData) {
+    let surfaces = d
+        .design
+        .surfaces
+        .iter()
+        .map(|s| {
+            vec![
+                s.name.clone(),
+                if s.side == crate::design::Side::Both {
+                    "both".into()
+                } else {
+                    "one (fin)".into()
+                },
+                yes_no(s.is_main),
+                fixed(s.root_quarter_chord[0], 4),
+                fixed(s.root_quarter_chord[1], 4),
+                fixed(s.root_quarter_chord[2], 4),
+                deg(s.mounting_angle),
+            ]
+        })
+        .collect();
+    doc.table(
+        &format!("{}: lifting surfaces", g.role.label()),
+        &[
+            "surface",
+            "sides",
+            "main wing",
+            "root quarter chord x [ft]",
+            "y [ft]",
+            "z [ft]",
+            "mounting angle [deg]",
+        ],
+        surfaces,
+    );
+}
+
+/// The hot-wire sections of every surface, root to tip.
+fn sections(doc: &mut Doc, g: &GliderData, d: &DesignData) {
+    let mut sections = Vec::new();
+    for s in &d.design.surfaces {
+        for (k, x) in s.sections.iter().enumerate() {
+            sections.push(vec![
+                s.name.clone(),
+                (k + 1).to_string(),
+                fixed(x.span, 4),
+                fixed(x.root_chord, 4),
+                fixed(x.tip_chord, 4),
+                deg(x.sweep),
+                deg(x.dihedral),
+                deg(x.root_twist),
+                deg(x.tip_twist),
+                match x.airfoil {
+                    crate::design::Airfoil::Naca2412 => "NACA 2412".into(),
+                    crate::design::Airfoil::Naca0012 => "NACA 0012".into(),
+                },
+            ]);
         }
-        doc.table(
-            &format!(
-                "{}: hot-wire sections, root to tip (span of one side)",
-                g.role.label()
-            ),
-            &[
-                "surface",
-                "section",
-                "span [ft]",
-                "root chord [ft]",
-                "tip chord [ft]",
-                "sweep [deg]",
-                "dihedral [deg]",
-                "root twist [deg]",
-                "tip twist [deg]",
-                "airfoil",
-            ],
-            sections,
-        );
-        let t = &d.design.tube;
-        let b = &d.design.ballast;
-        doc.table(
-            &format!("{}: fuselage tube and ballast washer", g.role.label()),
-            &[
-                "part",
-                "length or thickness [ft]",
-                "aft end x [ft]",
-                "fore end x [ft]",
-                "outer diameter [in]",
-                "inner diameter [in]",
+    }
+    doc.table(
+        &format!(
+            "{}: hot-wire sections, root to tip (span of one side)",
+            g.role.label()
+        ),
+        &[
+            "surface",
+            "section",
+            "span [ft]",
+            "root chord [ft]",
+            "tip chord [ft]",
+            "sweep [deg]",
+            "dihedral [deg]",
+            "root twist [deg]",
+            "tip twist [deg]",
+            "airfoil",
+        ],
+        sections,
+    );
+}
+
+/// The fuselage tube and the ballast washer: lengths, positions and diameters.
+fn tube_and_ballast(doc: &mut Doc, g: &GliderData, d: &DesignData) {
+    let t = &d.design.tube;
+    let b = &d.design.ballast;
+    doc.table(
+        &format!("{}: fuselage tube and ballast washer", g.role.label()),
+        &[
+            "part",
+            "length or thickness [ft]",
+            "aft end x [ft]",
+            "fore end x [ft]",
+            "outer diameter [in]",
+            "inner diameter [in]",
+        ],
+        vec![
+            vec![
+                "carbon tube".into(),
+                fixed(t.length, 4),
+                fixed(t.aft_end_x, 4),
+                fixed(t.aft_end_x + t.length, 4),
+                fixed(12.0 * crate::design::mass::TUBE_OUTER_DIAMETER, 4),
+                fixed(12.0 * crate::design::mass::TUBE_INNER_DIAMETER, 4),
             ],
             vec![
-                vec![
-                    "carbon tube".into(),
-                    fixed(t.length, 4),
-                    fixed(t.aft_end_x, 4),
-                    fixed(t.aft_end_x + t.length, 4),
-                    fixed(12.0 * crate::design::mass::TUBE_OUTER_DIAMETER, 4),
-                    fixed(12.0 * crate::design::mass::TUBE_INNER_DIAMETER, 4),
-                ],
-                vec![
-                    "tungsten ballast".into(),
-                    fixed(b.thickness, 4),
-                    fixed(b.aft_face_x, 4),
-                    fixed(b.aft_face_x + b.thickness, 4),
-                    fixed(12.0 * b.outer_diameter, 4),
-                    fixed(12.0 * crate::design::mass::BALLAST_INNER_DIAMETER, 4),
-                ],
+                "tungsten ballast".into(),
+                fixed(b.thickness, 4),
+                fixed(b.aft_face_x, 4),
+                fixed(b.aft_face_x + b.thickness, 4),
+                fixed(12.0 * b.outer_diameter, 4),
+                fixed(12.0 * crate::design::mass::BALLAST_INNER_DIAMETER, 4),
             ],
-        );
-    }
+        ],
+    );
 }
 
 pub(super) fn planform(doc: &mut Doc, r: &Report) {

@@ -74,6 +74,12 @@ pub(super) fn mass(doc: &mut Doc, r: &Report) {
         ],
     );
     doc.table("Total mass properties", &header2("quantity", r), rows);
+    inertia_tensors(doc, r);
+    parts(doc, r);
+}
+
+/// Each glider's inertia tensor about its CG, the products entering with a minus sign.
+fn inertia_tensors(doc: &mut Doc, r: &Report) {
     for g in r.gliders() {
         let m = mass_of(g);
         let [ixx, iyy, izz, ixy, ixz, iyz] = m.inertia;
@@ -93,6 +99,10 @@ pub(super) fn mass(doc: &mut Doc, r: &Report) {
             ],
         );
     }
+}
+
+/// Each design's mass properties part by part (a course JSON has the totals only).
+fn parts(doc: &mut Doc, r: &Report) {
     for g in r.gliders() {
         let Some(d) = &g.design else {
             doc.para(format!(

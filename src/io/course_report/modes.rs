@@ -77,6 +77,27 @@ pub(super) fn eigenvalues(doc: &mut Doc, r: &Report) -> Result<()> {
         plot::eigenvalue_plot_svg(&analyses)?,
         "Dimensional eigenvalues of the short period, phugoid, roll, spiral and Dutch roll, both gliders",
     );
+    let rows = mode_rows(r);
+    doc.table(
+        "Modes of both gliders (damping rate sigma = -Re lambda of the pair, or of the slower root of an overdamped mode)",
+        &[
+            "mode",
+            "glider",
+            "eigenvalues [1/s]",
+            "damping rate [1/s]",
+            "time [s]",
+            "damped frequency [rad/s]",
+            "period [s]",
+            "damping ratio",
+            "natural frequency [rad/s]",
+        ],
+        rows,
+    );
+    Ok(())
+}
+
+/// One row per mode of the handout and glider: its eigenvalues and their properties.
+fn mode_rows(r: &Report) -> Vec<Vec<String>> {
     let mut rows = Vec::new();
     for (row_name, name) in HANDOUT_MODES {
         for g in r.gliders() {
@@ -131,22 +152,7 @@ pub(super) fn eigenvalues(doc: &mut Doc, r: &Report) -> Result<()> {
             ]);
         }
     }
-    doc.table(
-        "Modes of both gliders (damping rate sigma = -Re lambda of the pair, or of the slower root of an overdamped mode)",
-        &[
-            "mode",
-            "glider",
-            "eigenvalues [1/s]",
-            "damping rate [1/s]",
-            "time [s]",
-            "damped frequency [rad/s]",
-            "period [s]",
-            "damping ratio",
-            "natural frequency [rad/s]",
-        ],
-        rows,
-    );
-    Ok(())
+    rows
 }
 
 pub(super) fn cap(doc: &mut Doc, r: &Report) {

@@ -129,62 +129,8 @@ fn place(
     obstacles: &[(f64, f64)],
 ) -> (Rect, (f64, f64), bool) {
     let h = 1.05 * size;
-    let mut cands: Vec<(Rect, (f64, f64), bool)> = Vec::new();
-    for ring in 1..=2 {
-        let g = 3.0 + MARKER_R + (ring - 1) as f64 * 0.9 * size;
-        let offsets = [
-            (g, -0.5 * h),
-            (-g - w, -0.5 * h),
-            (-0.5 * w, -g - h),
-            (-0.5 * w, g),
-            (0.7 * g, -0.7 * g - h),
-            (-0.7 * g - w, -0.7 * g - h),
-            (0.7 * g, 0.7 * g),
-            (-0.7 * g - w, 0.7 * g),
-        ];
-        for &a in anchors {
-            for (dx, dy) in offsets {
-                let r = Rect {
-                    x0: a.0 + dx,
-                    y0: a.1 + dy,
-                    x1: a.0 + dx + w,
-                    y1: a.1 + dy + h,
-                };
-                cands.push((r, a, ring > 1));
-            }
-        }
-    }
-    let a = anchors[anchors.len() / 2];
-    let mut grid = Vec::new();
-    let reach = 120.0;
-    // Box corners from reach + w left of the anchor to reach right of it, and likewise
-    // vertically: every box whose nearest point is within reach.
-    let (nx, ny) = (
-        ((2.0 * reach + w) / 8.0) as i32,
-        ((2.0 * reach + h) / 8.0) as i32,
-    );
-    for i in 0..=nx {
-        for j in 0..=ny {
-            let (x0, y0) = (
-                a.0 - reach - w + i as f64 * 8.0,
-                a.1 - reach - h + j as f64 * 8.0,
-            );
-            let r = Rect {
-                x0,
-                y0,
-                x1: x0 + w,
-                y1: y0 + h,
-            };
-            let dx = (a.0 - a.0.clamp(r.x0, r.x1)).abs();
-            let dy = (a.1 - a.1.clamp(r.y0, r.y1)).abs();
-            let d = dx.hypot(dy);
-            if d > 2.0 && d <= reach {
-                grid.push((d, r));
-            }
-        }
-    }
-    grid.sort_by(|p, q| p.0.total_cmp(&q.0));
-    cands.extend(grid.into_iter().map(|(_, r)| (r, a, true)));
+    let cands = label_candidates(anchors, w, size);
+    let reach = LABEL_REACH;
     let near: Vec<(f64, f64)> = obstacles
         .iter()
         .copied()
@@ -225,6 +171,72 @@ fn place(
             )
         }
     }
+}
+
+/// How far from its middle anchor a label may go [px].
+const LABEL_REACH: f64 = 120.0;
+
+/// Candidate boxes of a label of width w at `size` px, in the order [`place`] tries them,
+/// each with its anchor and whether it is far from it (needs a leader line).
+fn label_candidates(anchors: &[(f64, f64)], w: f64, size: f64) -> Vec<(Rect, (f64, f64), bool)> {
+    let h = 1.05 * size;
+    let mut cands: Vec<(Rect, (f64, f64), bool)> = Vec::new();
+    for ring in 1..=2 {
+        let g = 3.0 + MARKER_R + (ring - 1) as f64 * 0.9 * size;
+        let offsets = [
+            (g, -0.5 * h),
+            (-g - w, -0.5 * h),
+            (-0.5 * w, -g - h),
+            (-0.5 * w, g),
+            (0.7 * g, -0.7 * g - h),
+            (-0.7 * g - w, -0.7 * g - h),
+            (0.7 * g, 0.7 * g),
+            (-0.7 * g - w, 0.7 * g),
+        ];
+        for &a in anchors {
+            for (dx, dy) in offsets {
+                let r = Rect {
+                    x0: a.0 + dx,
+                    y0: a.1 + dy,
+                    x1: a.0 + dx + w,
+                    y1: a.1 + dy + h,
+                };
+                cands.push((r, a, ring > 1));
+            }
+        }
+    }
+    let a = anchors[anchors.len() / 2];
+    let mut grid = Vec::new();
+    let reach = LABEL_REACH;
+    // Box corners from reach + w left of the anchor to reach right of it, and likewise
+    // vertically: every box whose nearest point is within reach.
+    let (nx, ny) = (
+        ((2.0 * reach + w) / 8.0) as i32,
+        ((2.0 * reach + h) / 8.0) as i32,
+    );
+    for i in 0..=nx {
+        for j in 0..=ny {
+            let (x0, y0) = (
+                a.0 - reach - w + i as f64 * 8.0,
+                a.1 - reach - h + j as f64 * 8.0,
+            );
+            let r = Rect {
+                x0,
+                y0,
+                x1: x0 + w,
+                y1: y0 + h,
+            };
+            let dx = (a.0 - a.0.clamp(r.x0, r.x1)).abs();
+            let dy = (a.1 - a.1.clamp(r.y0, r.y1)).abs();
+            let d = dx.hypot(dy);
+            if d > 2.0 && d <= reach {
+                grid.push((d, r));
+            }
+        }
+    }
+    grid.sort_by(|p, q| p.0.total_cmp(&q.0));
+    cands.extend(grid.into_iter().map(|(_, r)| (r, a, true)));
+    cands
 }
 
 fn emit_label(

@@ -405,3 +405,39 @@ fn a_backwards_flight_scores_below_the_forward_ones() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The command layer refuses what the CLI's parser refuses for it: a free flight from the
+/// file's initial state with a launch energy or a gust replay (a library or Python caller has
+/// no argument parser in front of it).
+#[test]
+fn free_flight_refuses_launch_energy_and_gust_seed() {
+    use glidersim::app::{fly, FlyRequest};
+    let base = FlyRequest {
+        files: vec![common::repo().join("scenarios/baseline.json")],
+        initial_from_file: true,
+        ..FlyRequest::default()
+    };
+    let err = fly(&FlyRequest {
+        energies: vec![8.0],
+        ..base.clone()
+    })
+    .unwrap_err();
+    assert!(
+        matches!(
+            err,
+            glidersim::Error::OutOfRange {
+                parameter: glidersim::Parameter::LaunchEnergy,
+                ..
+            }
+        ),
+        "{err}"
+    );
+    let err = fly(&FlyRequest {
+        gust_seed: Some(3),
+        ..base.clone()
+    })
+    .unwrap_err();
+    assert!(err.to_string().contains("gust seed 3"), "{err}");
+    // Without either, the free flight flies.
+    assert_eq!(fly(&base).unwrap().runs.len(), 1);
+}

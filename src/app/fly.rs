@@ -143,6 +143,20 @@ impl FlyRequest {
         if let DensityChoice::Given(rho) = self.density {
             check(Parameter::Density, rho)?;
         }
+        // The library refuses what the CLI's argument parser already does: a free flight
+        // starts from the file's `initial` block, with no launch and no gust run to replay.
+        if self.initial_from_file && !self.energies.is_empty() {
+            return Err(Error::out_of_range(
+                Parameter::LaunchEnergy,
+                format!("{:?}", self.energies),
+                "a flight from the file's initial state has no launch energy: give one or the other",
+            ));
+        }
+        if let (true, Some(seed)) = (self.initial_from_file, self.gust_seed) {
+            return Err(Error::Invalid(format!(
+                "fly: gust seed {seed} replays a competition flight of montecarlo, not a flight from the file's initial state"
+            )));
+        }
         let flights = if self.initial_from_file {
             self.files.len()
         } else {

@@ -17,8 +17,13 @@
 
 mod common;
 
-use glidersim::design::lifting_line::{LiftingLineOptions, DEFAULT_ELEMENTS};
-use glidersim::design::{derive_with, load_design, DerivativeSet, DesignReport};
+use glidersim::design::lifting_line::{
+    Coefficients, FlightCondition, LiftingLine, LiftingLineOptions, Reference, DEFAULT_ELEMENTS,
+};
+use glidersim::design::machupx::design_airspeed;
+use glidersim::design::{
+    derive_with, load_design, mass_properties, DerivativeSet, Design, DesignReport,
+};
 
 type Term = (&'static str, fn(&DerivativeSet) -> f64, f64);
 
@@ -58,12 +63,16 @@ const TERMS: [Term; 27] = [
     ("Cn_rbar", |x| x.cn_rbar, 0.002),
 ];
 
-fn report(case: &str, n: usize) -> DesignReport {
+fn design(case: &str) -> Design {
     let path = common::repo()
         .join("tests/data/machupx")
         .join(case)
         .join("design.json");
-    let d = load_design(&path).unwrap();
+    load_design(&path).unwrap()
+}
+
+fn report(case: &str, n: usize) -> DesignReport {
+    let d = design(case);
     derive_with(
         &d,
         LiftingLineOptions {
@@ -154,4 +163,69 @@ fn all_geometries_are_grid_converged() {
         "high-aspect",
         "optimized",
     ]);
+}
+
+/// `LiftingLine::solve_rate_pairs` (the influence matrix at a perturbed rate to first order in
+/// the rate, iterated from the base solution) against exact solves at each perturbed rate (a new
+/// matrix each), at `derive`'s rate step (1e-4 in pbar, qbar, rbar) and three angles of attack:
+/// the central-difference rate derivatives of all six coefficients agree within 1e-6 relative
+/// (floor 1e-3; measured worst 5.7e-7, CD_qbar of the two-section wing). The neglected term is
+/// O(h^2); at the former step 0.005 it was 1.4e-3 (CD_qbar), but so was the exact central
+/// difference's own truncation error against its zero-step limit (two-section CD_qbar 0.197319
+/// at 0.005, 0.197085 at 1e-4; Cm_qbar -41.099 / -41.062): hence the smaller step, which no
+/// longer costs a matrix build. Cases: the baseline, the two-section swept wing (tail in the
+/// wing's wake plane) and the shipped optimum.
+#[test]
+fn rate_pairs_match_exact_solves() {
+    let coefficient =
+        |k: &Coefficients, m: usize| [k.lift, k.drag, k.side, k.roll, k.pitch, k.yaw][m];
+    const STEP: f64 = 1e-4;
+    let mut worst: f64 = 0.0;
+    for case in ["baseline", "two-section-swept", "optimized"] {
+        let d = design(case);
+        let mass = mass_properties(&d).unwrap();
+        let reference = Reference::from_main_wing(&d.surfaces).unwrap();
+        let v = design_airspeed(&d).unwrap();
+        let cg = mass.total.cg;
+        let steps = [
+            STEP * 2.0 * v / reference.span,
+            STEP * 2.0 * v / reference.chord,
+            STEP * 2.0 * v / reference.span,
+        ];
+        let mut ll = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+        for alpha in [-5.0f64, 0.0, 5.0] {
+            let cond = FlightCondition {
+                airspeed: v,
+                alpha: alpha.to_radians(),
+                beta: 0.0,
+                rates: [0.0; 3],
+                density: d.density,
+                reference_point: [cg.x, cg.y, cg.z],
+                reference,
+                ground: None,
+            };
+            let (_, pairs) = ll.solve_rate_pairs(&cond, steps).unwrap();
+            for (k, pair) in pairs.iter().enumerate() {
+                let mut exact = |sign: f64| {
+                    let mut c = cond;
+                    c.rates[k] = sign * steps[k];
+                    ll.solve(&c).unwrap().coefficients
+                };
+                let (plus, minus) = (exact(1.0), exact(-1.0));
+                for m in 0..6 {
+                    let want = (coefficient(&plus, m) - coefficient(&minus, m)) / (2.0 * STEP);
+                    let got = (coefficient(&pair[0].coefficients, m)
+                        - coefficient(&pair[1].coefficients, m))
+                        / (2.0 * STEP);
+                    let rel = (got - want).abs() / want.abs().max(1e-3);
+                    worst = worst.max(rel);
+                    assert!(
+                        rel < 1e-6,
+                        "{case} alpha {alpha} axis {k} coefficient {m}: {got} vs {want} ({rel:e})"
+                    );
+                }
+            }
+        }
+    }
+    println!("worst relative change of a rate derivative: {worst:e}");
 }

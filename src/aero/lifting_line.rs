@@ -275,6 +275,17 @@ impl Element {
     }
 }
 
+/// A factored Newton (or linearized-start) matrix.
+type Lu = nalgebra::linalg::LU<f64, nalgebra::Dyn, nalgebra::Dyn>;
+
+/// Which influence matrices a solve uses: a cache entry or the scratch set of
+/// [`LiftingLine::solve_rate_pairs`].
+#[derive(Debug, Clone, Copy)]
+enum Influence {
+    Cached(usize),
+    Scratch,
+}
+
 #[derive(Debug, Clone)]
 struct InfluenceEntry {
     key: Vec<u64>,
@@ -359,9 +370,15 @@ pub struct LiftingLine {
     bound: [DMatrix<f64>; 3],
     options: LiftingLineOptions,
     cache: Vec<InfluenceEntry>,
+    /// Influence at a perturbed rate ([`LiftingLine::solve_rate_pairs`]).
+    scratch: [DMatrix<f64>; 3],
     // Work vectors (reused between solves: no allocation in the Newton loop besides LU).
     v_inf: Vec<V3>,
     w: Vec<V3>,
+    /// The induced velocity's components `V_c Gamma`.
+    wc: [DVector<f64>; 3],
+    /// `dV/d(omega_k / V)` ([`LiftingLine::solve_rate_pairs`]), `[axis][component]`.
+    drate: Vec<[DMatrix<f64>; 3]>,
     gamma: DVector<f64>,
     rhs: DVector<f64>,
     jac: DMatrix<f64>,
@@ -411,6 +428,66 @@ fn segment_velocity(r1: V3, r2: V3, delta2: f64) -> V3 {
     let pm = if d <= 0.0 { p - d } else { c2 / (p + d) };
     let l2 = (r1 - r2).norm_squared();
     c * ((n1 + n2) * pm / (4.0 * PI * p * (c2 + delta2 * l2)))
+}
+
+/// Checks a flight condition; returns the air velocity relative to the aircraft `v_air`, the
+/// rates and the reference point.
+fn check_condition(c: &FlightCondition) -> Result<(V3, V3, V3), LiftingLineError> {
+    let scal = [c.airspeed, c.alpha, c.beta, c.density];
+    if scal.iter().any(|x| !x.is_finite()) || !finite3(&c.rates) || !finite3(&c.reference_point) {
+        return Err(LiftingLineError::Input(
+            "non-finite flight condition".into(),
+        ));
+    }
+    if c.airspeed <= 0.0 || c.density <= 0.0 {
+        return Err(LiftingLineError::Input(
+            "airspeed and density must be > 0".into(),
+        ));
+    }
+    let r = &c.reference;
+    let positive = |x: f64| x > 0.0 && x.is_finite();
+    if !(positive(r.area) && positive(r.span) && positive(r.chord)) {
+        return Err(LiftingLineError::Input(
+            "reference S, b, c must be > 0".into(),
+        ));
+    }
+    if let Some(g) = &c.ground {
+        let nn = V3::from(g.normal).norm();
+        if !(g.height > 0.0 && g.height.is_finite() && finite3(&g.normal) && nn > 0.0) {
+            return Err(LiftingLineError::Input(
+                "ground height must be > 0 and normal non-zero".into(),
+            ));
+        }
+    }
+    let (sa, ca) = c.alpha.sin_cos();
+    let (sb, cb) = c.beta.sin_cos();
+    let v_air = -c.airspeed * V3::new(ca * cb, sb, sa * cb);
+    Ok((v_air, V3::from(c.rates), V3::from(c.reference_point)))
+}
+
+/// Derivative of [`leg_velocity`] along changes `du[k]` of the leg's direction `u`:
+/// `dv = (du x r) f + (u x r) (du.r / (4 pi r (h^2 + delta^2)) - f 2 (u x r).(du x r) / (h^2 +
+/// delta^2))`, `f = (r + u.r) / (4 pi r (h^2 + delta^2))` (zero where the kernel is).
+#[inline]
+fn leg_velocity_derivative(r: V3, u: V3, delta2: f64, du: &[V3; 3]) -> [V3; 3] {
+    let rn = r.norm();
+    if rn < 1e-14 {
+        return [V3::zeros(); 3];
+    }
+    let c = u.cross(&r);
+    let h2 = c.norm_squared();
+    if delta2 == 0.0 && h2 <= 1e-20 * rn * rn {
+        return [V3::zeros(); 3];
+    }
+    let a = u.dot(&r);
+    let rpa = if a >= 0.0 { rn + a } else { h2 / (rn - a) };
+    let den = 1.0 / (4.0 * PI * rn * (h2 + delta2));
+    let f = rpa * den;
+    let g = f / (h2 + delta2);
+    du.map(|d| {
+        let dc = d.cross(&r);
+        dc * f + c * (d.dot(&r) * den - 2.0 * g * c.dot(&dc))
+    })
 }
 
 fn finite3(v: &[f64; 3]) -> bool {
@@ -566,15 +643,22 @@ impl LiftingLine {
             core2,
             options,
             cache: Vec::new(),
+            scratch: [
+                DMatrix::zeros(ne, ne),
+                DMatrix::zeros(ne, ne),
+                DMatrix::zeros(ne, ne),
+            ],
             v_inf: vec![V3::zeros(); ne],
             w: vec![V3::zeros(); ne],
+            wc: [DVector::zeros(ne), DVector::zeros(ne), DVector::zeros(ne)],
+            drate: Vec::new(),
             gamma: DVector::zeros(ne),
             rhs: DVector::zeros(ne),
             jac: DMatrix::zeros(ne, ne),
             step: DVector::zeros(ne),
         };
-        for i in 0..ne {
-            for j in 0..ne {
+        for j in 0..ne {
+            for i in 0..ne {
                 let (chain, d2) = ll.chain_seen(i, j);
                 let p = ll.elements[i].control_point;
                 let v = chain_fixed_velocity(p, &chain, i == j, d2);
@@ -645,11 +729,12 @@ impl LiftingLine {
     fn build_influence(&self, dirs: &[LegDirs], image: Option<(V3, V3)>) -> [DMatrix<f64>; 3] {
         let ne = self.elements.len();
         let mut v = self.bound.clone();
-        for i in 0..ne {
-            let p = self.elements[i].control_point;
-            for j in 0..ne {
+        // Column by column: the matrices are column-major.
+        for j in 0..ne {
+            let (u0, u1) = dirs[j];
+            for i in 0..ne {
+                let p = self.elements[i].control_point;
                 let (chain, d2) = self.chain_seen(i, j);
-                let (u0, u1) = dirs[j];
                 let mut vij =
                     leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2);
                 if let Some(plane) = image {
@@ -730,40 +815,164 @@ impl LiftingLine {
     /// `k_i = Gamma_i dl_i x (V_i x dl_i)/|V_i x dl_i| - dA_i CL_i V_i
     ///  - 1/2 |V_i|^2 dA_i CL_alpha ((V_i.a_i) n_i - (V_i.n_i) a_i)/((V_i.a_i)^2 + (V_i.n_i)^2)`.
     pub fn solve(&mut self, cond: &FlightCondition) -> Result<Solution, LiftingLineError> {
-        let c = cond;
-        let scal = [c.airspeed, c.alpha, c.beta, c.density];
-        if scal.iter().any(|x| !x.is_finite()) || !finite3(&c.rates) || !finite3(&c.reference_point)
-        {
-            return Err(LiftingLineError::Input(
-                "non-finite flight condition".into(),
-            ));
+        let (v_air, omega, ref_point) = check_condition(cond)?;
+        let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
+        Ok(self.solve_at(cond, Influence::Cached(idx), None)?.0)
+    }
+
+    /// The solution at `cond` and, for each body axis `k`, at `cond` with the rate `omega_k`
+    /// changed by `+steps[k]` and by `-steps[k]` [rad/s]: `(base, [[p+, p-], [q+, q-], [r+, r-]])`,
+    /// for central differences in the rates at the cost of one influence matrix.
+    ///
+    /// The legs' direction includes the rotation (default [`WakeModel::Freestream`] with
+    /// [`LiftingLineOptions::wake_rotation`]), so the exact matrix at each perturbed rate is a
+    /// new build. Here it is its first-order expansion in the rate,
+    /// `V(omega + h e_k) = V(omega) + h dV/d(omega_k)`, with
+    /// `dV/d(omega_k) = sum_legs (d v_leg / d u) (d u / d omega_k)` (the analytic derivative of
+    /// the leg kernel, [`leg_velocity_derivative`], along the change of each leg's direction).
+    /// The neglected `O(h^2)` term is even in `h` and cancels in a central difference, which is
+    /// then changed by `O(h^2)` relative to the legs' share of the derivative (measured: below
+    /// 1e-7 relative on the baseline at the course's rate step, test
+    /// `rate_pairs_match_exact_solves`). Each perturbed solve starts from the base solution and
+    /// iterates with the base's factored matrix (no new factorization while it contracts).
+    /// With a ground plane the perturbed matrices are built exactly.
+    pub fn solve_rate_pairs(
+        &mut self,
+        cond: &FlightCondition,
+        steps: [f64; 3],
+    ) -> Result<(Solution, [[Solution; 2]; 3]), LiftingLineError> {
+        let (v_air, omega, ref_point) = check_condition(cond)?;
+        if !finite3(&steps) {
+            return Err(LiftingLineError::Input("non-finite rate step".into()));
         }
-        if c.airspeed <= 0.0 || c.density <= 0.0 {
-            return Err(LiftingLineError::Input(
-                "airspeed and density must be > 0".into(),
-            ));
+        let perturbed = |k: usize, sign: f64| {
+            let mut c = *cond;
+            c.rates[k] += sign * steps[k];
+            c
+        };
+        let depends = self.options.wake != WakeModel::BodyX && self.options.wake_rotation;
+        if depends && cond.ground.is_some() {
+            let base = self.solve(cond)?;
+            let mut pair = |k: usize| -> Result<[Solution; 2], LiftingLineError> {
+                Ok([
+                    self.solve(&perturbed(k, 1.0))?,
+                    self.solve(&perturbed(k, -1.0))?,
+                ])
+            };
+            return Ok((base, [pair(0)?, pair(1)?, pair(2)?]));
         }
-        let r = &c.reference;
-        let positive = |x: f64| x > 0.0 && x.is_finite();
-        if !(positive(r.area) && positive(r.span) && positive(r.chord)) {
-            return Err(LiftingLineError::Input(
-                "reference S, b, c must be > 0".into(),
-            ));
+        let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
+        let (base, lu) = self.solve_at(cond, Influence::Cached(idx), None)?;
+        let gamma0 = self.gamma.clone();
+        let speed = v_air.norm();
+        let mut drate = std::mem::take(&mut self.drate);
+        if depends {
+            self.rate_influence_derivative(v_air / speed, omega / speed, ref_point, &mut drate);
         }
-        if let Some(g) = &c.ground {
-            let nn = V3::from(g.normal).norm();
-            if !(g.height > 0.0 && g.height.is_finite() && finite3(&g.normal) && nn > 0.0) {
-                return Err(LiftingLineError::Input(
-                    "ground height must be > 0 and normal non-zero".into(),
-                ));
+        let dv = depends.then_some(&drate);
+        let mut solve_k = |k: usize, sign: f64| -> Result<Solution, LiftingLineError> {
+            let which = match &dv {
+                Some(dv) => {
+                    // dV was taken with respect to omega / V (the leg direction's variable).
+                    let h = sign * steps[k] / speed;
+                    for c in 0..3 {
+                        let (dst, v0, d) = (
+                            self.scratch[c].as_mut_slice(),
+                            self.cache[idx].v[c].as_slice(),
+                            dv[k][c].as_slice(),
+                        );
+                        for ((x, a), b) in dst.iter_mut().zip(v0).zip(d) {
+                            *x = a + h * b;
+                        }
+                    }
+                    Influence::Scratch
+                }
+                None => Influence::Cached(idx),
+            };
+            let warm = (gamma0.clone(), lu.clone());
+            Ok(self.solve_at(&perturbed(k, sign), which, Some(warm))?.0)
+        };
+        let mut pairs = Vec::with_capacity(3);
+        for k in 0..3 {
+            pairs.push([solve_k(k, 1.0)?, solve_k(k, -1.0)?]);
+        }
+        self.drate = drate;
+        let [p, q, r]: [[Solution; 2]; 3] = pairs.try_into().expect("three axes");
+        Ok((base, [p, q, r]))
+    }
+
+    /// `dV/d(omega_k / V)` for k = x, y, z at the freestream direction `u_air` and normalized
+    /// rates `omega_n = omega / V`: `[axis][component]` matrices (see [`Self::solve_rate_pairs`]).
+    /// The leg directions' own derivative is a central difference of the (per-joint, cheap)
+    /// direction function with step 1e-6 ft^-1, which covers every wake model's projection
+    /// (error ~1e-10 relative).
+    fn rate_influence_derivative(
+        &self,
+        u_air: V3,
+        omega_n: V3,
+        ref_point: V3,
+        out: &mut Vec<[DMatrix<f64>; 3]>,
+    ) {
+        let ne = self.elements.len();
+        let dirs = self.leg_directions(u_air, omega_n, ref_point);
+        const EPS: f64 = 1e-6;
+        let ddirs: Vec<[LegDirs; 3]> = {
+            let d: Vec<(Vec<LegDirs>, Vec<LegDirs>)> = (0..3)
+                .map(|k| {
+                    let e = EPS * V3::ith(k, 1.0);
+                    (
+                        self.leg_directions(u_air, omega_n + e, ref_point),
+                        self.leg_directions(u_air, omega_n - e, ref_point),
+                    )
+                })
+                .collect();
+            (0..ne)
+                .map(|j| {
+                    let diff = |k: usize| {
+                        let (p, m) = (d[k].0[j], d[k].1[j]);
+                        ((p.0 - m.0) / (2.0 * EPS), (p.1 - m.1) / (2.0 * EPS))
+                    };
+                    [diff(0), diff(1), diff(2)]
+                })
+                .collect()
+        };
+        if out.len() != 3 {
+            let zero = || DMatrix::zeros(ne, ne);
+            *out = (0..3).map(|_| [zero(), zero(), zero()]).collect();
+        }
+        for j in 0..ne {
+            let (u0, u1) = dirs[j];
+            let du0 = ddirs[j].map(|d| d.0);
+            let du1 = ddirs[j].map(|d| d.1);
+            for i in 0..ne {
+                let p = self.elements[i].control_point;
+                let (chain, d2) = self.chain_seen(i, j);
+                let a = leg_velocity_derivative(p - chain.j1, u1, d2, &du1);
+                let b = leg_velocity_derivative(p - chain.j0, u0, d2, &du0);
+                for k in 0..3 {
+                    let dv = a[k] - b[k];
+                    for c in 0..3 {
+                        out[k][c][(i, j)] = dv[c];
+                    }
+                }
             }
         }
+    }
+
+    /// Solves at `c` (checked) with the influence `which`; `warm`: a start for Gamma and a
+    /// factored matrix to iterate with instead of the linearized start. Returns the solution
+    /// and the last factorization used.
+    fn solve_at(
+        &mut self,
+        c: &FlightCondition,
+        which: Influence,
+        warm: Option<(DVector<f64>, Lu)>,
+    ) -> Result<(Solution, Lu), LiftingLineError> {
         let (sa, ca) = c.alpha.sin_cos();
         let (sb, cb) = c.beta.sin_cos();
         let v_air = -c.airspeed * V3::new(ca * cb, sb, sa * cb);
         let ref_point = V3::from(c.reference_point);
         let omega = V3::from(c.rates);
-        let idx = self.influence_index(v_air, omega, &c.ground, ref_point);
         let ne = self.elements.len();
         for i in 0..ne {
             self.v_inf[i] = v_air - omega.cross(&(self.elements[i].control_point - ref_point));
@@ -774,38 +983,20 @@ impl LiftingLine {
         if scale.is_nan() || scale <= 0.0 {
             return Err(LiftingLineError::Input("zero local freestream".into()));
         }
-
-        // Linearized start.
-        let v = &self.cache[idx].v;
         let mut kvec = vec![V3::zeros(); ne];
         let mut diag = vec![0.0; ne];
-        for i in 0..ne {
-            let e = &self.elements[i];
-            let vi = self.v_inf[i];
-            let vn = vi.norm();
-            let vp = e.lift_velocity(vi).norm();
-            let cla = e.airfoil.cl_alpha;
-            diag[i] = vi.cross(&e.dl).norm();
-            if diag[i].is_nan() || diag[i] <= 1e-9 * vn * e.dl.norm() {
-                return Err(LiftingLineError::Singular(
-                    "freestream along the bound vortex".into(),
-                ));
+        let mut lu = match warm {
+            Some((gamma, lu)) => {
+                self.gamma.copy_from(&gamma);
+                lu
             }
-            kvec[i] = -0.5 * vp * e.area * cla * e.n;
-            let a_inf = vi.dot(&e.n).atan2(vi.dot(&e.a));
-            self.rhs[i] = 0.5 * vp * vp * e.area * e.cl(a_inf);
-        }
-        assemble(&mut self.jac, v, &kvec, &diag);
-        let mut lu = self.jac.clone().lu();
-        self.gamma.copy_from(&self.rhs);
-        if !lu.solve_mut(&mut self.gamma) || self.gamma.iter().any(|g| !g.is_finite()) {
-            return Err(LiftingLineError::Singular("linearized system".into()));
-        }
+            None => self.linearized_start(which, &mut kvec, &mut diag)?,
+        };
 
         // Newton, reusing the factored Jacobian while it contracts the residual fast (the
         // nonlinearity is mild: the linearized system's matrix is close to the Jacobian), and
         // refactoring only when it does not: most solves then need one factorization.
-        self.residual(idx);
+        self.residual(which);
         let mut rel = self.rhs.amax() / scale;
         let mut iterations = 0;
         let mut fresh = false;
@@ -816,7 +1007,7 @@ impl LiftingLine {
                 if lu.solve_mut(&mut self.rhs) && self.rhs.iter().all(|g| g.is_finite()) {
                     self.step.copy_from(&self.rhs);
                     self.gamma.axpy(1.0, &self.step, 1.0);
-                    self.residual(idx);
+                    self.residual(which);
                     let new_rel = self.rhs.amax() / scale;
                     if new_rel <= 0.1 * rel {
                         rel = new_rel;
@@ -824,7 +1015,7 @@ impl LiftingLine {
                     }
                     // Too slow (or growing): undo, and take full Newton steps from here.
                     self.gamma.axpy(-1.0, &self.step, 1.0);
-                    self.residual(idx);
+                    self.residual(which);
                 }
                 fresh = true;
                 continue;
@@ -858,7 +1049,10 @@ impl LiftingLine {
                     - 0.5 * wp.norm_squared() * e.area * e.airfoil.cl_alpha * (wa * e.n - wn * e.a)
                         / den;
             }
-            let v = &self.cache[idx].v;
+            let v = match which {
+                Influence::Cached(idx) => &self.cache[idx].v,
+                Influence::Scratch => &self.scratch,
+            };
             assemble(&mut self.jac, v, &kvec, &diag);
             lu = self.jac.clone().lu();
             // rhs holds R; the step solves J d = -R.
@@ -871,7 +1065,7 @@ impl LiftingLine {
             let mut lambda = 1.0;
             loop {
                 self.gamma.axpy(lambda, &self.step, 1.0);
-                self.residual(idx);
+                self.residual(which);
                 let new_rel = self.rhs.amax() / scale;
                 if new_rel < rel || lambda < 1e-3 || new_rel <= self.options.tolerance {
                     rel = new_rel;
@@ -881,24 +1075,59 @@ impl LiftingLine {
                 lambda *= 0.5;
             }
         }
-        Ok(self.loads(c, v_air, iterations, rel))
+        Ok((self.loads(c, v_air, iterations, rel), lu))
+    }
+
+    /// The linearized start (see [`Self::solve`]): sets Gamma, returns the factored matrix.
+    fn linearized_start(
+        &mut self,
+        which: Influence,
+        kvec: &mut [V3],
+        diag: &mut [f64],
+    ) -> Result<Lu, LiftingLineError> {
+        let ne = self.elements.len();
+        for i in 0..ne {
+            let e = &self.elements[i];
+            let vi = self.v_inf[i];
+            let vn = vi.norm();
+            let vp = e.lift_velocity(vi).norm();
+            let cla = e.airfoil.cl_alpha;
+            diag[i] = vi.cross(&e.dl).norm();
+            if diag[i].is_nan() || diag[i] <= 1e-9 * vn * e.dl.norm() {
+                return Err(LiftingLineError::Singular(
+                    "freestream along the bound vortex".into(),
+                ));
+            }
+            kvec[i] = -0.5 * vp * e.area * cla * e.n;
+            let a_inf = vi.dot(&e.n).atan2(vi.dot(&e.a));
+            self.rhs[i] = 0.5 * vp * vp * e.area * e.cl(a_inf);
+        }
+        let v = match which {
+            Influence::Cached(idx) => &self.cache[idx].v,
+            Influence::Scratch => &self.scratch,
+        };
+        assemble(&mut self.jac, v, kvec, diag);
+        let lu = self.jac.clone().lu();
+        self.gamma.copy_from(&self.rhs);
+        if !lu.solve_mut(&mut self.gamma) || self.gamma.iter().any(|g| !g.is_finite()) {
+            return Err(LiftingLineError::Singular("linearized system".into()));
+        }
+        Ok(lu)
     }
 
     /// Computes W_i into self.w and R_i into self.rhs; returns max |R_i|.
-    fn residual(&mut self, idx: usize) -> f64 {
-        let v = &self.cache[idx].v;
+    fn residual(&mut self, which: Influence) -> f64 {
+        let v = match which {
+            Influence::Cached(idx) => &self.cache[idx].v,
+            Influence::Scratch => &self.scratch,
+        };
         let ne = self.elements.len();
-        for i in 0..ne {
-            self.w[i] = self.v_inf[i];
+        // W = V_inf + sum_c e_c (V_c Gamma): three matrix-vector products (contiguous columns).
+        for c in 0..3 {
+            self.wc[c].gemv(1.0, &v[c], &self.gamma, 0.0);
         }
-        for (c, m) in v.iter().enumerate() {
-            for j in 0..ne {
-                let gj = self.gamma[j];
-                let col = m.column(j);
-                for i in 0..ne {
-                    self.w[i][c] += col[i] * gj;
-                }
-            }
+        for i in 0..ne {
+            self.w[i] = self.v_inf[i] + V3::new(self.wc[0][i], self.wc[1][i], self.wc[2][i]);
         }
         let mut mx: f64 = 0.0;
         for i in 0..ne {

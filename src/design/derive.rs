@@ -19,8 +19,12 @@ use crate::model::{steady_airspeed, Glider, G_STANDARD};
 const ANGLE_STEP: f64 = 0.5 * std::f64::consts::PI / 180.0;
 /// Sideslip of the CD_S2 fit [rad] (5 deg, the polar's range).
 const SIDESLIP_FIT: f64 = 5.0 * std::f64::consts::PI / 180.0;
-/// Step of the dimensionless rates pbar, qbar, rbar in their central differences.
-const RATE_STEP: f64 = 0.005;
+/// Step of the dimensionless rates pbar, qbar, rbar in their central differences. Small because
+/// the perturbed solves reuse the base matrix to first order (`LiftingLine::solve_rate_pairs`,
+/// whose error is O(step^2)): at 0.005 the central difference itself was up to 1.2e-3 from its
+/// zero-step limit (CD_qbar of a two-section wing), at 1e-4 within 1e-6 (test
+/// `rate_pairs_match_exact_solves`).
+const RATE_STEP: f64 = 1e-4;
 /// Angles of attack of the polar and the CL-dependent rate fits [rad] (-5, 0, +5 deg: A17).
 const FIT_ALPHAS: [f64; 3] = [
     -5.0 * std::f64::consts::PI / 180.0,
@@ -240,8 +244,18 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
     let (mut cd_q, mut cs_p, mut cl_r, mut cn_p) = (vec![], vec![], vec![], vec![]);
     let (mut cl_q, mut cm_q, mut croll_p, mut cs_r, mut cn_r) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let mut stall_slope = (Vec::new(), Vec::new());
+    // The rate steps in rad/s (the dimensionless rates' scales of `condition`).
+    let rate_steps = [
+        RATE_STEP * 2.0 * airspeed / reference.span,
+        RATE_STEP * 2.0 * airspeed / reference.chord,
+        RATE_STEP * 2.0 * airspeed / reference.span,
+    ];
     for (k, &alpha) in FIT_ALPHAS.iter().enumerate() {
-        let s = solve(alpha, 0.0, [0.0; 3])?;
+        // The state and its six rate perturbations on one influence matrix (the perturbed
+        // matrices to first order in the rate; `LiftingLine::solve_rate_pairs`).
+        let (s, [[pp, pm], [qp, qm], [rp, rm]]) = ll
+            .solve_rate_pairs(&condition(alpha, 0.0, [0.0; 3]), rate_steps)
+            .map_err(ll_err)?;
         let at = c(&s);
         cls.push(at.lift);
         cds.push(at.drag);
@@ -251,12 +265,7 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
         if k == 2 {
             stall_slope.1 = s.elements.iter().map(|e| e.cl).collect();
         }
-        let qp = c(&solve(alpha, 0.0, [0.0, RATE_STEP, 0.0])?);
-        let qm = c(&solve(alpha, 0.0, [0.0, -RATE_STEP, 0.0])?);
-        let pp = c(&solve(alpha, 0.0, [RATE_STEP, 0.0, 0.0])?);
-        let pm = c(&solve(alpha, 0.0, [-RATE_STEP, 0.0, 0.0])?);
-        let rp = c(&solve(alpha, 0.0, [0.0, 0.0, RATE_STEP])?);
-        let rm = c(&solve(alpha, 0.0, [0.0, 0.0, -RATE_STEP])?);
+        let [pp, pm, qp, qm, rp, rm] = [&pp, &pm, &qp, &qm, &rp, &rm].map(c);
         cd_q.push(central(&qp, &qm, RATE_STEP, |k| k.drag));
         cs_p.push(central(&pp, &pm, RATE_STEP, |k| k.side));
         cn_p.push(central(&pp, &pm, RATE_STEP, |k| k.yaw));
@@ -510,21 +519,30 @@ fn linear_fit(x: &[f64], y: &[f64]) -> (f64, f64) {
 /// CL_stall = CL0 + CL_alpha alpha_s. The peak grows with alpha_b, so bisection finds it.
 fn blend_angle_for_peak(cl0: f64, cl_alpha: f64, alpha_s: f64) -> f64 {
     let target = cl0 + cl_alpha * alpha_s;
+    // The maximum over the grid a_k = k (ab + 0.35) / 2000, k = 0..=2000: every 10th point,
+    // then every point within 10 of the best of those (the curve is smooth on that scale:
+    // the blend's e-folding is 1/M = 0.025 rad, ten grid steps are under 0.006 rad).
     let peak = |ab: f64| {
         let stall = crate::model::Stall::new(ab, BLENDING_FACTOR);
-        (0..=2000)
-            .map(|k| k as f64 * (ab + 0.35) / 2000.0)
-            .map(|a| {
-                let w = stall.attached_weight(a);
-                w * (cl0 + cl_alpha * a) + (1.0 - w) * crate::model::flat_plate(a).0
-            })
+        let value = |k: usize| {
+            let a = k as f64 * (ab + 0.35) / 2000.0;
+            let w = stall.attached_weight(a);
+            w * (cl0 + cl_alpha * a) + (1.0 - w) * crate::model::flat_plate(a).0
+        };
+        let best = (0..=200)
+            .map(|m| 10 * m)
+            .max_by(|&a, &b| value(a).total_cmp(&value(b)))
+            .unwrap_or(0);
+        (best.saturating_sub(10)..=(best + 10).min(2000))
+            .map(value)
             .fold(f64::NEG_INFINITY, f64::max)
     };
     let (mut lo, mut hi) = (alpha_s, alpha_s + 0.5);
     if peak(lo) >= target {
         return lo;
     }
-    for _ in 0..60 {
+    // To 1e-12 rad (about 40 halvings): alpha_blend is printed to 1e-6 deg.
+    while hi - lo > 1e-12 {
         let mid = 0.5 * (lo + hi);
         if peak(mid) < target {
             lo = mid;

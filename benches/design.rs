@@ -5,8 +5,8 @@
 use std::path::Path;
 
 use glidersim::design::{
-    derive, load_design, mass_properties, FlightCondition, LiftingLine, LiftingLineOptions,
-    Reference,
+    derive, derive_with, load_design, mass_properties, FlightCondition, LiftingLine,
+    LiftingLineOptions, Reference,
 };
 
 fn main() {
@@ -19,21 +19,42 @@ fn baseline() -> glidersim::design::Design {
 }
 
 /// Everything `glidersim design` computes: mass properties, rules, about 30 lifting-line
-/// solves (20 elements per semispan, 100 in all), fits, and the course JSON.
+/// solves (20 elements per semispan, the default: 100 in all), fits, and the course JSON.
 #[divan::bench]
 fn derivative_set(b: divan::Bencher) {
     let d = baseline();
     b.bench(|| derive(divan::black_box(&d)).unwrap());
 }
 
+/// The same at other element counts per semispan (the default-count question of the grid
+/// convergence study; 30 and 40 elements: 150 and 200 in all).
+#[divan::bench(args = [10, 30, 40])]
+fn derivative_set_elements(b: divan::Bencher, n: usize) {
+    let d = baseline();
+    let options = LiftingLineOptions {
+        elements_per_semispan: n,
+        ..Default::default()
+    };
+    b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
+}
+
 /// One solve of the baseline at the design state, influence matrices already built.
 #[divan::bench]
 fn one_lifting_line_solve(b: divan::Bencher) {
+    let (mut ll, cond, _) = rate_setup();
+    ll.solve(&cond).unwrap();
+    b.bench_local(|| ll.solve(divan::black_box(&cond)).unwrap());
+}
+
+/// The baseline's lifting line at the design state (no matrix built yet), its condition and
+/// the rate steps of `derive` (1e-4 in pbar, qbar, rbar).
+fn rate_setup() -> (LiftingLine, FlightCondition, [f64; 3]) {
     let d = baseline();
     let reference = Reference::from_main_wing(&d.surfaces).unwrap();
-    let mut ll = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+    let ll = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+    let v = 15.948;
     let cond = FlightCondition {
-        airspeed: 15.948,
+        airspeed: v,
         alpha: 0.0,
         beta: 0.0,
         rates: [0.0; 3],
@@ -42,8 +63,38 @@ fn one_lifting_line_solve(b: divan::Bencher) {
         reference,
         ground: None,
     };
-    ll.solve(&cond).unwrap();
-    b.bench_local(|| ll.solve(divan::black_box(&cond)).unwrap());
+    let h = 1e-4 * 2.0 * v;
+    (
+        ll,
+        cond,
+        [h / reference.span, h / reference.chord, h / reference.span],
+    )
+}
+
+/// The state and its six rate perturbations by exact solves: seven influence matrices and
+/// seven factorizations (`derive` before `solve_rate_pairs`), from an empty cache.
+#[divan::bench]
+fn rate_pairs_exact(b: divan::Bencher) {
+    let (ll, cond, steps) = rate_setup();
+    b.with_inputs(|| ll.clone()).bench_local_values(|mut ll| {
+        ll.solve(&cond).unwrap();
+        for k in 0..3 {
+            for sign in [1.0, -1.0] {
+                let mut c = cond;
+                c.rates[k] = sign * steps[k];
+                ll.solve(&c).unwrap();
+            }
+        }
+    });
+}
+
+/// The same seven solutions by `LiftingLine::solve_rate_pairs` (one matrix, its rate
+/// derivative, the base factorization), from an empty cache.
+#[divan::bench]
+fn rate_pairs_linearized(b: divan::Bencher) {
+    let (ll, cond, steps) = rate_setup();
+    b.with_inputs(|| ll.clone())
+        .bench_local_values(|mut ll| ll.solve_rate_pairs(&cond, steps).unwrap());
 }
 
 /// Mass properties of the five parts by the closed forms.

@@ -95,10 +95,10 @@ const EXCEPTIONS: [(&str, &str, f64); 5] = [
 
 /// Checks every term default -> 8x (and trim alpha < 0.05 deg); returns the failures.
 fn check(case: &str) -> Vec<String> {
-    let (a, b) = (
-        report(case, DEFAULT_ELEMENTS),
-        report(case, 8 * DEFAULT_ELEMENTS),
-    );
+    let n0: usize = std::env::var("N0")
+        .map(|x| x.parse().unwrap())
+        .unwrap_or(DEFAULT_ELEMENTS);
+    let (a, b) = (report(case, n0), report(case, 8 * n0));
     let mut failures = Vec::new();
     let mut worst = (0.0, "");
     for (name, f, floor) in TERMS {
@@ -138,6 +138,12 @@ fn check(case: &str) -> Vec<String> {
 }
 
 fn assert_converged(cases: &[&str]) {
+    let only = std::env::var("CASES").unwrap_or_default();
+    let cases: Vec<&str> = cases
+        .iter()
+        .copied()
+        .filter(|c| only.is_empty() || only.split(',').any(|o| o == *c))
+        .collect();
     let failures: Vec<String> = cases.iter().flat_map(|c| check(c)).collect();
     assert!(failures.is_empty(), "{failures:?}");
 }

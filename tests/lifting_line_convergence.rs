@@ -93,7 +93,8 @@ const EXCEPTIONS: [(&str, &str, f64); 5] = [
     ("flat-tall-fin", "CS_pbar", 0.08),
 ];
 
-/// Checks every term default -> 8x (and trim alpha < 0.05 deg); returns the failures.
+/// Checks every term N0 -> 8 N0 (N0 the default count, or the environment's `N0`; trim alpha
+/// < 0.05 deg); returns the failures.
 fn check(case: &str) -> Vec<String> {
     let n0: usize = std::env::var("N0")
         .map(|x| x.parse().unwrap())
@@ -156,9 +157,12 @@ fn swept_and_cranked_wings_are_grid_converged() {
 }
 
 /// The other geometries (run with `--ignored`; the README's table is its output). FAILS at
-/// the default of 20 elements: the two-section swept wing, the high-aspect-ratio wing and the
-/// shipped optimum have terms at 0.5-1.3% (and CS_Lpbar 3.3% on the optimum), listed in the
-/// README; the default count that meets the property was not established in this change.
+/// the default of 20 elements: the two-section swept wing, the high-aspect-ratio wing, the
+/// tapered wing (CD_S2 0.61%) and the shipped optimum have terms at 0.5-1.3% (CS_Lpbar 3.3% on
+/// the optimum). The errors fall fast with the count: environment `N0=40` (default count 40,
+/// reference 320) passes on all but the optimum's CS_Lpbar (0.72%, 1.3e-4 absolute); `N0=30`
+/// on all but three terms of the optimum. `CASES=a,b` restricts the geometries. The default
+/// stays 20 for the cost budget (README, Cost).
 #[test]
 #[ignore]
 fn all_geometries_are_grid_converged() {

@@ -831,9 +831,9 @@ impl LiftingLine {
     /// `dV/d(omega_k) = sum_legs (d v_leg / d u) (d u / d omega_k)` (the analytic derivative of
     /// the leg kernel, [`leg_velocity_derivative`], along the change of each leg's direction).
     /// The neglected `O(h^2)` term is even in `h` and cancels in a central difference, which is
-    /// then changed by `O(h^2)` relative to the legs' share of the derivative (measured: below
-    /// 1e-7 relative on the baseline at the course's rate step, test
-    /// `rate_pairs_match_exact_solves`). Each perturbed solve starts from the base solution and
+    /// then changed by `O(h^2)` (measured against exact perturbed solves: within 5.7e-7 relative
+    /// on every rate derivative at `derive`'s step 1e-4 in the dimensionless rates, test
+    /// `rate_pairs_match_exact_solves`; 1.4e-3 at 0.005 on the qbar terms). Each perturbed solve starts from the base solution and
     /// iterates with the base's factored matrix (no new factorization while it contracts).
     /// With a ground plane the perturbed matrices are built exactly.
     pub fn solve_rate_pairs(

@@ -9,8 +9,9 @@
 //! 1e-4 for the drag-polar terms, whose magnitudes are 1e-3 to 1e-2.
 //!
 //! Not met: the alpha_hat pair (downwash lag) changes by 0.5% (cranked) to 12% (high aspect
-//! ratio), printed only: it is `1 - (tail slope in the aircraft)/(tail slope alone)`, a
-//! difference of two close numbers, and the tail sits in the wing's wake plane. Terms above
+//! ratio) from 20 elements, printed only. It is not a cancellation problem: from 40 elements it
+//! changes by 0.12% at most (README): the tail in the wing's wake plane sees the wing's legs one
+//! by one at coarse grids, the same error as the slow terms of the ignored test. Terms above
 //! 0.5% but asserted at their measured bound are listed in `EXCEPTIONS`. CD_L2qbar
 //! (-0.06 on the swept wing) changes by up to 0.0037 (6%; asserted 0.005 absolute): it enters
 //! the drag as CD_L2qbar CL^2 qbar, under 2e-5 of CD in flight (qbar < 0.01).

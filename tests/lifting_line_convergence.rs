@@ -9,16 +9,22 @@
 //! 1e-4 for the drag-polar terms, whose magnitudes are 1e-3 to 1e-2.
 //!
 //! Not met: the alpha_hat pair (downwash lag) changes by 0.5% (cranked) to 12% (high aspect
-//! ratio), printed only: it is `1 - (tail slope in the aircraft)/(tail slope alone)`, a
-//! difference of two close numbers, and the tail sits in the wing's wake plane. Terms above
+//! ratio) from 20 elements, printed only. It is not a cancellation problem: from 40 elements it
+//! changes by 0.12% at most (README): the tail in the wing's wake plane sees the wing's legs one
+//! by one at coarse grids, the same error as the slow terms of the ignored test. Terms above
 //! 0.5% but asserted at their measured bound are listed in `EXCEPTIONS`. CD_L2qbar
 //! (-0.06 on the swept wing) changes by up to 0.0037 (6%; asserted 0.005 absolute): it enters
 //! the drag as CD_L2qbar CL^2 qbar, under 2e-5 of CD in flight (qbar < 0.01).
 
 mod common;
 
-use glidersim::design::lifting_line::{LiftingLineOptions, DEFAULT_ELEMENTS};
-use glidersim::design::{derive_with, load_design, DerivativeSet, DesignReport};
+use glidersim::design::lifting_line::{
+    Coefficients, FlightCondition, LiftingLine, LiftingLineOptions, Reference, DEFAULT_ELEMENTS,
+};
+use glidersim::design::machupx::design_airspeed;
+use glidersim::design::{
+    derive_with, load_design, mass_properties, DerivativeSet, Design, DesignReport,
+};
 
 type Term = (&'static str, fn(&DerivativeSet) -> f64, f64);
 
@@ -58,12 +64,16 @@ const TERMS: [Term; 27] = [
     ("Cn_rbar", |x| x.cn_rbar, 0.002),
 ];
 
-fn report(case: &str, n: usize) -> DesignReport {
+fn design(case: &str) -> Design {
     let path = common::repo()
         .join("tests/data/machupx")
         .join(case)
         .join("design.json");
-    let d = load_design(&path).unwrap();
+    load_design(&path).unwrap()
+}
+
+fn report(case: &str, n: usize) -> DesignReport {
+    let d = design(case);
     derive_with(
         &d,
         LiftingLineOptions {
@@ -84,12 +94,13 @@ const EXCEPTIONS: [(&str, &str, f64); 5] = [
     ("flat-tall-fin", "CS_pbar", 0.08),
 ];
 
-/// Checks every term default -> 8x (and trim alpha < 0.05 deg); returns the failures.
+/// Checks every term N0 -> 8 N0 (N0 the default count, or the environment's `N0`; trim alpha
+/// < 0.05 deg); returns the failures.
 fn check(case: &str) -> Vec<String> {
-    let (a, b) = (
-        report(case, DEFAULT_ELEMENTS),
-        report(case, 8 * DEFAULT_ELEMENTS),
-    );
+    let n0: usize = std::env::var("N0")
+        .map(|x| x.parse().unwrap())
+        .unwrap_or(DEFAULT_ELEMENTS);
+    let (a, b) = (report(case, n0), report(case, 8 * n0));
     let mut failures = Vec::new();
     let mut worst = (0.0, "");
     for (name, f, floor) in TERMS {
@@ -129,6 +140,12 @@ fn check(case: &str) -> Vec<String> {
 }
 
 fn assert_converged(cases: &[&str]) {
+    let only = std::env::var("CASES").unwrap_or_default();
+    let cases: Vec<&str> = cases
+        .iter()
+        .copied()
+        .filter(|c| only.is_empty() || only.split(',').any(|o| o == *c))
+        .collect();
     let failures: Vec<String> = cases.iter().flat_map(|c| check(c)).collect();
     assert!(failures.is_empty(), "{failures:?}");
 }
@@ -141,9 +158,12 @@ fn swept_and_cranked_wings_are_grid_converged() {
 }
 
 /// The other geometries (run with `--ignored`; the README's table is its output). FAILS at
-/// the default of 20 elements: the two-section swept wing, the high-aspect-ratio wing and the
-/// shipped optimum have terms at 0.5-1.3% (and CS_Lpbar 3.3% on the optimum), listed in the
-/// README; the default count that meets the property was not established in this change.
+/// the default of 20 elements: the two-section swept wing, the high-aspect-ratio wing, the
+/// tapered wing (CD_S2 0.61%) and the shipped optimum have terms at 0.5-1.3% (CS_Lpbar 3.3% on
+/// the optimum). The errors fall fast with the count: environment `N0=40` (default count 40,
+/// reference 320) passes on all but the optimum's CS_Lpbar (0.72%, 1.3e-4 absolute); `N0=30`
+/// on all but three terms of the optimum. `CASES=a,b` restricts the geometries. The default
+/// stays 20 for the cost budget (README, Cost).
 #[test]
 #[ignore]
 fn all_geometries_are_grid_converged() {
@@ -154,4 +174,69 @@ fn all_geometries_are_grid_converged() {
         "high-aspect",
         "optimized",
     ]);
+}
+
+/// `LiftingLine::solve_rate_pairs` (the influence matrix at a perturbed rate to first order in
+/// the rate, iterated from the base solution) against exact solves at each perturbed rate (a new
+/// matrix each), at `derive`'s rate step (1e-4 in pbar, qbar, rbar) and three angles of attack:
+/// the central-difference rate derivatives of all six coefficients agree within 1e-6 relative
+/// (floor 1e-3; measured worst 5.7e-7, CD_qbar of the two-section wing). The neglected term is
+/// O(h^2); at the former step 0.005 it was 1.4e-3 (CD_qbar), but so was the exact central
+/// difference's own truncation error against its zero-step limit (two-section CD_qbar 0.197319
+/// at 0.005, 0.197085 at 1e-4; Cm_qbar -41.099 / -41.062): hence the smaller step, which no
+/// longer costs a matrix build. Cases: the baseline, the two-section swept wing (tail in the
+/// wing's wake plane) and the shipped optimum.
+#[test]
+fn rate_pairs_match_exact_solves() {
+    let coefficient =
+        |k: &Coefficients, m: usize| [k.lift, k.drag, k.side, k.roll, k.pitch, k.yaw][m];
+    const STEP: f64 = 1e-4;
+    let mut worst: f64 = 0.0;
+    for case in ["baseline", "two-section-swept", "optimized"] {
+        let d = design(case);
+        let mass = mass_properties(&d).unwrap();
+        let reference = Reference::from_main_wing(&d.surfaces).unwrap();
+        let v = design_airspeed(&d).unwrap();
+        let cg = mass.total.cg;
+        let steps = [
+            STEP * 2.0 * v / reference.span,
+            STEP * 2.0 * v / reference.chord,
+            STEP * 2.0 * v / reference.span,
+        ];
+        let mut ll = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+        for alpha in [-5.0f64, 0.0, 5.0] {
+            let cond = FlightCondition {
+                airspeed: v,
+                alpha: alpha.to_radians(),
+                beta: 0.0,
+                rates: [0.0; 3],
+                density: d.density,
+                reference_point: [cg.x, cg.y, cg.z],
+                reference,
+                ground: None,
+            };
+            let (_, pairs) = ll.solve_rate_pairs(&cond, steps).unwrap();
+            for (k, pair) in pairs.iter().enumerate() {
+                let mut exact = |sign: f64| {
+                    let mut c = cond;
+                    c.rates[k] = sign * steps[k];
+                    ll.solve(&c).unwrap().coefficients
+                };
+                let (plus, minus) = (exact(1.0), exact(-1.0));
+                for m in 0..6 {
+                    let want = (coefficient(&plus, m) - coefficient(&minus, m)) / (2.0 * STEP);
+                    let got = (coefficient(&pair[0].coefficients, m)
+                        - coefficient(&pair[1].coefficients, m))
+                        / (2.0 * STEP);
+                    let rel = (got - want).abs() / want.abs().max(1e-3);
+                    worst = worst.max(rel);
+                    assert!(
+                        rel < 1e-6,
+                        "{case} alpha {alpha} axis {k} coefficient {m}: {got} vs {want} ({rel:e})"
+                    );
+                }
+            }
+        }
+    }
+    println!("worst relative change of a rate derivative: {worst:e}");
 }

@@ -176,6 +176,7 @@ pub fn domain(parameter: Parameter) -> Domain {
             MAX_EVALUATIONS as f64,
             "population x (generations + 1): 50,000 candidates take about half an hour on 2 cores",
         ),
+        P::SearchTimeLimit => Domain::positive(86_400.0, "a search's wall time [s], at most a day"),
         P::Backoff => Domain::closed(
             0.0,
             19.0,

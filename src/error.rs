@@ -114,6 +114,8 @@ pub enum OutputRole {
     PlacedDesign,
     /// The optimizer's history table.
     History,
+    /// The optimizer's last population (what a later search resumes from).
+    Population,
     /// The folder of a report.
     ReportFolder,
     /// A man page.
@@ -179,6 +181,8 @@ pub enum Parameter {
     Generations,
     /// Candidates of a whole search: population x (generations + 1).
     Candidates,
+    /// Wall-time budget of a search [s].
+    SearchTimeLimit,
     /// Energy back-off below the stall cliff [ft-lbf].
     Backoff,
     /// Gust flights per optimizer candidate (and per energy of the sweep's gusty criterion).
@@ -225,6 +229,7 @@ impl std::fmt::Display for Parameter {
             Parameter::Population => "population",
             Parameter::Generations => "generations",
             Parameter::Candidates => "candidates (population x (generations + 1))",
+            Parameter::SearchTimeLimit => "search time limit [s]",
             Parameter::Backoff => "energy back-off [ft-lbf]",
             Parameter::GustRuns => "gust flights per candidate",
             Parameter::ObjectivePercentile => "percentile of the gusty range (objective)",

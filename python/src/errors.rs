@@ -53,6 +53,7 @@ pub fn keyword(p: Parameter) -> &'static str {
         Parameter::ObjectivePercentile => "percentile",
         Parameter::BankLimit => "bank_limit",
         Parameter::Population => "population",
+        Parameter::SearchTimeLimit => "time_limit",
         Parameter::Generations => "generations",
         Parameter::Candidates => "population * (generations + 1)",
         Parameter::Backoff => "backoff",
@@ -85,6 +86,7 @@ pub fn output_keyword(role: OutputRole) -> &'static str {
         OutputRole::DesignFile | OutputRole::ReportFolder => "output",
         OutputRole::PlacedDesign => "design_output",
         OutputRole::History => "history",
+        OutputRole::Population => "population_output",
         OutputRole::ManPage => "man",
         OutputRole::MachUpXFolder => "export_machupx",
     }

@@ -25,6 +25,11 @@ pub struct OptimizeRequest {
     pub history: Option<PathBuf>,
     /// The history as a figure.
     pub plot: Option<PathBuf>,
+    /// The last population, best first (a population file).
+    pub population_output: Option<PathBuf>,
+    /// A population file of an earlier search of the same variables: its points start this
+    /// one (before the template and its design-steps placement).
+    pub resume: Option<PathBuf>,
 }
 
 /// Energy back-off of [`tools::Objective::Backoff`] by default [ft-lbf].
@@ -44,6 +49,8 @@ impl Default for OptimizeRequest {
             course_output: None,
             history: None,
             plot: None,
+            population_output: None,
+            resume: None,
         }
     }
 }
@@ -61,6 +68,7 @@ impl OptimizeRequest {
             (OutputRole::CourseFile, self.course_output.as_deref()),
             (OutputRole::History, self.history.as_deref()),
             (OutputRole::Figure, self.plot.as_deref()),
+            (OutputRole::Population, self.population_output.as_deref()),
         ]
         .into_iter()
         .filter_map(|(r, p)| p.map(|p| (r, p)))
@@ -70,7 +78,7 @@ impl OptimizeRequest {
     /// Candidates of the whole search: population x (generations + 1).
     pub fn candidates(&self) -> usize {
         let de: &DeOptions = &self.options.de;
-        de.population * (de.generations + 1)
+        de.budget()
     }
 }
 
@@ -86,16 +94,30 @@ pub struct OptimizeOutcome {
 pub fn optimize(req: &OptimizeRequest, progress: &(dyn Fn() + Sync)) -> Result<OptimizeOutcome> {
     req.validate()?;
     let outputs = req.outputs();
-    check_outputs(&[req.file.as_path()], &outputs, &[])?;
+    let mut inputs = vec![req.file.as_path()];
+    inputs.extend(req.resume.as_deref());
+    check_outputs(&inputs, &outputs, &[])?;
     let d = crate::design::load_design(&req.file)?;
+    let mut options = req.options.clone();
+    if let Some(file) = &req.resume {
+        let text = std::fs::read_to_string(file).map_err(|source| crate::error::Error::Io {
+            file: file.clone(),
+            source,
+        })?;
+        let variables = tools::GliderProblem::new(d.clone(), options.clone())?.variables();
+        let mut points = tools::parse_population(&text, file, &variables)?;
+        points.append(&mut options.de.initial);
+        options.de.initial = points;
+    }
     let pool = crate::app::thread_pool(req.threads)?;
-    let r = pool.install(|| tools::optimize(&d, &req.options, progress))?;
+    let r = pool.install(|| tools::optimize(&d, &options, progress))?;
     let mut batch = crate::io::OutputBatch::new();
     for (role, p) in &outputs {
         let bytes = match role {
             OutputRole::DesignFile => pretty_json(&r.design_json),
             OutputRole::CourseFile => pretty_json(&r.course_json),
             OutputRole::History => tools::history_csv(&r.history),
+            OutputRole::Population => pretty_json(&r.population_json),
             _ => history_figure(&r)?,
         };
         batch.write_bytes(p, bytes.as_bytes())?;

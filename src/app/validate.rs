@@ -72,6 +72,9 @@ pub fn optimize(o: &OptimizeOptions) -> Result<()> {
         o.de.population
             .saturating_mul(o.de.generations.saturating_add(1));
     check_count(Parameter::Candidates, candidates)?;
+    if let Some(t) = o.de.time_limit_s {
+        check(Parameter::SearchTimeLimit, t)?;
+    }
     match o.objective {
         Objective::Range => {}
         Objective::Backoff { backoff_ft_lbf } => {

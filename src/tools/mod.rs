@@ -3,7 +3,7 @@
 //! [`crate::model`], [`crate::design`], [`crate::sim`] and [`crate::linear`].
 
 pub(crate) mod competition;
-pub(crate) mod optimizer;
+pub(crate) mod optimize;
 pub(crate) mod polar;
 pub(crate) mod report_data;
 
@@ -15,12 +15,14 @@ pub use competition::{
     MAX_RUNS, MAX_SWEEP_POINTS, MAX_THREADS_PER_CORE, MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD,
     MONTECARLO_TOLERANCE, SPIRAL_BANK_LIMIT_DEG, SWEEP_EVALUATION_BUDGET,
 };
-pub use optimizer::{
-    better, check_objective, check_search, differential_evolution, energy_search,
-    evaluate_for_report, history_csv, optimize, Assessment, ConstraintMargin, DeOptions, DeResult,
-    EnergyChoice, Evaluated, Generation, GliderProblem, ModeSummary, Objective, OptimizeOptions,
-    OptimizeReport, Outcome, Problem, Scored, Stability, Stage, Variable, ENERGY_VARIABLE,
-    MAX_EVALUATIONS, MAX_GENERATIONS, MAX_GUST_RUNS, MAX_POPULATION, MIN_SEARCH_ENERGY, VARIABLES,
+pub use optimize::{
+    active_set, better, check_objective, check_search, differential_evolution, energy_search,
+    evaluate_for_report, history_csv, optimize, parse_population, population_json, Active,
+    Assessment, ConstraintMargin, Control, DeOptions, DeResult, EnergyChoice, Evaluated,
+    Generation, GliderProblem, ModeSummary, Objective, OptimizeOptions, OptimizeReport, Outcome,
+    Problem, Robustness, Scored, Stability, Stage, StopReason, Variable, ENERGY_VARIABLE,
+    MAX_EVALUATIONS, MAX_GENERATIONS, MAX_GUST_RUNS, MAX_POPULATION, MIN_SEARCH_ENERGY,
+    REPORT_GUST_RUNS, VARIABLES,
 };
 pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,

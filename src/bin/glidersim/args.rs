@@ -486,9 +486,20 @@ pub struct OptimizeArgs {
     /// Allow divergent short period, phugoid, Dutch roll or roll modes.
     #[arg(long)]
     pub allow_divergent: bool,
-    /// Lifting-line elements per semispan during the search (the result uses 20).
+    /// Lifting-line elements per semispan during the search (the default is `design`'s grid,
+    /// which the result uses).
     #[arg(long, default_value_t = OptimizeOptions::default().elements)]
     pub elements: usize,
+    /// Wall-time budget [s]: the search stops there and reports the best design so far
+    /// (marked as stopped early), as on the first Ctrl-C.
+    #[arg(long, value_name = "SECONDS")]
+    pub time_limit: Option<f64>,
+    /// Start from the population file of an earlier search (see --population-output).
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Write the last population (best first) here, for --resume.
+    #[arg(long, value_name = "FILE")]
+    pub population_output: Option<PathBuf>,
     /// Write the optimum as a design file here.
     #[arg(short = 'o', long)]
     pub output: Option<PathBuf>,

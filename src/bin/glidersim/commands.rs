@@ -317,13 +317,25 @@ pub fn run_optimize(a: args::OptimizeArgs) -> Result<(), Error> {
     let json = a.json;
     let req = requests::optimize_request(a);
     req.validate()?;
+    // The first Ctrl-C stops the search, which reports its best design so far.
+    let control = req.options.de.control.clone();
+    crate::signals::stop_on_first_interrupt(control.clone());
     let bar = indicatif::ProgressBar::new(req.candidates() as u64);
     if let Ok(style) =
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} candidates {eta}")
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} candidates {msg} {eta}")
     {
         bar.set_style(style);
     }
-    let outcome = app::optimize(&req, &|| bar.inc(1));
+    let shown = std::sync::atomic::AtomicU64::new(f64::NAN.to_bits());
+    let outcome = app::optimize(&req, &|| {
+        bar.inc(1);
+        if let Some(b) = control.best_objective() {
+            let was = shown.swap(b.to_bits(), std::sync::atomic::Ordering::Relaxed);
+            if was != b.to_bits() {
+                bar.set_message(format!("best {b:.1} ft"));
+            }
+        }
+    });
     bar.finish_and_clear();
     let outcome = outcome?;
     if json {

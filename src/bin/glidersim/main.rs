@@ -118,6 +118,7 @@ fn flag(p: Parameter) -> &'static str {
         Parameter::ObjectivePercentile => "--percentile",
         Parameter::BankLimit => "--bank-limit",
         Parameter::Population => "--population",
+        Parameter::SearchTimeLimit => "--time-limit",
         Parameter::Generations => "--generations",
         Parameter::Candidates => "--population x (--generations + 1)",
         Parameter::Backoff => "--backoff",
@@ -178,6 +179,7 @@ fn role_flag(role: app::OutputRole) -> &'static str {
         R::CourseFile | R::DesignFile | R::ReportFolder | R::ManPage => "--output",
         R::PlacedDesign => "--design-output",
         R::History => "--history",
+        R::Population => "--population-output",
         R::MachUpXFolder => "--export-machupx",
     }
 }

@@ -505,9 +505,25 @@ pub fn design_steps(r: &glidersim::design::StepsReport) {
 pub fn optimize(r: &glidersim::tools::OptimizeReport) {
     let o = &r.options;
     outln!(
-        "glidersim optimize: {} candidates ({} x {} generations + initial), seed {}, objective {:?}",
-        r.evaluations, o.de.population, o.de.generations, o.de.seed, o.objective
+        "glidersim optimize: {} candidates of a budget of {} (population {} shrinking to {}, polish {:.0}%), seed {}, objective {:?}, {:.1} s",
+        r.evaluations,
+        o.de.budget(),
+        o.de.population,
+        o.de.final_population,
+        100.0 * o.de.polish,
+        o.de.seed,
+        o.objective,
+        r.elapsed_s
     );
+    if let Some(why) = r.stopped_early {
+        outln!(
+            "  STOPPED EARLY ({}): the optimum below is the best design found so far",
+            match why {
+                glidersim::tools::StopReason::Cancelled => "interrupted",
+                glidersim::tools::StopReason::TimeLimit => "time limit",
+            }
+        );
+    }
     outln!("  variables (* at a bound)");
     for (v, x) in r.variables.iter().zip(&r.best_x) {
         let at = (x - v.lower).abs() < 1e-6 * (v.upper - v.lower)
@@ -554,6 +570,45 @@ pub fn optimize(r: &glidersim::tools::OptimizeReport) {
     }
     if let Some(ee) = r.design.launch_energy {
         outln!("  written launch energy {ee:.4} ft-lbf");
+    }
+    if let Some(rb) = &r.robustness {
+        outln!(
+            "  robustness of the optimum: sweep best {:.1} ft at {:.3} ft-lbf; cliff {}; robust energy {}",
+            rb.best.range_ft,
+            rb.best.energy_ft_lbf,
+            rb.cliff
+                .map(|c| format!("{:.3} ft-lbf (last clean {:.3})", c.energy_ft_lbf, c.last_clean_ft_lbf))
+                .unwrap_or("none below 20 ft-lbf".into()),
+            rb.robust
+                .map(|p| format!("{:.3} ft-lbf: {:.1} ft", p.energy_ft_lbf, p.range_ft))
+                .unwrap_or("none".into())
+        );
+        outln!(
+            "    {} gusty flights at {:.3} ft-lbf (seed {}): mean {:.1} ft, p10 {:.1} ft, stalled {:.1}%",
+            rb.gust_runs,
+            rb.gust_energy_ft_lbf,
+            rb.gust_seed,
+            rb.gust_mean_ft,
+            rb.gust_p10_ft,
+            100.0 * rb.gust_stall_share
+        );
+        if let Some(w) = &rb.warning {
+            outln!("    warning: {w}");
+        }
+    }
+    outln!("  active at the optimum (bounds with their reasons, rules, constraints)");
+    for a in &r.active {
+        if a.side.is_empty() {
+            outln!("    {} {}: {}", a.kind, a.name, a.reason);
+        } else {
+            outln!(
+                "    {} {} at its {} bound: {}",
+                a.kind,
+                a.name,
+                a.side,
+                a.reason
+            );
+        }
     }
     outln!("  rules and constraints of the optimum (margin: positive inside; * active, within 2%)");
     for x in &r.optimum.rules {

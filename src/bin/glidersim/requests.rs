@@ -94,6 +94,7 @@ pub fn optimize_request(a: args::OptimizeArgs) -> app::OptimizeRequest {
                 population: a.population,
                 generations: a.generations,
                 seed: a.seed,
+                time_limit_s: a.time_limit,
                 ..Default::default()
             },
             elements: a.elements,
@@ -105,5 +106,7 @@ pub fn optimize_request(a: args::OptimizeArgs) -> app::OptimizeRequest {
         course_output: a.course,
         history: a.history,
         plot: a.plot,
+        population_output: a.population_output,
+        resume: a.resume,
     }
 }

@@ -4,8 +4,18 @@
 use std::io::Read;
 use std::os::fd::FromRawFd;
 use std::sync::atomic::{AtomicI32, Ordering};
+use std::sync::OnceLock;
 
 static PIPE: AtomicI32 = AtomicI32::new(-1);
+
+/// A search that the first SIGINT stops (it then returns its best so far) instead of ending
+/// the process; a second signal ends it as any other.
+static STOP_ON_INTERRUPT: OnceLock<glidersim::tools::Control> = OnceLock::new();
+
+/// Let the first SIGINT stop this search instead of ending the process.
+pub fn stop_on_first_interrupt(control: glidersim::tools::Control) {
+    let _ = STOP_ON_INTERRUPT.set(control);
+}
 
 /// The handler only writes the signal number to a pipe: all it may do safely.
 extern "C" fn on_signal(sig: libc::c_int) {
@@ -46,6 +56,15 @@ pub fn install() {
             let mut sig = [0u8];
             if reader.read_exact(&mut sig).is_err() {
                 return;
+            }
+            if i32::from(sig[0]) == libc::SIGINT {
+                if let Some(control) = STOP_ON_INTERRUPT.get() {
+                    control.stop();
+                    eprintln!("glidersim: interrupted: stopping the search after the candidates in flight (Ctrl-C again to abort)");
+                    if reader.read_exact(&mut sig).is_err() {
+                        return;
+                    }
+                }
             }
             // Held until exit: no temporary is created or renamed after this.
             let _held = glidersim::io::abandon_outputs();

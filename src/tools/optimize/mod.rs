@@ -1,409 +1,35 @@
-//! Design optimization: a seeded, parallel differential evolution of our own, and the glider
-//! problem it solves (maximize the simulated competition range under every rule and the
-//! stability constraints the user sets).
+//! Design optimization: a seeded, parallel differential evolution of our own ([`de`]), the
+//! launch-energy search ([`energy`]) and the glider problem they solve (maximize the simulated
+//! competition range under every rule and the stability constraints the user sets).
 //!
-//! Why differential evolution (current-to-pbest/1/bin, JADE's mutation with fixed F and CR):
-//! selection only compares candidates, so the stall cliff of range against energy (a drop from
-//! ~1,400 to ~110 ft) and failed or infeasible candidates cost nothing but their rank; the
-//! constraints enter by Deb's feasibility rules (feasible beats infeasible, less violation beats
-//! more, then the objective), with no penalty weights to tune; a generation is one batch of
-//! independent evaluations, parallel with rayon; and it needs no covariance matrix or
-//! eigen-decomposition (CMA-ES would, and the `cmaes` crate brings a second nalgebra).
-//!
-//! Reproducibility: every random number of candidate i in generation g comes from its own
-//! SplitMix64 stream seeded by (seed, g, i), evaluations are collected in candidate order and
-//! the reductions (best, median) are serial, so a seed gives the same result on any thread
-//! count.
+//! The variables carry the rules where a rule is a bound: the wing's size is its aspect ratio
+//! as a share of its Eq. 1 limit (the limit does not depend on the span: the wing's weight grows
+//! with it), the tube runs from the aftmost tail root to a share of what the 6 ft rule leaves
+//! beyond the wing root, the ballast sits at a share of the tube, the energy is at most 20
+//! ft-lbf. A search then meets those rules at a bound, where the midpoint repair of the
+//! evolution converges, instead of on a constraint surface it can only approach.
 
-use rayon::prelude::*;
+pub mod de;
+pub mod energy;
+
+pub use de::{
+    better, differential_evolution, Control, DeOptions, DeResult, Generation, Problem, Scored,
+    StopReason,
+};
+pub use energy::{energy_search, EnergyChoice, MIN_SEARCH_ENERGY};
+
 use serde::Serialize;
 
 use crate::design::{
-    check_rules, derive_with, design_steps, mass_properties, tail_indices, Airfoil, Ballast,
-    Design, DesignPoint, DesignReport, DesignRule, LiftingLineOptions, Section, Side, StepTargets,
-    Surface, Tube,
+    check_rules, derive_with, design_steps, mass_properties, planform_area, structural_checks,
+    tail_indices, Airfoil, Ballast, Design, DesignPoint, DesignReport, DesignRule,
+    LiftingLineOptions, Section, Side, StepTargets, Surface, Tube, MAX_TUBE_LENGTH,
 };
 use crate::error::{Error, Parameter, Result};
 use crate::linear::{analyze, ModeName, ModesOptions};
-use crate::model::{Glider, SplitMix64};
+use crate::model::Glider;
 use crate::sim::{competition_flight, FlightOptions, Method, MAX_LAUNCH_ENERGY};
 use crate::tools::competition::{montecarlo, percentile};
-
-// ---------------------------------------------------------------------------------------------
-// Differential evolution
-// ---------------------------------------------------------------------------------------------
-
-/// A candidate's score: maximize `objective` among candidates with `violation` 0 (feasible).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Scored<D> {
-    pub objective: f64,
-    /// Total constraint violation (0 = feasible; larger is worse).
-    pub violation: f64,
-    pub detail: D,
-}
-
-/// A maximization problem on a box.
-pub trait Problem: Sync {
-    type Detail: Send + Sync + Clone;
-    /// Lower and upper bound of each variable.
-    fn bounds(&self) -> Vec<(f64, f64)>;
-    /// Score one point (inside the bounds).
-    fn evaluate(&self, x: &[f64]) -> Scored<Self::Detail>;
-}
-
-/// Deb's rules: is `a` better than `b`?
-pub fn better<D>(a: &Scored<D>, b: &Scored<D>) -> bool {
-    let (va, vb) = (a.violation, b.violation);
-    if va > 0.0 || vb > 0.0 {
-        va < vb || (va == vb && a.objective > b.objective)
-    } else {
-        a.objective > b.objective
-    }
-}
-
-/// Options of [`differential_evolution`].
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DeOptions {
-    /// Candidates per generation (at least 4).
-    pub population: usize,
-    /// Generations after the initial population.
-    pub generations: usize,
-    /// Mutation factor F.
-    pub f: f64,
-    /// Crossover rate CR.
-    pub cr: f64,
-    /// Share of the population the "pbest" donor is drawn from.
-    pub p_best: f64,
-    pub seed: u64,
-    /// Points placed in the initial population (clamped to the bounds), e.g. a baseline.
-    pub initial: Vec<Vec<f64>>,
-}
-
-impl Default for DeOptions {
-    fn default() -> Self {
-        DeOptions {
-            // The search the shipped optimum was made with (the CLI's defaults read these).
-            population: 40,
-            generations: 80,
-            f: 0.6,
-            cr: 0.9,
-            p_best: 0.2,
-            seed: 1,
-            initial: Vec::new(),
-        }
-    }
-}
-
-/// One generation of the history.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Generation {
-    pub generation: usize,
-    /// Evaluations so far.
-    pub evaluations: usize,
-    pub best_objective: f64,
-    pub best_violation: f64,
-    /// Share of the population that is feasible.
-    pub feasible_share: f64,
-    /// Median objective of the feasible members (NaN when none).
-    pub median_feasible_objective: f64,
-}
-
-/// Result of [`differential_evolution`].
-#[derive(Debug, Clone)]
-pub struct DeResult<D> {
-    pub best_x: Vec<f64>,
-    pub best: Scored<D>,
-    pub history: Vec<Generation>,
-    pub evaluations: usize,
-}
-
-/// The random stream of candidate `i` in generation `g`.
-fn stream(seed: u64, g: usize, i: usize) -> SplitMix64 {
-    let mut h = SplitMix64::new(seed ^ 0x6A09_E667_F3BC_C908);
-    let a = h.next_u64() ^ (g as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    let mut h = SplitMix64::new(a);
-    SplitMix64::new(h.next_u64() ^ (i as u64).wrapping_mul(0xD1B5_4A32_D192_ED03))
-}
-
-fn index_below(rng: &mut SplitMix64, n: usize) -> usize {
-    ((rng.uniform() * n as f64) as usize).min(n - 1)
-}
-
-/// Maximize a [`Problem`] by differential evolution, current-to-pbest/1 with binomial crossover:
-/// v = x_i + F (x_pbest - x_i) + F (x_r1 - x_r2), x_pbest drawn from the best `p_best` share,
-/// each variable taken from v with probability CR (one always), a bound crossed by v repaired to
-/// the midpoint between the bound and x_i; the trial replaces x_i unless x_i is better (Deb's
-/// rules). `progress` is called once per evaluation, from worker threads.
-pub fn differential_evolution<P: Problem>(
-    problem: &P,
-    opts: &DeOptions,
-    progress: &(dyn Fn() + Sync),
-) -> Result<DeResult<P::Detail>> {
-    let bounds = problem.bounds();
-    let n = bounds.len();
-    let np = opts.population;
-    if np < 4 {
-        return Err(Error::Invalid(format!(
-            "differential evolution needs a population of at least 4, got {np}"
-        )));
-    }
-    if bounds
-        .iter()
-        .any(|(a, b)| !(a.is_finite() && b.is_finite() && a <= b))
-    {
-        return Err(Error::Invalid(
-            "every bound must be finite with lower <= upper".into(),
-        ));
-    }
-    let clamp = |x: &mut Vec<f64>| {
-        for (v, (a, b)) in x.iter_mut().zip(&bounds) {
-            *v = v.clamp(*a, *b);
-        }
-    };
-    let mut pop: Vec<Vec<f64>> = (0..np)
-        .map(|i| {
-            let mut rng = stream(opts.seed, 0, i);
-            bounds.iter().map(|(a, b)| rng.range(*a, *b)).collect()
-        })
-        .collect();
-    for (k, x) in opts.initial.iter().take(np).enumerate() {
-        if x.len() != n {
-            return Err(Error::Invalid(format!(
-                "initial point {k} has {} variables, the problem {n}",
-                x.len()
-            )));
-        }
-        pop[k] = x.clone();
-        clamp(&mut pop[k]);
-    }
-    let eval = |xs: &[Vec<f64>]| -> Vec<Scored<P::Detail>> {
-        xs.par_iter()
-            .map(|x| {
-                let s = problem.evaluate(x);
-                progress();
-                s
-            })
-            .collect()
-    };
-    let mut scores = eval(&pop);
-    let mut evaluations = np;
-    // Grown as the generations run: a huge count must not allocate up front.
-    let mut history = Vec::with_capacity(opts.generations.saturating_add(1).min(1025));
-    let record = |g: usize, evals: usize, scores: &[Scored<P::Detail>]| -> Generation {
-        let b = best_index(scores);
-        let mut feas: Vec<f64> = scores
-            .iter()
-            .filter(|s| s.violation == 0.0)
-            .map(|s| s.objective)
-            .collect();
-        feas.sort_by(f64::total_cmp);
-        Generation {
-            generation: g,
-            evaluations: evals,
-            best_objective: scores[b].objective,
-            best_violation: scores[b].violation,
-            feasible_share: feas.len() as f64 / scores.len() as f64,
-            median_feasible_objective: if feas.is_empty() {
-                f64::NAN
-            } else {
-                percentile(&feas, 50.0)
-            },
-        }
-    };
-    history.push(record(0, evaluations, &scores));
-    let n_best = ((opts.p_best * np as f64).ceil() as usize).clamp(1, np);
-    for g in 1..=opts.generations {
-        let mut order: Vec<usize> = (0..np).collect();
-        order.sort_by(|&a, &b| {
-            if better(&scores[a], &scores[b]) {
-                std::cmp::Ordering::Less
-            } else if better(&scores[b], &scores[a]) {
-                std::cmp::Ordering::Greater
-            } else {
-                a.cmp(&b)
-            }
-        });
-        let trials: Vec<Vec<f64>> = (0..np)
-            .map(|i| {
-                let mut rng = stream(opts.seed, g, i);
-                let pb = order[index_below(&mut rng, n_best)];
-                let mut r1 = index_below(&mut rng, np);
-                while r1 == i {
-                    r1 = index_below(&mut rng, np);
-                }
-                let mut r2 = index_below(&mut rng, np);
-                while r2 == i || r2 == r1 {
-                    r2 = index_below(&mut rng, np);
-                }
-                let jr = index_below(&mut rng, n);
-                let x = &pop[i];
-                (0..n)
-                    .map(|j| {
-                        if j == jr || rng.uniform() < opts.cr {
-                            let v = x[j]
-                                + opts.f * (pop[pb][j] - x[j])
-                                + opts.f * (pop[r1][j] - pop[r2][j]);
-                            let (lo, hi) = bounds[j];
-                            if v < lo {
-                                0.5 * (lo + x[j])
-                            } else if v > hi {
-                                0.5 * (hi + x[j])
-                            } else {
-                                v
-                            }
-                        } else {
-                            x[j]
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let trial_scores = eval(&trials);
-        evaluations += np;
-        for (i, (t, s)) in trials.into_iter().zip(trial_scores).enumerate() {
-            if !better(&scores[i], &s) {
-                pop[i] = t;
-                scores[i] = s;
-            }
-        }
-        history.push(record(g, evaluations, &scores));
-    }
-    let b = best_index(&scores);
-    Ok(DeResult {
-        best_x: pop[b].clone(),
-        best: scores[b].clone(),
-        history,
-        evaluations,
-    })
-}
-
-/// The best member (the first of equals).
-fn best_index<D>(scores: &[Scored<D>]) -> usize {
-    let mut b = 0;
-    for i in 1..scores.len() {
-        if better(&scores[i], &scores[b]) {
-            b = i;
-        }
-    }
-    b
-}
-
-// ---------------------------------------------------------------------------------------------
-// Launch energy
-// ---------------------------------------------------------------------------------------------
-
-/// Lowest energy the energy search considers [ft-lbf].
-pub const MIN_SEARCH_ENERGY: f64 = 1.0;
-
-/// The energy a search chose.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct EnergyChoice {
-    /// Chosen launch energy [ft-lbf] and its range [ft].
-    pub energy_ft_lbf: f64,
-    pub range_ft: f64,
-    pub stalled: bool,
-    /// Lowest energy known to stall above the flying side (20 when nothing stalls) [ft-lbf].
-    pub cliff_ft_lbf: f64,
-    /// Flights flown.
-    pub flights: usize,
-}
-
-/// The best launch energy below the stall cliff, backed off by `backoff` [ft-lbf]: the cliff by
-/// stepping down from 20 ft-lbf by 2 (and last to the lowest searched energy) to the first
-/// energy that flies and bisecting on "stalled or not" above it (to `tol`), then a golden-section
-/// search for the longest range on [top/2, top], top = (highest energy that flies) - backoff.
-/// The best non-stalling flight flown at or below top is returned (all flights stalled: the
-/// best of them). About 15 flights instead of a 60-flight sweep.
-pub fn energy_search(
-    glider: &Glider,
-    backoff: f64,
-    tol: f64,
-    opts: &FlightOptions,
-) -> Result<EnergyChoice> {
-    check_backoff(backoff)?;
-    let mut flights = 0;
-    let mut seen: Vec<(f64, f64, bool)> = Vec::new();
-    let mut fly = |e: f64, seen: &mut Vec<(f64, f64, bool)>| -> Result<(f64, bool)> {
-        let (_, s) = competition_flight(glider, e, opts)?;
-        flights += 1;
-        seen.push((e, s.range_ft, s.stalled));
-        Ok((s.range_ft, s.stalled))
-    };
-    let (_, stall_hi) = fly(MAX_LAUNCH_ENERGY, &mut seen)?;
-    let mut hi = MAX_LAUNCH_ENERGY;
-    let mut flying = MAX_LAUNCH_ENERGY;
-    if stall_hi {
-        // Slow launches can stall too (alpha rises as the glider sinks), so step down from
-        // the top in 2 ft-lbf steps to the first energy that flies, then bisect the cliff.
-        flying = f64::NAN;
-        // The last step is the lowest energy searched itself, so a glider whose whole clean
-        // band lies below the last 2 ft-lbf step (a light one: 1.0-1.68 ft-lbf) is found.
-        let mut e = MAX_LAUNCH_ENERGY - 2.0;
-        loop {
-            let at = e.max(MIN_SEARCH_ENERGY);
-            if !fly(at, &mut seen)?.1 {
-                flying = at;
-                break;
-            }
-            hi = at;
-            if at <= MIN_SEARCH_ENERGY {
-                break;
-            }
-            e -= 2.0;
-        }
-        if flying.is_finite() {
-            let mut lo = flying;
-            while hi - lo > tol {
-                let mid = 0.5 * (lo + hi);
-                if fly(mid, &mut seen)?.1 {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
-            flying = lo;
-        }
-    }
-    if flying.is_finite() {
-        let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
-        if !seen.iter().any(|p| p.0 == top) {
-            fly(top, &mut seen)?;
-        }
-        let a = (0.5 * top).max(MIN_SEARCH_ENERGY);
-        if top - a > 0.25 {
-            crate::numeric::golden_section_max(
-                |e| fly(e, &mut seen).map(|(r, s)| if s { 0.0 } else { r }),
-                a,
-                top,
-                0.25,
-            )?;
-        }
-        let best = seen
-            .iter()
-            .filter(|p| !p.2 && p.0 <= top + 1e-12)
-            .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.total_cmp(&a.0)));
-        if let Some(&(e, r, s)) = best {
-            return Ok(EnergyChoice {
-                energy_ft_lbf: e,
-                range_ft: r,
-                stalled: s,
-                cliff_ft_lbf: if stall_hi { hi } else { MAX_LAUNCH_ENERGY },
-                flights,
-            });
-        }
-    }
-    let &(e, r, s) = seen
-        .iter()
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .expect("flown");
-    Ok(EnergyChoice {
-        energy_ft_lbf: e,
-        range_ft: r,
-        stalled: s,
-        cliff_ft_lbf: MIN_SEARCH_ENERGY,
-        flights,
-    })
-}
 
 // ---------------------------------------------------------------------------------------------
 // The glider problem
@@ -454,62 +80,172 @@ impl Default for Stability {
     }
 }
 
-/// One design variable.
+/// One design variable and where each of its bounds comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Variable {
     pub name: &'static str,
     pub unit: &'static str,
     pub lower: f64,
     pub upper: f64,
+    /// Why the lower bound is where it is: a rule of the handout (section named) or a stated
+    /// physical or search limit.
+    pub lower_reason: &'static str,
+    pub upper_reason: &'static str,
 }
 
-const fn var(name: &'static str, unit: &'static str, lower: f64, upper: f64) -> Variable {
+const fn var(
+    name: &'static str,
+    unit: &'static str,
+    (lower, lower_reason): (f64, &'static str),
+    (upper, upper_reason): (f64, &'static str),
+) -> Variable {
     Variable {
         name,
         unit,
         lower,
         upper,
+        lower_reason,
+        upper_reason,
     }
 }
+
+const SEARCH: &str = "search range, not a rule (wider than any design found near it)";
+const NO_INVERSE_TAPER: &str = "search range, not a rule: no inverse taper";
+const AIRFOILS: &str = "NACA 2412 or 0012 only (I.B): the variable picks one";
+const TAIL_X_AFT: &str =
+    "rule: the tube (at most 6 ft, I.A) joins this root and the wing's at the origin (I.B)";
+const TAIL_X_FORE: &str = "search range, not a rule: behind a 1.2 ft wing chord";
 
 /// The design variables: a two-section main wing, a one-section tail and fin, tube, ballast,
 /// airfoils (a value below 0.5 is NACA 0012, else 2412) and the launch energy.
 pub const VARIABLES: [Variable; 27] = [
-    var("wing semispan", "ft", 3.0, 6.0),
-    var("wing inner section share of the semispan", "", 0.2, 0.9),
-    var("wing root chord", "ft", 0.3, 1.2),
-    var("wing break chord / root chord", "", 0.4, 1.0),
-    var("wing tip chord / break chord", "", 0.3, 1.0),
-    var("wing twist at the break", "deg", -4.0, 2.0),
-    var("wing twist at the tip", "deg", -6.0, 2.0),
-    var("wing inner dihedral", "deg", 0.0, 15.0),
-    var("wing outer dihedral", "deg", 0.0, 25.0),
-    var("wing inner sweep", "deg", -5.0, 10.0),
-    var("wing outer sweep", "deg", -5.0, 20.0),
-    var("wing mounting angle", "deg", 0.0, 8.0),
-    var("wing airfoil (<0.5: NACA 0012, else 2412)", "", 0.0, 1.0),
-    var("tail semispan", "ft", 0.4, 2.0),
-    var("tail root chord", "ft", 0.2, 1.0),
-    var("tail taper ratio", "", 0.4, 1.0),
-    var("tail root quarter chord x", "ft", -5.5, -1.0),
-    var("tail mounting angle", "deg", -4.0, 6.0),
-    var("tail airfoil (<0.5: NACA 0012, else 2412)", "", 0.0, 1.0),
-    var("fin span", "ft", 0.3, 1.5),
-    var("fin root chord", "ft", 0.2, 1.0),
-    var("fin taper ratio", "", 0.4, 1.0),
-    var("fin root quarter chord x", "ft", -5.5, -1.0),
-    var("tube fore end x", "ft", 0.0, 3.0),
-    var("ballast outer diameter", "ft", 0.07, 0.4),
-    var("ballast thickness", "ft", 0.003, 0.25),
+    var(
+        "wing aspect ratio / its Eq. 1 limit",
+        "",
+        (0.2, "search range, not a rule (the baseline has 0.26)"),
+        (1.0, "rule: Eq. 1 structural limit of the main wing (I.B)"),
+    ),
+    var(
+        "wing inner section share of the semispan",
+        "",
+        (
+            0.1,
+            "search range: a section at least a tenth of the semispan",
+        ),
+        (
+            0.9,
+            "search range: a section at least a tenth of the semispan",
+        ),
+    ),
+    var("wing root chord", "ft", (0.25, SEARCH), (1.2, SEARCH)),
+    var(
+        "wing break chord / root chord",
+        "",
+        (0.3, SEARCH),
+        (1.0, NO_INVERSE_TAPER),
+    ),
+    var(
+        "wing tip chord / break chord",
+        "",
+        (0.3, SEARCH),
+        (1.0, NO_INVERSE_TAPER),
+    ),
+    var(
+        "wing twist at the break",
+        "deg",
+        (-6.0, SEARCH),
+        (4.0, SEARCH),
+    ),
+    var(
+        "wing twist at the tip",
+        "deg",
+        (-8.0, SEARCH),
+        (4.0, SEARCH),
+    ),
+    var("wing inner dihedral", "deg", (0.0, SEARCH), (20.0, SEARCH)),
+    var("wing outer dihedral", "deg", (0.0, SEARCH), (30.0, SEARCH)),
+    var("wing inner sweep", "deg", (-10.0, SEARCH), (15.0, SEARCH)),
+    var("wing outer sweep", "deg", (-10.0, SEARCH), (25.0, SEARCH)),
+    var("wing mounting angle", "deg", (-2.0, SEARCH), (10.0, SEARCH)),
+    var(
+        "wing airfoil (<0.5: NACA 0012, else 2412)",
+        "",
+        (0.0, AIRFOILS),
+        (1.0, AIRFOILS),
+    ),
+    var("tail semispan", "ft", (0.3, SEARCH), (2.5, SEARCH)),
+    var("tail root chord", "ft", (0.15, SEARCH), (1.0, SEARCH)),
+    var(
+        "tail taper ratio",
+        "",
+        (0.3, SEARCH),
+        (1.0, NO_INVERSE_TAPER),
+    ),
+    var(
+        "tail root quarter chord x",
+        "ft",
+        (-MAX_TUBE_LENGTH, TAIL_X_AFT),
+        (-1.0, TAIL_X_FORE),
+    ),
+    var("tail mounting angle", "deg", (-6.0, SEARCH), (8.0, SEARCH)),
+    var(
+        "tail airfoil (<0.5: NACA 0012, else 2412)",
+        "",
+        (0.0, AIRFOILS),
+        (1.0, AIRFOILS),
+    ),
+    var("fin span", "ft", (0.2, SEARCH), (2.0, SEARCH)),
+    var("fin root chord", "ft", (0.15, SEARCH), (1.0, SEARCH)),
+    var(
+        "fin taper ratio",
+        "",
+        (0.3, SEARCH),
+        (1.0, NO_INVERSE_TAPER),
+    ),
+    var(
+        "fin root quarter chord x",
+        "ft",
+        (-MAX_TUBE_LENGTH, TAIL_X_AFT),
+        (-1.0, TAIL_X_FORE),
+    ),
+    var(
+        "tube beyond the wing root: share of what the 6 ft rule leaves",
+        "",
+        (
+            0.0,
+            "rule: the tube reaches the wing's root quarter chord (joins, I.B)",
+        ),
+        (1.0, "rule: tube at most 6 ft (I.A)"),
+    ),
+    var(
+        "ballast outer diameter",
+        "ft",
+        (0.07, "rule: above the 3/4 in bore (I.A; 0.84 in)"),
+        (0.4, SEARCH),
+    ),
+    var(
+        "ballast thickness",
+        "ft",
+        (0.003, "physical: a washer at least 0.036 in thick"),
+        (0.25, SEARCH),
+    ),
     var(
         "ballast position along the tube (0 aft, 1 fore)",
         "",
-        0.0,
-        1.0,
+        (0.0, "rule: ballast within the tube (I.B)"),
+        (1.0, "rule: ballast within the tube (I.B)"),
     ),
 ];
 /// Index of the launch-energy variable (after [`VARIABLES`]).
-pub const ENERGY_VARIABLE: Variable = var("launch energy", "ft-lbf", 1.0, 20.0);
+pub const ENERGY_VARIABLE: Variable = var(
+    "launch energy",
+    "ft-lbf",
+    (
+        MIN_SEARCH_ENERGY,
+        "the energy search's lowest (physical: below it the launch barely flies)",
+    ),
+    (MAX_LAUNCH_ENERGY, "rule: at most 20 ft-lbf (I.C)"),
+);
 
 fn airfoil(x: f64) -> Airfoil {
     if x < 0.5 {
@@ -541,6 +277,16 @@ fn section(
     }
 }
 
+/// The Eq. 1 limit of a design's main wing (None when its mass properties fail).
+fn main_wing_limit(d: &Design) -> Option<f64> {
+    let mass = mass_properties(d).ok()?;
+    let main = d.surfaces.iter().find(|s| s.is_main)?;
+    structural_checks(d, &mass)
+        .into_iter()
+        .find(|c| c.surface == main.name)
+        .map(|c| c.limit)
+}
+
 /// Options of the glider optimization.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OptimizeOptions {
@@ -561,8 +307,9 @@ impl Default for OptimizeOptions {
             objective: Objective::Range,
             stability: Stability::default(),
             de: DeOptions::default(),
-            elements: 10,
-            final_elements: 20,
+            // The grid `design` derives with: the search ranks with the model that scores.
+            elements: LiftingLineOptions::default().elements_per_semispan,
+            final_elements: LiftingLineOptions::default().elements_per_semispan,
             rtol: 1e-6,
         }
     }
@@ -634,7 +381,7 @@ pub fn check_objective(objective: &Objective) -> Result<()> {
 }
 
 /// A back-off below the cliff in [0, 20 - [`MIN_SEARCH_ENERGY`]] ft-lbf.
-fn check_backoff(backoff: f64) -> Result<()> {
+pub(super) fn check_backoff(backoff: f64) -> Result<()> {
     let max = MAX_LAUNCH_ENERGY - MIN_SEARCH_ENERGY;
     if backoff.is_finite() && (0.0..=max).contains(&backoff) {
         Ok(())
@@ -821,12 +568,27 @@ impl GliderProblem {
             .zip(&vars)
             .map(|(v, b)| v.clamp(b.lower, b.upper))
             .collect();
+        // The wing at a unit semispan, its Eq. 1 limit (independent of the semispan: the
+        // wing's weight is proportional to it), then the semispan of the asked aspect ratio.
+        let mut d = self.design_at_semispan(&x, 1.0);
+        let limit = main_wing_limit(&d).unwrap_or(10.0);
+        let unit_area = planform_area(&d.surfaces[0]);
+        // R_A = (2 s)^2 / (s A_1) = 4 s / A_1.
+        let semispan = x[0] * limit * unit_area / 4.0;
+        if semispan.is_finite() && semispan > 0.0 {
+            d = self.design_at_semispan(&x, semispan);
+        }
+        d
+    }
+
+    /// The design of a clamped point with the given wing semispan.
+    fn design_at_semispan(&self, x: &[f64], sw: f64) -> Design {
         let t = &self.template;
         let (ih, iv) = tail_indices(t);
         let name =
             |i: Option<usize>, d: &str| i.map(|i| t.surfaces[i].name.clone()).unwrap_or(d.into());
         let im = t.surfaces.iter().position(|s| s.is_main);
-        let (sw, fb, cr) = (x[0], x[1], x[2]);
+        let (fb, cr) = (x[1], x[2]);
         let cb = cr * x[3];
         let ct = cb * x[4];
         let af = airfoil(x[12]);
@@ -875,13 +637,14 @@ impl GliderProblem {
             )],
             is_main: false,
         };
-        // A12: the tube's aft end at the aftmost root quarter chord.
+        // A12: the tube's aft end at the aftmost root quarter chord; its fore end at a share
+        // of what the 6 ft rule leaves beyond the wing root (at the origin).
         let aft = x[16].min(x[22]);
-        let length = x[23] - aft;
+        let length = -aft + x[23] * (MAX_TUBE_LENGTH + aft).max(0.0);
         let thickness = x[25];
         let ballast_x = aft + x[26] * (length - thickness);
         let span = 2.0 * sw;
-        let area = 2.0 * (sw * fb * 0.5 * (cr + cb) + sw * (1.0 - fb) * 0.5 * (cb + ct));
+        let area = planform_area(&wing);
         let s = StepTargets::default();
         let cl_d = (s.cd0 * std::f64::consts::PI * s.oswald * span * span / area).sqrt();
         Design {
@@ -909,55 +672,100 @@ impl GliderProblem {
         }
     }
 
-    /// The point of a design of the template's shape (one-section surfaces, as Table 2), if it
-    /// has one; values outside the bounds are clamped.
+    /// The point of a design with a main wing, a horizontal tail and a fin, of any number of
+    /// sections: the main wing's first section is the inner one and the others merge into
+    /// the outer one (span-weighted sweep and dihedral, the last tip's chord and twist); a
+    /// tail or fin of several sections is read as one from its root to its last tip. Values
+    /// outside the bounds are clamped. `design(encode(d))` is `d` for the optimizer's own
+    /// designs.
     pub fn encode(&self, d: &Design) -> Option<Vec<f64>> {
         let (ih, iv) = tail_indices(d);
         let (ih, iv) = (ih?, iv?);
         let m = d.surfaces.iter().find(|s| s.is_main)?;
         let (h, v) = (&d.surfaces[ih], &d.surfaces[iv]);
-        if m.sections.len() != 1 || h.sections.len() != 1 || v.sections.len() != 1 {
-            return None;
-        }
-        let (w, hs, vs) = (&m.sections[0], &h.sections[0], &v.sections[0]);
+        let (w0, wl) = (m.sections.first()?, m.sections.last()?);
+        let (h0, hl) = (h.sections.first()?, h.sections.last()?);
+        let (v0, vl) = (v.sections.first()?, v.sections.last()?);
         let g = |a: Airfoil| if a == Airfoil::Naca2412 { 0.75 } else { 0.25 };
-        let cb = 0.5 * (w.root_chord + w.tip_chord);
+        let sw: f64 = m.sections.iter().map(|s| s.span).sum();
+        let outer = &m.sections[1.min(m.sections.len() - 1)..];
+        let outer_span: f64 = outer.iter().map(|s| s.span).sum();
+        let mean = |f: &dyn Fn(&Section) -> f64| {
+            outer.iter().map(|s| s.span * f(s)).sum::<f64>() / outer_span
+        };
+        let twist0 = w0.root_twist;
+        let (fb, cb, tb, di, dio, swi, swo) = if m.sections.len() == 1 {
+            (
+                0.5,
+                0.5 * (w0.root_chord + w0.tip_chord),
+                0.5 * (w0.root_twist + w0.tip_twist),
+                w0.dihedral,
+                w0.dihedral,
+                w0.sweep,
+                w0.sweep,
+            )
+        } else {
+            (
+                w0.span / sw,
+                w0.tip_chord,
+                w0.tip_twist,
+                w0.dihedral,
+                mean(&|s| s.dihedral),
+                w0.sweep,
+                mean(&|s| s.sweep),
+            )
+        };
+        let wing_ratio = {
+            let mass = mass_properties(d).ok()?;
+            let c = structural_checks(d, &mass)
+                .into_iter()
+                .find(|c| d.surfaces.iter().any(|s| s.is_main && s.name == c.surface))?;
+            c.aspect_ratio / c.limit
+        };
         let fore = d.tube.aft_end_x + d.tube.length;
         let aft = h.root_quarter_chord[0].min(v.root_quarter_chord[0]);
+        let length = -aft
+            + ((fore - 0.0) / (MAX_TUBE_LENGTH + aft)).clamp(0.0, 1.0) * (MAX_TUBE_LENGTH + aft);
+        let hspan: f64 = h.sections.iter().map(|s| s.span).sum();
+        let vspan: f64 = v.sections.iter().map(|s| s.span).sum();
         let mut x = vec![
-            w.span,
-            0.5,
-            w.root_chord,
-            cb / w.root_chord,
-            w.tip_chord / cb,
-            0.5 * (w.root_twist + w.tip_twist).to_degrees(),
-            w.tip_twist.to_degrees(),
-            w.dihedral.to_degrees(),
-            w.dihedral.to_degrees(),
-            w.sweep.to_degrees(),
-            w.sweep.to_degrees(),
-            (m.mounting_angle + w.root_twist).to_degrees(),
-            g(w.airfoil),
-            hs.span,
-            hs.root_chord,
-            hs.tip_chord / hs.root_chord,
+            wing_ratio,
+            fb,
+            w0.root_chord,
+            cb / w0.root_chord,
+            wl.tip_chord / cb,
+            (tb - twist0).to_degrees(),
+            (wl.tip_twist - twist0).to_degrees(),
+            di.to_degrees(),
+            dio.to_degrees(),
+            swi.to_degrees(),
+            swo.to_degrees(),
+            (m.mounting_angle + twist0).to_degrees(),
+            g(w0.airfoil),
+            hspan,
+            h0.root_chord,
+            hl.tip_chord / h0.root_chord,
             h.root_quarter_chord[0],
-            h.mounting_angle.to_degrees(),
-            g(hs.airfoil),
-            vs.span,
-            vs.root_chord,
-            vs.tip_chord / vs.root_chord,
+            (h.mounting_angle + h0.root_twist).to_degrees(),
+            g(h0.airfoil),
+            vspan,
+            v0.root_chord,
+            vl.tip_chord / v0.root_chord,
             v.root_quarter_chord[0],
-            fore,
+            fore / (MAX_TUBE_LENGTH + aft),
             d.ballast.outer_diameter,
             d.ballast.thickness,
-            (d.ballast.aft_face_x - aft) / (fore - aft - d.ballast.thickness),
+            (d.ballast.aft_face_x - aft) / (length - d.ballast.thickness),
         ];
         if self.energy_is_variable() {
             x.push(d.launch_energy.unwrap_or(8.0));
         }
         for (v, b) in x.iter_mut().zip(self.variables()) {
-            *v = v.clamp(b.lower, b.upper);
+            *v = if v.is_finite() {
+                v.clamp(b.lower, b.upper)
+            } else {
+                0.5 * (b.lower + b.upper)
+            };
         }
         Some(x)
     }
@@ -1235,6 +1043,40 @@ pub struct ModeSummary {
     pub level: Option<u8>,
 }
 
+/// A bound, rule or constraint the optimum sits on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Active {
+    /// "variable", "rule" or "constraint".
+    pub kind: &'static str,
+    pub name: String,
+    /// For a variable: "lower" or "upper"; else empty.
+    pub side: &'static str,
+    /// Where the bound comes from (a variable's reason), or the rule's or constraint's detail.
+    pub reason: String,
+}
+
+/// The calm optimum's robustness: its sweep (cliff, robust energy) and its gusty Monte Carlo
+/// at the written energy.
+#[derive(Debug, Clone, Serialize)]
+pub struct Robustness {
+    /// The best calm energy of the default sweep, its cliff and its robust energy (the
+    /// sweep's default margin below the cliff).
+    pub best: crate::tools::SweepPoint,
+    pub cliff: Option<crate::tools::Cliff>,
+    pub robust: Option<crate::tools::SweepPoint>,
+    pub warning: Option<String>,
+    /// Gusty flights at the written energy.
+    pub gust_runs: usize,
+    pub gust_seed: u64,
+    pub gust_energy_ft_lbf: f64,
+    pub gust_mean_ft: f64,
+    pub gust_p10_ft: f64,
+    pub gust_stall_share: f64,
+}
+
+/// Gusty flights of the optimum's report (the `montecarlo` default is 400).
+pub const REPORT_GUST_RUNS: usize = 200;
+
 /// Everything `glidersim optimize` reports.
 #[derive(Debug, Clone, Serialize)]
 pub struct OptimizeReport {
@@ -1243,11 +1085,22 @@ pub struct OptimizeReport {
     pub best_x: Vec<f64>,
     pub history: Vec<Generation>,
     pub evaluations: usize,
+    /// Wall time of the search [s].
+    pub elapsed_s: f64,
+    /// Set when the search ended before its budget (Ctrl-C, the time limit): the optimum is
+    /// the best design found so far.
+    pub stopped_early: Option<StopReason>,
     pub optimum: Evaluated,
     pub baseline: Evaluated,
+    /// The bounds, rules and constraints the optimum sits on.
+    pub active: Vec<Active>,
+    /// The optimum's sweep and gusty Monte Carlo (None if they failed).
+    pub robustness: Option<Robustness>,
     /// The optimum as a design file (with its launch energy) and its course JSON.
     pub design_json: serde_json::Value,
     pub course_json: serde_json::Value,
+    /// The last population, best first, as a population file (`--resume` reads it).
+    pub population_json: serde_json::Value,
     #[serde(skip)]
     pub design: Design,
 }
@@ -1322,31 +1175,160 @@ pub fn evaluate_for_report(problem: &GliderProblem, d: &Design) -> Evaluated {
     }
 }
 
-/// Optimize a design: the template's Table-2 shape (if it has one) and its design-steps
-/// placement (if the steps succeed) seed the population; the optimum is re-derived at the
-/// final element count and its launch energy set to the search's energy (Range and Gusts
-/// objectives) or to the best energy backed off from the cliff (Backoff).
+/// The population file of a search: the variables' names and the points.
+pub fn population_json(variables: &[Variable], points: &[Vec<f64>]) -> serde_json::Value {
+    serde_json::json!({
+        "variables": variables.iter().map(|v| v.name).collect::<Vec<_>>(),
+        "population": points,
+    })
+}
+
+/// The points of a population file written by [`population_json`] for the same variables.
+pub fn parse_population(
+    text: &str,
+    file: &std::path::Path,
+    variables: &[Variable],
+) -> Result<Vec<Vec<f64>>> {
+    #[derive(serde::Deserialize)]
+    struct PopulationFile {
+        variables: Vec<String>,
+        population: Vec<Vec<f64>>,
+    }
+    let field = |path: &str, reason: String| Error::Field {
+        file: file.to_path_buf(),
+        path: path.into(),
+        reason,
+    };
+    let p: PopulationFile = serde_json::from_str(text).map_err(|e| field(".", e.to_string()))?;
+    let names: Vec<&str> = variables.iter().map(|v| v.name).collect();
+    if p.variables != names {
+        return Err(field(
+            "variables",
+            format!(
+                "the population is of other variables ({} of them) than this search's {} (another objective or version)",
+                p.variables.len(),
+                names.len()
+            ),
+        ));
+    }
+    for (i, x) in p.population.iter().enumerate() {
+        if x.len() != names.len() || x.iter().any(|v| !v.is_finite()) {
+            return Err(field(
+                &format!("population[{i}]"),
+                format!("must be {} finite numbers", names.len()),
+            ));
+        }
+    }
+    if p.population.is_empty() {
+        return Err(field("population", "is empty".into()));
+    }
+    Ok(p.population)
+}
+
+/// What the optimum sits on: variables within 1e-4 of their range from a bound, rules within
+/// 2% of their scale (1 for a unitless rule, the limit for Eq. 1), constraints within 2% of
+/// their limit (at least 0.05).
+pub fn active_set(variables: &[Variable], x: &[f64], e: &Evaluated) -> Vec<Active> {
+    let mut out = Vec::new();
+    for (v, &x) in variables.iter().zip(x) {
+        let w = (v.upper - v.lower).max(1e-300);
+        for (side, bound, reason) in [
+            ("lower", v.lower, v.lower_reason),
+            ("upper", v.upper, v.upper_reason),
+        ] {
+            if (x - bound).abs() <= 1e-4 * w {
+                out.push(Active {
+                    kind: "variable",
+                    name: v.name.into(),
+                    side,
+                    reason: reason.into(),
+                });
+            }
+        }
+    }
+    for r in &e.rules {
+        if r.passed && r.margin.is_finite() && !r.unit.is_empty() || r.rule.contains("Eq. 1") {
+            let scale = if r.rule.contains("Eq. 1") {
+                1.0
+            } else {
+                r.margin.abs().max(1.0)
+            };
+            if r.margin.abs() <= 0.02 * scale {
+                out.push(Active {
+                    kind: "rule",
+                    name: r.rule.clone(),
+                    side: "",
+                    reason: r.detail.clone(),
+                });
+            }
+        }
+    }
+    for c in &e.constraints {
+        if c.margin.is_finite() && c.margin.abs() <= 0.02 * c.limit.abs().max(0.05) {
+            out.push(Active {
+                kind: "constraint",
+                name: c.constraint.clone(),
+                side: "",
+                reason: format!("{:.4} against {:.4}", c.value, c.limit),
+            });
+        }
+    }
+    out
+}
+
+/// The optimum's sweep and gusty Monte Carlo.
+fn robustness(g: &Glider, energy: f64) -> Result<Robustness> {
+    let sw = crate::tools::sweep_with(
+        g,
+        &crate::tools::SweepOptions::default(),
+        &FlightOptions::default(),
+    )?;
+    let opts = FlightOptions {
+        method: crate::tools::MONTECARLO_METHOD,
+        ..Default::default()
+    };
+    let seed = 1;
+    let mc = montecarlo(g, energy, REPORT_GUST_RUNS, seed, &opts, &|| {})?;
+    Ok(Robustness {
+        best: sw.best,
+        cliff: sw.cliff,
+        robust: sw.robust,
+        warning: sw.warning,
+        gust_runs: REPORT_GUST_RUNS,
+        gust_seed: seed,
+        gust_energy_ft_lbf: energy,
+        gust_mean_ft: mc.range_ft.mean,
+        gust_p10_ft: mc.range_ft.p10,
+        gust_stall_share: mc.stall_share,
+    })
+}
+
+/// Optimize a design: the given initial points (a previous run's population), the template
+/// (a design of any shape with a main wing, a tail and a fin) and its design-steps placement
+/// (if the steps succeed) seed the population; the optimum is re-derived at the final element
+/// count and its launch energy set to the search's energy (Range and Gusts objectives) or to
+/// the best energy backed off from the cliff (Backoff). A search stopped early (the options'
+/// control token, the time limit) reports the best design so far, marked so.
 pub fn optimize(
     template: &Design,
     options: &OptimizeOptions,
     progress: &(dyn Fn() + Sync),
 ) -> Result<OptimizeReport> {
+    let start = std::time::Instant::now();
     let mut problem = GliderProblem::new(template.clone(), options.clone())?;
     let mut de = options.de.clone();
-    if de.initial.is_empty() {
-        if let Some(x) = problem.encode(template) {
+    if let Some(x) = problem.encode(template) {
+        de.initial.push(x);
+    }
+    if let Ok(s) = design_steps(
+        template,
+        &StepTargets::default(),
+        &LiftingLineOptions::default(),
+    ) {
+        let mut d = s.design;
+        d.launch_energy = template.launch_energy;
+        if let Some(x) = problem.encode(&d) {
             de.initial.push(x);
-        }
-        if let Ok(s) = design_steps(
-            template,
-            &StepTargets::default(),
-            &LiftingLineOptions::default(),
-        ) {
-            let mut d = s.design;
-            d.launch_energy = template.launch_energy;
-            if let Some(x) = problem.encode(&d) {
-                de.initial.push(x);
-            }
         }
     }
     problem.options.de = de.clone();
@@ -1391,14 +1373,28 @@ pub fn optimize(
     )?;
     let optimum = evaluate_for_report(&problem, &design);
     let baseline = evaluate_for_report(&problem, template);
+    let variables = problem.variables();
+    let active = active_set(&variables, &result.best_x, &optimum);
+    let robustness = match (&full.glider, design.launch_energy) {
+        (Some(g), Some(e)) => robustness(g, e).ok(),
+        _ => None,
+    };
+    // The options as asked (the seeding points are not part of them).
+    let mut options = problem.options.clone();
+    options.de.initial.clear();
     Ok(OptimizeReport {
-        options: problem.options.clone(),
-        variables: problem.variables(),
+        population_json: population_json(&variables, &result.population),
+        options,
+        variables,
         best_x: result.best_x,
         history: result.history,
         evaluations: result.evaluations,
+        elapsed_s: start.elapsed().as_secs_f64(),
+        stopped_early: result.stopped,
         optimum,
         baseline,
+        active,
+        robustness,
         design_json: crate::design::design_json(&design),
         course_json: report.course_json,
         design,
@@ -1408,13 +1404,15 @@ pub fn optimize(
 /// The history as CSV.
 pub fn history_csv(history: &[Generation]) -> String {
     let mut s = String::from(
-        "generation,evaluations,best_objective,best_violation,feasible_share,median_feasible_objective\n",
+        "generation,evaluations,elapsed_s,population,best_objective,best_violation,feasible_share,median_feasible_objective\n",
     );
     for h in history {
         s += &format!(
-            "{},{},{:.6},{:.6e},{:.4},{:.6}\n",
+            "{},{},{:.3},{},{:.6},{:.6e},{:.4},{:.6}\n",
             h.generation,
             h.evaluations,
+            h.elapsed_s,
+            h.population,
             h.best_objective,
             h.best_violation,
             h.feasible_share,

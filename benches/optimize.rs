@@ -1,14 +1,16 @@
-//! Throughput of the optimizer's candidate evaluation (rules, derivatives, modes, energy
-//! choice, competition flight) on 2 threads, and the split between the lifting line and the
-//! flights. Run with `cargo bench --bench optimize`.
+//! Quality and throughput of the optimizer: the default search from 5 seeds (best range found
+//! against wall time, a convergence table on stderr), the candidate evaluation (rules,
+//! derivatives, modes, energy choice, competition flight) on 2 threads, and the split between
+//! the lifting line and the flights. Run with `cargo bench --bench optimize`; set
+//! GLIDERSIM_BEST_KNOWN (ft) to print each seed's share of the best design known.
 
 use std::path::Path;
 
 use glidersim::design::{derive_with, load_design, LiftingLineOptions};
 use glidersim::sim::{competition_flight, FlightOptions, Method};
 use glidersim::tools::{
-    differential_evolution, energy_search, DeOptions, GliderProblem, Objective, OptimizeOptions,
-    Problem,
+    differential_evolution, energy_search, optimize, DeOptions, GliderProblem, Objective,
+    OptimizeOptions, Problem,
 };
 
 fn main() {
@@ -68,16 +70,77 @@ fn candidates(b: divan::Bencher, objective: &str) {
         });
 }
 
-/// The lifting-line part of one candidate: the derivatives at the search's 10 elements.
+/// The default search (`glidersim optimize scenarios/baseline-design.json -s SEED`) on 2
+/// threads, one run per seed. Prints the convergence table: the best range (search objective:
+/// the default grid, Dop853 rtol 1e-6 at the energy variable) reached by each wall time, the
+/// final optimum's range as `fly` gives it, candidates and candidates/s, and the load average.
+#[divan::bench(args = [1, 2, 3, 4, 5], sample_count = 1, sample_size = 1)]
+fn default_search(b: divan::Bencher, seed: u64) {
+    let d =
+        load_design(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/baseline-design.json"))
+            .unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let opts = OptimizeOptions {
+        de: DeOptions {
+            seed,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let best_known: Option<f64> = std::env::var("GLIDERSIM_BEST_KNOWN")
+        .ok()
+        .and_then(|v| v.parse().ok());
+    b.bench(|| {
+        let r = pool.install(|| optimize(&d, &opts, &|| {})).unwrap();
+        let at = |t: f64| {
+            r.history
+                .iter()
+                .filter(|h| h.elapsed_s <= t && h.best_violation == 0.0)
+                .map(|h| h.best_objective)
+                .fold(f64::NAN, f64::max)
+        };
+        let last = r.history.last().unwrap();
+        let fly = r.optimum.at_launch_energy.map(|e| e.range_ft).unwrap_or(f64::NAN);
+        let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+        let share = |x: f64| {
+            best_known
+                .map(|k| format!(" ({:.1}%)", 100.0 * x / k))
+                .unwrap_or_default()
+        };
+        eprintln!(
+            "seed {seed}: best by 10 s {:.1}, 20 s {:.1}, 30 s {:.1}, 45 s {:.1}, 60 s {:.1}; final {:.1} ft{} at {:.1} s, fly {:.1} ft{} at {:.3} ft-lbf; {} candidates, {:.1}/s; load {}",
+            at(10.0),
+            at(20.0),
+            at(30.0),
+            at(45.0),
+            at(60.0),
+            last.best_objective,
+            share(last.best_objective),
+            last.elapsed_s,
+            fly,
+            share(fly),
+            r.design.launch_energy.unwrap_or(f64::NAN),
+            r.evaluations,
+            r.evaluations as f64 / last.elapsed_s,
+            load.split_whitespace().take(3).collect::<Vec<_>>().join(" ")
+        );
+        r.evaluations
+    });
+}
+
+/// The lifting-line part of one candidate: the derivatives at the search's grid.
 #[divan::bench(sample_count = 20)]
-fn derivatives_10_elements(b: divan::Bencher) {
+fn derivatives_search_grid(b: divan::Bencher) {
     let (p, _) = problem(Objective::Range);
     let d = p.design(&p.encode(&p.template).unwrap());
     b.bench(|| {
         derive_with(
             &d,
             LiftingLineOptions {
-                elements_per_semispan: 10,
+                elements_per_semispan: p.options.elements,
                 ..Default::default()
             },
         )
@@ -87,14 +150,14 @@ fn derivatives_10_elements(b: divan::Bencher) {
     });
 }
 
-/// The course JSON of the template candidate at the search's 10 elements.
+/// The course JSON of the template candidate at the search's grid.
 fn search_course_json() -> String {
     let (p, _) = problem(Objective::Range);
     let d = p.design(&p.encode(&p.template).unwrap());
     let r = derive_with(
         &d,
         LiftingLineOptions {
-            elements_per_semispan: 10,
+            elements_per_semispan: p.options.elements,
             ..Default::default()
         },
     )

@@ -6,7 +6,8 @@ mod common;
 
 use glidersim::design::{check_rules, derive, load_design, mass_properties, parse_design};
 use glidersim::tools::{
-    differential_evolution, optimize, DeOptions, Objective, OptimizeOptions, Problem, Scored,
+    differential_evolution, optimize, Control, DeOptions, GliderProblem, Objective,
+    OptimizeOptions, Problem, Scored, StopReason,
 };
 
 struct Rosenbrock {
@@ -308,9 +309,9 @@ fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
     let r2 = optimize(&d, &met, &|| {}).unwrap();
     assert!(r2.optimum.feasible);
     let optimum = parse_design(&r2.design_json.to_string(), "o.json".as_ref()).unwrap();
-    // 20 elements here against the search's 10: the derivative moves by about 1%.
+    // The search's grid is `derive`'s: the same number (to the design file's round trip).
     let cn_beta = derive(&optimum).unwrap().derivatives.cn_beta;
-    assert!(cn_beta >= 0.05 * 0.98, "Cn_beta {cn_beta}");
+    assert!(cn_beta >= 0.05 - 1e-9, "Cn_beta {cn_beta}");
     let (value, margin) = floor(&r2.optimum);
     assert!(margin >= 0.0 && (margin - (value - 0.05)).abs() < 1e-12);
     for (field, value) in [("cn", f64::NAN), ("max", 0.01), ("spiral", 0.0)] {
@@ -330,10 +331,11 @@ fn the_yaw_stability_floor_is_kept_and_bad_limits_are_refused() {
 
 #[test]
 fn the_energy_search_finds_a_clean_band_below_its_last_two_ft_lbf_step() {
-    // The shipped optimum flies clean only up to about 1.68 ft-lbf: every 2 ft-lbf step from
-    // 20 down to 2 stalls, so the search must try its lowest energy (1 ft-lbf) too. The
-    // sweep's bisected cliff is the independent reference.
-    let g = glidersim::model::load(&common::repo().join("scenarios/optimized.json")).unwrap();
+    // An earlier shipped optimum (a light glider, kept as tests/data/light-optimum.json) flies
+    // clean only up to about 1.68 ft-lbf: every 2 ft-lbf step from 20 down to 2 stalls, so the
+    // search must try its lowest energy (1 ft-lbf) too. The sweep's bisected cliff is the
+    // independent reference.
+    let g = glidersim::model::load(&common::repo().join("tests/data/light-optimum.json")).unwrap();
     let opts = glidersim::sim::FlightOptions::default();
     let tol = 1.0 / 64.0;
     let found = glidersim::tools::energy_search(&g, 0.0, tol, &opts).unwrap();
@@ -352,4 +354,228 @@ fn the_energy_search_finds_a_clean_band_below_its_last_two_ft_lbf_step() {
     assert!(
         found.range_ft > sweep.best.range_ft - 10.0 && found.range_ft <= sweep.best.range_ft + 1e-6
     );
+}
+
+#[test]
+fn the_wing_variable_is_its_share_of_the_eq1_limit_and_encoding_inverts_the_design() {
+    // For random points: the design's main-wing R_A / Eq. 1 limit (the rule code's
+    // structural check, a second computation) equals the variable, and encoding the design
+    // (a two-section wing) gives the point back.
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let p = GliderProblem::new(d, OptimizeOptions::default()).unwrap();
+    let bounds = p.bounds();
+    let mut rng = glidersim::model::SplitMix64::new(17);
+    for _ in 0..50 {
+        let x: Vec<f64> = bounds.iter().map(|(a, b)| rng.range(*a, *b)).collect();
+        let design = p.design(&x);
+        let mass = mass_properties(&design).unwrap();
+        let c = &glidersim::design::structural_checks(&design, &mass)[0];
+        assert!(
+            (c.aspect_ratio / c.limit - x[0]).abs() < 1e-9,
+            "R_A {} / limit {} against {}",
+            c.aspect_ratio,
+            c.limit,
+            x[0]
+        );
+        // The tube: at most 6 ft, from the aftmost tail root to at least the wing root.
+        let fore = design.tube.aft_end_x + design.tube.length;
+        assert!(design.tube.length <= 6.0 + 1e-12 && fore >= -1e-12);
+        let back = p.encode(&design).unwrap();
+        for (k, (a, b)) in back.iter().zip(&x).enumerate() {
+            // Airfoil variables come back as 0.25 or 0.75 (the same airfoil).
+            if k == 12 || k == 18 {
+                assert_eq!(*a < 0.5, *b < 0.5);
+            } else {
+                assert!(
+                    (a - b).abs() < 1e-9 * (1.0 + b.abs()),
+                    "variable {k}: {a} against {b}"
+                );
+            }
+        }
+    }
+}
+
+/// The Rosenbrock problem, stopping its search through a token after `after` evaluations.
+struct Stopping {
+    inner: Rosenbrock,
+    count: std::sync::atomic::AtomicUsize,
+    after: usize,
+    control: Control,
+}
+
+impl Problem for Stopping {
+    type Detail = ();
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        self.inner.bounds()
+    }
+    fn evaluate(&self, x: &[f64]) -> Scored<()> {
+        if self.count.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1 >= self.after {
+            self.control.stop();
+        }
+        self.inner.evaluate(x)
+    }
+}
+
+#[test]
+fn a_stopped_search_returns_its_best_so_far_and_says_why() {
+    let control = Control::default();
+    let p = Stopping {
+        inner: Rosenbrock { shift: [0.0; 4] },
+        count: Default::default(),
+        after: 100,
+        control: control.clone(),
+    };
+    let opts = DeOptions {
+        population: 20,
+        generations: 100,
+        seed: 2,
+        control: control.clone(),
+        ..Default::default()
+    };
+    let r = differential_evolution(&p, &opts, &|| {}).unwrap();
+    assert_eq!(r.stopped, Some(StopReason::Cancelled));
+    // Stopped between evaluations: the 100th sets the token, nothing after it is evaluated
+    // (on one thread exactly 100; in-flight evaluations on more threads finish).
+    let n = p.count.load(std::sync::atomic::Ordering::SeqCst);
+    assert_eq!(r.evaluations, n);
+    assert!(
+        (100..100 + rayon::current_num_threads()).contains(&n),
+        "{n}"
+    );
+    // The best so far is the best of the points evaluated: re-evaluated independently.
+    assert_eq!(p.inner.evaluate(&r.best_x).objective, r.best.objective);
+    assert_eq!(control.best_objective(), Some(r.best.objective));
+    // A token set before the start: nothing is evaluated, which is an error, not an optimum.
+    let e = differential_evolution(&p.inner, &opts, &|| {}).unwrap_err();
+    assert!(
+        e.to_string().contains("stopped before any candidate"),
+        "{e}"
+    );
+}
+
+/// A problem whose every evaluation takes 2 ms.
+struct Slow;
+
+impl Problem for Slow {
+    type Detail = ();
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(-1.0, 1.0); 3]
+    }
+    fn evaluate(&self, x: &[f64]) -> Scored<()> {
+        std::thread::sleep(std::time::Duration::from_millis(2));
+        Scored {
+            objective: -x.iter().map(|v| v * v).sum::<f64>(),
+            violation: 0.0,
+            detail: (),
+        }
+    }
+}
+
+#[test]
+fn the_time_limit_ends_the_search_early() {
+    // 10,000 evaluations of 2 ms would take at least 10 s on two threads; 0.3 s allows at most
+    // 0.3 / 0.002 x threads (+ those in flight) of them.
+    let opts = DeOptions {
+        population: 20,
+        generations: 499,
+        time_limit_s: Some(0.3),
+        ..Default::default()
+    };
+    let t = std::time::Instant::now();
+    let r = differential_evolution(&Slow, &opts, &|| {}).unwrap();
+    assert_eq!(r.stopped, Some(StopReason::TimeLimit));
+    let threads = rayon::current_num_threads();
+    assert!(
+        r.evaluations <= 150 * threads + threads,
+        "{}",
+        r.evaluations
+    );
+    assert!(t.elapsed().as_secs_f64() < 5.0);
+    assert!(r.history.last().unwrap().elapsed_s >= 0.0);
+}
+
+#[test]
+fn the_polish_converges_onto_an_active_bound_and_the_population_shrinks() {
+    // Maximize -(x - 2)^2 - (y - 0.3)^2 on [-1, 1]^2: the optimum x = 1 is on the bound, y
+    // inside; the population shrinks linearly to its final size.
+    struct Edge;
+    impl Problem for Edge {
+        type Detail = ();
+        fn bounds(&self) -> Vec<(f64, f64)> {
+            vec![(-1.0, 1.0); 2]
+        }
+        fn evaluate(&self, x: &[f64]) -> Scored<()> {
+            Scored {
+                objective: -(x[0] - 2.0).powi(2) - (x[1] - 0.3).powi(2),
+                violation: 0.0,
+                detail: (),
+            }
+        }
+    }
+    let opts = DeOptions {
+        population: 20,
+        generations: 30,
+        final_population: 6,
+        seed: 4,
+        ..Default::default()
+    };
+    let r = differential_evolution(&Edge, &opts, &|| {}).unwrap();
+    assert_eq!(r.best_x[0], 1.0);
+    assert!((r.best_x[1] - 0.3).abs() < 1e-4, "{:?}", r.best_x);
+    let sizes: Vec<usize> = r.history.iter().map(|h| h.population).collect();
+    assert_eq!(sizes[0], 20);
+    assert!(sizes.windows(2).all(|w| w[1] <= w[0]));
+    assert!(sizes.contains(&6));
+    assert!(r.evaluations <= opts.budget());
+}
+
+#[test]
+fn a_population_file_round_trips_and_resumes_a_search() {
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let p = GliderProblem::new(d, OptimizeOptions::default()).unwrap();
+    let vars = p.variables();
+    let pts = vec![p.encode(&p.template).unwrap(); 3];
+    let text = glidersim::tools::population_json(&vars, &pts).to_string();
+    let back = glidersim::tools::parse_population(&text, "p.json".as_ref(), &vars).unwrap();
+    assert_eq!(back, pts);
+    // Another search's variables (no energy variable: the backoff objective) are refused.
+    let e = glidersim::tools::parse_population(&text, "p.json".as_ref(), &vars[..27])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("p.json") && e.contains("variables"), "{e}");
+}
+
+#[test]
+fn the_optimum_flies_as_fly_flies_its_written_file_and_its_rules_are_designs() {
+    let r = small_run(2, 4);
+    // `fly` on the written course file: read it back and fly its own launch energy with the
+    // default options (what `glidersim fly` does).
+    let g = glidersim::model::parse(&r.course_json.to_string(), "c.json".as_ref()).unwrap();
+    let e = g.launch_energy.unwrap();
+    let (_, s) = glidersim::competition_flight(&g, e, &Default::default()).unwrap();
+    let reported = r.optimum.at_launch_energy.unwrap();
+    assert_eq!(reported.energy_ft_lbf, e);
+    // The same integrator on the same numbers (the JSON round trip is exact): equal to
+    // rounding, far inside the 1e-9 integration tolerance.
+    assert!(
+        (reported.range_ft - s.range_ft).abs() <= 1e-9 * s.range_ft,
+        "{} against fly's {}",
+        reported.range_ft,
+        s.range_ft
+    );
+    // `design` on the written design file: the same rules, pass and margin.
+    let d = parse_design(&r.design_json.to_string(), "o.json".as_ref()).unwrap();
+    let rules = check_rules(&d, &mass_properties(&d).unwrap());
+    assert_eq!(rules.len(), r.optimum.rules.len());
+    for (a, b) in rules.iter().zip(&r.optimum.rules) {
+        assert_eq!(a.passed, b.passed, "{}", a.rule);
+        assert!(
+            (a.margin - b.margin).abs() <= 1e-9 * (1.0 + a.margin.abs()),
+            "{}",
+            a.rule
+        );
+    }
+    // The robustness beside it: a sweep and gusty flights of that glider.
+    let rb = r.robustness.expect("the optimum's sweep and Monte Carlo");
+    assert!(rb.gust_p10_ft <= rb.gust_mean_ft && rb.best.range_ft >= s.range_ft - 1.0);
 }

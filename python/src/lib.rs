@@ -1339,6 +1339,7 @@ fn optimize(
                 spiral_doubling_min_s: spiral_doubling,
                 cn_beta_min,
                 convergent_modes: !allow_divergent,
+                ..defaults.options.stability
             },
             de: glidersim::tools::DeOptions {
                 population,

@@ -486,6 +486,11 @@ pub struct OptimizeArgs {
     /// Allow divergent short period, phugoid, Dutch roll or roll modes.
     #[arg(long)]
     pub allow_divergent: bool,
+    /// Require the static-margin floor, --cn-beta-min and --spiral-doubling under every
+    /// modelling choice of the lifting line too (its model spread; about 7 derivations more
+    /// per candidate that meets them).
+    #[arg(long)]
+    pub robust_constraints: bool,
     /// Lifting-line elements per semispan during the search (the default is `design`'s grid,
     /// which the result uses).
     #[arg(long, default_value_t = OptimizeOptions::default().elements)]

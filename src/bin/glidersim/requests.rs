@@ -89,6 +89,7 @@ pub fn optimize_request(a: args::OptimizeArgs) -> app::OptimizeRequest {
                 spiral_doubling_min_s: a.spiral_doubling,
                 cn_beta_min: a.cn_beta_min,
                 convergent_modes: !a.allow_divergent,
+                over_model_spread: a.robust_constraints,
             },
             de: tools::DeOptions {
                 population: a.population,

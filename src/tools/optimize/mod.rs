@@ -66,6 +66,10 @@ pub struct Stability {
     pub cn_beta_min: f64,
     /// Short period, phugoid, Dutch roll and roll must be convergent.
     pub convergent_modes: bool,
+    /// The static-margin floor, the Cn_beta floor and the spiral doubling time must also hold
+    /// under every modelling choice of the lifting line (`design::ModelSpread`), checked on
+    /// each candidate that meets them with the default model (about seven derivations more).
+    pub over_model_spread: bool,
 }
 
 impl Default for Stability {
@@ -76,6 +80,7 @@ impl Default for Stability {
             spiral_doubling_min_s: 10.0,
             cn_beta_min: 0.0,
             convergent_modes: true,
+            over_model_spread: false,
         }
     }
 }
@@ -137,7 +142,12 @@ pub const VARIABLES: [Variable; 27] = [
             "search range: a section at least a tenth of the semispan",
         ),
     ),
-    var("wing root chord", "ft", (0.25, SEARCH), (1.2, SEARCH)),
+    var(
+        "wing area / the foam the tail and fin leave",
+        "",
+        (0.05, "search range, not a rule"),
+        (1.0, "rule: all surfaces from one 9 ft^2 foam sheet (I.A)"),
+    ),
     var(
         "wing break chord / root chord",
         "",
@@ -568,27 +578,35 @@ impl GliderProblem {
             .zip(&vars)
             .map(|(v, b)| v.clamp(b.lower, b.upper))
             .collect();
-        // The wing at a unit semispan, its Eq. 1 limit (independent of the semispan: the
-        // wing's weight is proportional to it), then the semispan of the asked aspect ratio.
-        let mut d = self.design_at_semispan(&x, 1.0);
-        let limit = main_wing_limit(&d).unwrap_or(10.0);
-        let unit_area = planform_area(&d.surfaces[0]);
-        // R_A = (2 s)^2 / (s A_1) = 4 s / A_1.
-        let semispan = x[0] * limit * unit_area / 4.0;
-        if semispan.is_finite() && semispan > 0.0 {
-            d = self.design_at_semispan(&x, semispan);
+        // The wing's shape at a unit semispan and root chord: its planform area 2 k (k the mean
+        // chord over the root chord) and its Eq. 1 limit lambda. At semispan s and root chord
+        // c the area is S = 2 s k c, R_A = 2 s / (k c), and the limit lambda c^2 (the wing's
+        // weight goes as s c^2, the tube and ballast do not change). S = u F (F the foam the
+        // tail and fin leave) and R_A = r lambda c^2 give c^4 = u F / (k^2 r lambda) and
+        // s = u F / (2 k c).
+        let unit = self.design_with_wing(&x, 1.0, 1.0);
+        let k = 0.5 * planform_area(&unit.surfaces[0]);
+        let tails: f64 = unit.surfaces[1..].iter().map(planform_area).sum();
+        let foam = (crate::design::FOAM_SHEET_AREA - tails).max(1e-3);
+        let lambda = main_wing_limit(&unit).unwrap_or(10.0);
+        let area = x[2] * foam;
+        let c = (area / (k * k * x[0] * lambda)).powf(0.25);
+        let s = area / (2.0 * k * c);
+        if c.is_finite() && s.is_finite() && c > 0.0 && s > 0.0 {
+            self.design_with_wing(&x, s, c)
+        } else {
+            unit
         }
-        d
     }
 
-    /// The design of a clamped point with the given wing semispan.
-    fn design_at_semispan(&self, x: &[f64], sw: f64) -> Design {
+    /// The design of a clamped point with the given wing semispan and root chord.
+    fn design_with_wing(&self, x: &[f64], sw: f64, cr: f64) -> Design {
         let t = &self.template;
         let (ih, iv) = tail_indices(t);
         let name =
             |i: Option<usize>, d: &str| i.map(|i| t.surfaces[i].name.clone()).unwrap_or(d.into());
         let im = t.surfaces.iter().position(|s| s.is_main);
-        let (fb, cr) = (x[1], x[2]);
+        let fb = x[1];
         let cb = cr * x[3];
         let ct = cb * x[4];
         let af = airfoil(x[12]);
@@ -728,10 +746,11 @@ impl GliderProblem {
             + ((fore - 0.0) / (MAX_TUBE_LENGTH + aft)).clamp(0.0, 1.0) * (MAX_TUBE_LENGTH + aft);
         let hspan: f64 = h.sections.iter().map(|s| s.span).sum();
         let vspan: f64 = v.sections.iter().map(|s| s.span).sum();
+        let foam = crate::design::FOAM_SHEET_AREA - planform_area(h) - planform_area(v);
         let mut x = vec![
             wing_ratio,
             fb,
-            w0.root_chord,
+            planform_area(m) / foam,
             cb / w0.root_chord,
             wl.tip_chord / cb,
             (tb - twist0).to_degrees(),
@@ -780,6 +799,67 @@ impl GliderProblem {
         }
     }
 
+    /// The static margin floor, the Cn_beta floor and the spiral doubling time under every
+    /// modelling choice of the lifting line: each the worst case over the choices.
+    fn spread_constraints(
+        &self,
+        d: &Design,
+        options: &LiftingLineOptions,
+    ) -> Result<Vec<ConstraintMargin>> {
+        use crate::design::spread::{worst_case, ModelSpread};
+        let st = &self.options.stability;
+        let spread = ModelSpread::derive(d, options)?;
+        let lowest = |f: &dyn Fn(&DesignReport) -> f64| {
+            spread
+                .reports
+                .iter()
+                .map(|(_, r)| f(r))
+                .fold(f64::INFINITY, f64::min)
+        };
+        let spiral = |r: &DesignReport| -> f64 {
+            let Ok(g) = crate::model::parse(&r.course_json.to_string(), &d.file) else {
+                return 0.0;
+            };
+            let Ok(m) = analyze(&g, &ModesOptions::default()) else {
+                return 0.0;
+            };
+            m.lateral
+                .modes
+                .iter()
+                .filter(|x| x.name == ModeName::Spiral)
+                .map(|x| x.properties.doubling_time_s.unwrap_or(f64::INFINITY))
+                .fold(f64::INFINITY, f64::min)
+        };
+        let sm_floor = st.static_margin_min;
+        let cn_floor = st.cn_beta_min;
+        let sp_floor = st.spiral_doubling_min_s;
+        Ok(vec![
+            ConstraintMargin {
+                constraint: "static margin at least the minimum over the model spread".into(),
+                value: lowest(&|r| r.derivatives.static_margin),
+                limit: sm_floor,
+                margin: -worst_case(&spread, |r| {
+                    (sm_floor - r.derivatives.static_margin).max(0.0)
+                }),
+            },
+            ConstraintMargin {
+                constraint:
+                    "yaw stability Cn_beta [1/rad] at least the minimum over the model spread"
+                        .into(),
+                value: lowest(&|r| r.derivatives.cn_beta),
+                limit: cn_floor,
+                margin: -worst_case(&spread, |r| (cn_floor - r.derivatives.cn_beta).max(0.0)),
+            },
+            ConstraintMargin {
+                constraint: "spiral doubling time at least the minimum over the model spread [s]"
+                    .into(),
+                value: lowest(&spiral),
+                limit: sp_floor,
+                margin: -worst_case(&spread, |r| ((sp_floor - spiral(r)) / sp_floor).max(0.0)),
+            },
+        ])
+    }
+
     /// Rules, derivatives, stability and the objective of a design with `elements` per
     /// semispan.
     pub fn assess_design(&self, d: &Design, elements: usize) -> Assessment {
@@ -812,7 +892,7 @@ impl GliderProblem {
             elements_per_semispan: elements,
             ..Default::default()
         };
-        let glider = derive_with(d, options).and_then(|r| {
+        let glider = derive_with(d, options.clone()).and_then(|r| {
             let g = crate::model::parse(&r.course_json.to_string(), &d.file)?;
             Ok((r, g))
         });
@@ -893,6 +973,20 @@ impl GliderProblem {
             }
         }
         a.violation = a.constraints.iter().map(|c| (-c.margin).max(0.0)).sum();
+        if a.violation == 0.0 && st.over_model_spread {
+            match self.spread_constraints(d, &options) {
+                Ok(c) => a.constraints.extend(c),
+                Err(e) => {
+                    a.violation = 1e3;
+                    a.error = Some(e.to_string());
+                }
+            }
+            a.violation += a
+                .constraints
+                .iter()
+                .map(|c| (-c.margin).max(0.0))
+                .sum::<f64>();
+        }
         a.report = Some(report);
         if a.violation > 0.0 {
             a.glider = Some(glider);
@@ -902,18 +996,27 @@ impl GliderProblem {
         let opts = self.flight_options();
         let result: Result<(f64, EnergyChoice)> = match self.options.objective {
             Objective::Range => {
+                // Basin-hopping over the energy: the energy variable and the rule's 20 ft-lbf
+                // (the most energy, where a glider that does not stall there flies farthest),
+                // the longer flight counts; the optimum is written with its energy.
                 let e = d.launch_energy.unwrap_or(MAX_LAUNCH_ENERGY);
-                competition_flight(&glider, e, &opts).map(|(_, s)| {
-                    (
-                        s.range_ft,
-                        EnergyChoice {
-                            energy_ft_lbf: e,
-                            range_ft: s.range_ft,
-                            stalled: s.stalled,
-                            cliff_ft_lbf: f64::NAN,
-                            flights: 1,
-                        },
-                    )
+                let fly = |e: f64| {
+                    competition_flight(&glider, e, &opts).map(|(_, s)| EnergyChoice {
+                        energy_ft_lbf: e,
+                        range_ft: s.range_ft,
+                        stalled: s.stalled,
+                        cliff_ft_lbf: f64::NAN,
+                        flights: 1,
+                    })
+                };
+                fly(e).and_then(|a| {
+                    if e >= MAX_LAUNCH_ENERGY {
+                        return Ok((a.range_ft, a));
+                    }
+                    let top = fly(MAX_LAUNCH_ENERGY)?;
+                    let mut c = if top.range_ft > a.range_ft { top } else { a };
+                    c.flights = 2;
+                    Ok((c.range_ft, c))
                 })
             }
             Objective::Backoff { backoff_ft_lbf } => {
@@ -1339,7 +1442,14 @@ pub fn optimize(
             blocked: problem.blocked(),
         });
     }
-    let mut design = problem.design(&result.best_x);
+    let mut best_x = result.best_x.clone();
+    if problem.energy_is_variable() && result.best.detail.energy_ft_lbf.is_finite() {
+        // The energy the best candidate's objective was flown at (its variable or 20 ft-lbf).
+        if let Some(e) = best_x.last_mut() {
+            *e = result.best.detail.energy_ft_lbf;
+        }
+    }
+    let mut design = problem.design(&best_x);
     // The written energy, at the final element count and the default integrator: the
     // variable's energy if it still flies there without stalling, else (and always for the
     // Backoff objective) the energy search's.
@@ -1374,7 +1484,7 @@ pub fn optimize(
     let optimum = evaluate_for_report(&problem, &design);
     let baseline = evaluate_for_report(&problem, template);
     let variables = problem.variables();
-    let active = active_set(&variables, &result.best_x, &optimum);
+    let active = active_set(&variables, &best_x, &optimum);
     let robustness = match (&full.glider, design.launch_energy) {
         (Some(g), Some(e)) => robustness(g, e).ok(),
         _ => None,
@@ -1386,7 +1496,7 @@ pub fn optimize(
         population_json: population_json(&variables, &result.population),
         options,
         variables,
-        best_x: result.best_x,
+        best_x,
         history: result.history,
         evaluations: result.evaluations,
         elapsed_s: start.elapsed().as_secs_f64(),

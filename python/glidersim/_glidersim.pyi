@@ -322,8 +322,8 @@ def optimize(
     backoff: float = 1.0,
     gust_runs: int = 16,
     percentile: float = 10.0,
-    population: int = 40,
-    generations: int = 80,
+    population: int = 60,
+    generations: int = 70,
     seed: int = 1,
     threads: Optional[int] = None,
     margin_min: float = 0.05,
@@ -331,7 +331,9 @@ def optimize(
     spiral_doubling: float = 10.0,
     cn_beta_min: float = 0.0,
     allow_divergent: bool = False,
-    elements: int = 10,
+    elements: int = 20,
+    time_limit: Optional[float] = None,
+    robust_constraints: bool = False,
     progress: Optional[Progress] = None,
 ) -> OptimizeResult:
     """Ctrl-C (or an exception from progress) stops it and raises KeyboardInterrupt."""

@@ -1273,16 +1273,20 @@ fn design(
 ///     spiral_doubling: shortest spiral doubling time allowed [s], default 10.
 ///     cn_beta_min: smallest Cn_beta allowed [1/rad], default 0.
 ///     allow_divergent: allow divergent short period, phugoid, Dutch roll or roll modes.
-///     elements: lifting-line elements per semispan during the search, default 10 (the
-///         result uses 20).
+///     elements: lifting-line elements per semispan during the search, default 20 (the
+///         grid `design` derives with, which the result uses).
+///     time_limit: wall-time budget [s]: the search stops there and returns its best design
+///         so far (``stopped_early`` is "time_limit"); default None.
+///     robust_constraints: require the static-margin floor, cn_beta_min and spiral_doubling
+///         under every modelling choice of the lifting line too.
 ///     progress: called as progress(done, total) with candidates evaluated, on the calling
 ///         thread about every 0.1 s and at the end.
 #[pyfunction]
 #[pyo3(signature = (
     design, *, objective = "range", backoff = 1.0, gust_runs = 16, percentile = 10.0,
-    population = 40, generations = 80, seed = 1, threads = None, margin_min = 0.05,
+    population = 60, generations = 70, seed = 1, threads = None, margin_min = 0.05,
     margin_max = 0.40, spiral_doubling = 10.0, cn_beta_min = 0.0, allow_divergent = false,
-    elements = 10, progress = None
+    elements = 20, time_limit = None, robust_constraints = false, progress = None
 ))]
 #[allow(clippy::too_many_arguments)]
 fn optimize(
@@ -1302,6 +1306,8 @@ fn optimize(
     cn_beta_min: f64,
     allow_divergent: bool,
     elements: usize,
+    time_limit: Option<f64>,
+    robust_constraints: bool,
     progress: Option<Bound<'_, PyAny>>,
 ) -> PyResult<OptimizeResult> {
     use glidersim::tools::Objective;
@@ -1339,12 +1345,13 @@ fn optimize(
                 spiral_doubling_min_s: spiral_doubling,
                 cn_beta_min,
                 convergent_modes: !allow_divergent,
-                ..defaults.options.stability
+                over_model_spread: robust_constraints,
             },
             de: glidersim::tools::DeOptions {
                 population,
                 generations,
                 seed,
+                time_limit_s: time_limit,
                 ..defaults.options.de.clone()
             },
             elements,
@@ -1578,6 +1585,11 @@ fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
             ("cn_beta_min", v!(o.options.stability.cn_beta_min)),
             ("allow_divergent", v!(!o.options.stability.convergent_modes)),
             ("elements", v!(o.options.elements)),
+            ("time_limit", v!(o.options.de.time_limit_s)),
+            (
+                "robust_constraints",
+                v!(o.options.stability.over_model_spread),
+            ),
         ],
     )?;
     Ok(out)

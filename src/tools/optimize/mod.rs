@@ -1329,8 +1329,8 @@ pub fn parse_population(
 }
 
 /// What the optimum sits on: variables within 1e-4 of their range from a bound, rules within
-/// 2% of their scale (1 for a unitless rule, the limit for Eq. 1), constraints within 2% of
-/// their limit (at least 0.05).
+/// 2% of their scale (Eq. 1: of its limit; foam: of the sheet; lengths within 0.01 ft; the
+/// joins, true by construction, left out), constraints within 2% of their limit (at least 0.05).
 pub fn active_set(variables: &[Variable], x: &[f64], e: &Evaluated) -> Vec<Active> {
     let mut out = Vec::new();
     for (v, &x) in variables.iter().zip(x) {
@@ -1349,14 +1349,24 @@ pub fn active_set(variables: &[Variable], x: &[f64], e: &Evaluated) -> Vec<Activ
             }
         }
     }
+    use crate::design::RuleId;
     for r in &e.rules {
-        if r.passed && r.margin.is_finite() && !r.unit.is_empty() || r.rule.contains("Eq. 1") {
-            let scale = if r.rule.contains("Eq. 1") {
-                1.0
+        // The joins hold by construction (every root on the tube axis): not a choice.
+        if matches!(r.id, RuleId::Joins | RuleId::MainWingAtOrigin) || !r.margin.is_finite() {
+            continue;
+        }
+        let is_eq1 = matches!(r.id, RuleId::Structure);
+        if is_eq1 || !r.unit.is_empty() {
+            // Eq. 1 within 2% of its limit (the margin is limit - R_A), the foam within 2% of
+            // the sheet, lengths within 0.01 ft (0.12 in).
+            let scale = if is_eq1 {
+                0.02 * parse_limit(&r.detail).unwrap_or(1.0)
+            } else if r.unit == "ft^2" {
+                0.02 * crate::design::FOAM_SHEET_AREA
             } else {
-                r.margin.abs().max(1.0)
+                0.01
             };
-            if r.margin.abs() <= 0.02 * scale {
+            if r.margin.abs() <= scale {
                 out.push(Active {
                     kind: "rule",
                     name: r.rule.clone(),
@@ -1377,6 +1387,11 @@ pub fn active_set(variables: &[Variable], x: &[f64], e: &Evaluated) -> Vec<Activ
         }
     }
     out
+}
+
+/// The limit in an Eq. 1 rule's detail ("R_A 30.000 against a limit of 30.050").
+fn parse_limit(detail: &str) -> Option<f64> {
+    detail.rsplit(' ').next()?.parse().ok()
 }
 
 /// The optimum's sweep and gusty Monte Carlo.

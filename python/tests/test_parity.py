@@ -143,7 +143,14 @@ def test_optimize_matches_cli(cli):
     kwargs = dict(population=6, generations=2, elements=6, seed=4)
     r = glidersim.optimize(BASELINE_DESIGN, **kwargs)
     expected = cli("optimize", BASELINE_DESIGN, "-p", "6", "-g", "2", "--elements", "6", "-s", "4")
-    assert r.to_dict() == expected
+
+    def without_wall_time(d):
+        # Wall times differ from run to run; everything else is the seed's.
+        d = dict(d, elapsed_s=None)
+        d["history"] = [dict(h, elapsed_s=None) for h in d["history"]]
+        return d
+
+    assert without_wall_time(r.to_dict()) == without_wall_time(expected)
     assert r.design.is_design and not r.glider.is_design
     assert r.evaluations == expected["evaluations"]
 

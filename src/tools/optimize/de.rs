@@ -314,11 +314,12 @@ pub fn differential_evolution<P: Problem>(
     }
     let np_min = opts.final_population.clamp(4, np0);
     let budget = opts.budget();
-    let polish_budget = if n == 0 {
-        0
-    } else {
-        ((opts.polish.clamp(0.0, 1.0) * budget as f64) as usize).min(budget.saturating_sub(np0))
-    };
+    // The polish's share, if it allows one step (2 n points); else the evolution uses it.
+    let polish_budget = Some(
+        ((opts.polish.clamp(0.0, 1.0) * budget as f64) as usize).min(budget.saturating_sub(np0)),
+    )
+    .filter(|&b| n > 0 && b >= 2 * n)
+    .unwrap_or(0);
     let de_budget = budget - polish_budget;
     let ev = Evaluator {
         problem,

@@ -1253,12 +1253,13 @@ fn design(
 
 /// Maximize the simulated competition range of a design over its geometry, ballast and
 /// launch energy, under every rule and the stability constraints, as
-/// `glidersim optimize FILE --json` (same defaults: population 40, generations 80).
+/// `glidersim optimize FILE --json` (same defaults: population 60, generations 70).
 ///
 /// Runs on the Rust threads with the GIL released. Ctrl-C stops the search within its current
 /// generation (the candidates already handed to the threads) and raises KeyboardInterrupt (no
-/// partial result: the library's search hands back no best-so-far); so does an exception raised
-/// by `progress`, which then propagates. Raises NoFeasibleDesign when no candidate meets every
+/// partial result here, unlike the CLI's first Ctrl-C, which uses the library's stop token and
+/// reports the best so far); so does an exception raised by `progress`, which then propagates.
+/// `time_limit` returns the best so far, marked ``stopped_early``. Raises NoFeasibleDesign when no candidate meets every
 /// constraint.
 ///
 /// Args:
@@ -1266,7 +1267,8 @@ fn design(
 ///     objective: "range" (calm-air range, energy a variable), "backoff" (range at the best
 ///         energy below the stall cliff less `backoff` [ft-lbf]) or "gusts" (the `percentile`
 ///         of the range through `gust_runs` gust fields).
-///     population, generations: candidates per generation and generations (40, 80).
+///     population, generations: the initial population and the budget in its generations
+///         (60, 70: 4,260 candidates).
 ///     seed: seed of the search (same seed, same result on any thread count).
 ///     threads: worker threads, default all cores.
 ///     margin_min, margin_max: static margin bounds (0.05, 0.40).

@@ -1253,12 +1253,13 @@ fn design(
 
 /// Maximize the simulated competition range of a design over its geometry, ballast and
 /// launch energy, under every rule and the stability constraints, as
-/// `glidersim optimize FILE --json` (same defaults: population 40, generations 80).
+/// `glidersim optimize FILE --json` (same defaults: population 60, generations 70).
 ///
 /// Runs on the Rust threads with the GIL released. Ctrl-C stops the search within its current
 /// generation (the candidates already handed to the threads) and raises KeyboardInterrupt (no
-/// partial result: the library's search hands back no best-so-far); so does an exception raised
-/// by `progress`, which then propagates. Raises NoFeasibleDesign when no candidate meets every
+/// partial result here, unlike the CLI's first Ctrl-C, which uses the library's stop token and
+/// reports the best so far); so does an exception raised by `progress`, which then propagates.
+/// `time_limit` returns the best so far, marked ``stopped_early``. Raises NoFeasibleDesign when no candidate meets every
 /// constraint.
 ///
 /// Args:
@@ -1266,23 +1267,28 @@ fn design(
 ///     objective: "range" (calm-air range, energy a variable), "backoff" (range at the best
 ///         energy below the stall cliff less `backoff` [ft-lbf]) or "gusts" (the `percentile`
 ///         of the range through `gust_runs` gust fields).
-///     population, generations: candidates per generation and generations (40, 80).
+///     population, generations: the initial population and the budget in its generations
+///         (60, 70: 4,260 candidates).
 ///     seed: seed of the search (same seed, same result on any thread count).
 ///     threads: worker threads, default all cores.
 ///     margin_min, margin_max: static margin bounds (0.05, 0.40).
 ///     spiral_doubling: shortest spiral doubling time allowed [s], default 10.
 ///     cn_beta_min: smallest Cn_beta allowed [1/rad], default 0.
 ///     allow_divergent: allow divergent short period, phugoid, Dutch roll or roll modes.
-///     elements: lifting-line elements per semispan during the search, default 10 (the
-///         result uses 20).
+///     elements: lifting-line elements per semispan during the search, default 20 (the
+///         grid `design` derives with, which the result uses).
+///     time_limit: wall-time budget [s]: the search stops there and returns its best design
+///         so far (``stopped_early`` is "time_limit"); default None.
+///     robust_constraints: require the static-margin floor, cn_beta_min and spiral_doubling
+///         under every modelling choice of the lifting line too.
 ///     progress: called as progress(done, total) with candidates evaluated, on the calling
 ///         thread about every 0.1 s and at the end.
 #[pyfunction]
 #[pyo3(signature = (
     design, *, objective = "range", backoff = 1.0, gust_runs = 16, percentile = 10.0,
-    population = 40, generations = 80, seed = 1, threads = None, margin_min = 0.05,
+    population = 60, generations = 70, seed = 1, threads = None, margin_min = 0.05,
     margin_max = 0.40, spiral_doubling = 10.0, cn_beta_min = 0.0, allow_divergent = false,
-    elements = 10, progress = None
+    elements = 20, time_limit = None, robust_constraints = false, progress = None
 ))]
 #[allow(clippy::too_many_arguments)]
 fn optimize(
@@ -1302,6 +1308,8 @@ fn optimize(
     cn_beta_min: f64,
     allow_divergent: bool,
     elements: usize,
+    time_limit: Option<f64>,
+    robust_constraints: bool,
     progress: Option<Bound<'_, PyAny>>,
 ) -> PyResult<OptimizeResult> {
     use glidersim::tools::Objective;
@@ -1339,11 +1347,13 @@ fn optimize(
                 spiral_doubling_min_s: spiral_doubling,
                 cn_beta_min,
                 convergent_modes: !allow_divergent,
+                over_model_spread: robust_constraints,
             },
             de: glidersim::tools::DeOptions {
                 population,
                 generations,
                 seed,
+                time_limit_s: time_limit,
                 ..defaults.options.de.clone()
             },
             elements,
@@ -1577,6 +1587,11 @@ fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
             ("cn_beta_min", v!(o.options.stability.cn_beta_min)),
             ("allow_divergent", v!(!o.options.stability.convergent_modes)),
             ("elements", v!(o.options.elements)),
+            ("time_limit", v!(o.options.de.time_limit_s)),
+            (
+                "robust_constraints",
+                v!(o.options.stability.over_model_spread),
+            ),
         ],
     )?;
     Ok(out)

@@ -82,11 +82,13 @@ pub fn optimize_request(a: args::OptimizeArgs) -> app::OptimizeRequest {
                 spiral_doubling_min_s: a.spiral_doubling,
                 cn_beta_min: a.cn_beta_min,
                 convergent_modes: !a.allow_divergent,
+                over_model_spread: a.robust_constraints,
             },
             de: tools::DeOptions {
                 population: a.population,
                 generations: a.generations,
                 seed: a.seed,
+                time_limit_s: a.time_limit,
                 ..Default::default()
             },
             elements: a.elements,
@@ -98,5 +100,7 @@ pub fn optimize_request(a: args::OptimizeArgs) -> app::OptimizeRequest {
         course_output: a.course,
         history: a.history,
         plot: a.plot,
+        population_output: a.population_output,
+        resume: a.resume,
     }
 }

@@ -15,9 +15,12 @@ pub fn nesc_dir() -> PathBuf {
     repo().join("tests/data/nesc")
 }
 
-/// A fresh, empty scratch folder `glidersim-TAG-PID` in the system's temporary folder.
+/// A fresh, empty scratch folder `glidersim-TAG-PID-N` in the system's temporary folder: N
+/// counts the calls, so two tests of one binary that pick the same tag never share a folder.
 pub fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("glidersim-{tag}-{}", std::process::id()));
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let d = std::env::temp_dir().join(format!("glidersim-{tag}-{}-{n}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d

@@ -315,8 +315,21 @@ fn a_failed_rename_undoes_the_renames_already_done() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Start a long logging flight, wait until its temporary holds data, send `signal`.
+/// Start a long logging flight, wait until its temporary holds data, send `signal`. The logs
+/// are assembled in memory and written at the end, so the write itself is short: when the run
+/// finishes before the signal lands (exit 0, the file written whole), it is tried again, up to
+/// five times. A signal that is not acted on gives exit 0 every time and fails.
 fn interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>) {
+    for attempt in 1..=5 {
+        if try_interrupt_a_write(&format!("{tag}-{attempt}"), signal, code, previous) {
+            return;
+        }
+    }
+    panic!("{signal}: the write finished before the signal in 5 attempts");
+}
+
+/// One attempt of [`interrupt_a_write`]: false when the run ended normally first.
+fn try_interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>) -> bool {
     let dir = common::temp_dir(tag);
     glider_in(&dir);
     let path = dir.join("big.mcap");
@@ -344,14 +357,23 @@ fn interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>
             "the run ended before it wrote"
         );
         assert!(started.elapsed().as_secs() < 120, "no temporary appeared");
-        std::thread::sleep(std::time::Duration::from_millis(5));
+        std::thread::sleep(std::time::Duration::from_millis(1));
     };
-    let sent = Command::new("kill")
-        .args([signal, &pid.to_string()])
-        .status()
-        .unwrap();
-    assert!(sent.success());
+    let number = match signal {
+        "-TERM" => libc::SIGTERM,
+        "-INT" => libc::SIGINT,
+        "-HUP" => libc::SIGHUP,
+        "-QUIT" => libc::SIGQUIT,
+        other => panic!("no signal {other}"),
+    };
+    // Directly, not by spawning kill(1): the window is the length of the write.
+    // SAFETY: kill(2) on our own child's pid.
+    assert_eq!(unsafe { libc::kill(pid as libc::pid_t, number) }, 0);
     let status = child.wait().unwrap();
+    if status.success() {
+        std::fs::remove_dir_all(&dir).ok();
+        return false;
+    }
     assert_eq!(status.code(), Some(code), "{status:?}");
     assert!(!tmp.exists(), "{} left behind", tmp.display());
     match previous {
@@ -360,6 +382,7 @@ fn interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>
     }
     assert_eq!(names(&dir).len(), 1 + usize::from(previous.is_some()));
     std::fs::remove_dir_all(&dir).ok();
+    true
 }
 
 #[test]

@@ -1,4 +1,4 @@
-//! Integration tests of `glidersim::design::lifting_line` (and `geometry`), ported from the
+//! Integration tests of `glidersim::aero::lifting_line` (and `geometry`), ported from the
 //! scratch crate `liftingline` (tests/common/mod.rs, planforms.rs, symmetry.rs, ground.rs,
 //! baseline.rs), one inline module per original file. No test reads files at run time.
 
@@ -6,8 +6,8 @@ mod common {
     //! Shared builders and independent reference methods for the tests.
     #![allow(dead_code)]
 
-    use glidersim::design::geometry::{Airfoil, AirfoilData, Section, Side, Surface};
-    use glidersim::design::lifting_line::{
+    use glidersim::aero::geometry::{Airfoil, AirfoilData, Section, Side, Surface};
+    use glidersim::aero::lifting_line::{
         FlightCondition, LiftingLine, LiftingLineOptions, Reference,
     };
 
@@ -205,7 +205,7 @@ mod planforms {
 
     use super::*;
     use common::*;
-    use glidersim::design::lifting_line::{LiftingLine, LiftingLineOptions, Reference};
+    use glidersim::aero::lifting_line::{LiftingLine, LiftingLineOptions, Reference};
     use std::f64::consts::PI;
 
     const N_DEFAULT: usize = 20;
@@ -297,8 +297,8 @@ mod symmetry {
 
     use super::*;
     use common::*;
-    use glidersim::design::geometry::{Airfoil, Side};
-    use glidersim::design::lifting_line::*;
+    use glidersim::aero::geometry::{Airfoil, Side};
+    use glidersim::aero::lifting_line::*;
 
     fn baseline_condition(alpha: f64, beta: f64) -> FlightCondition {
         FlightCondition {
@@ -511,7 +511,7 @@ mod ground {
 
     use super::*;
     use common::*;
-    use glidersim::design::lifting_line::*;
+    use glidersim::aero::lifting_line::*;
     use std::f64::consts::PI;
 
     fn ratios(ar: f64, taper: f64, hb: f64) -> GroundEffectRatios {
@@ -757,7 +757,7 @@ mod baseline {
 
     use super::*;
     use common::*;
-    use glidersim::design::lifting_line::*;
+    use glidersim::aero::lifting_line::*;
 
     /// Prints the table for the report. Asserts only CL_alpha within 5% and Cm_alpha within 8% of
     /// MachUp 6 (design.md §5: a few percent expected), and Cl_p within 5%; lateral terms printed only.

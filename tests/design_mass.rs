@@ -7,7 +7,7 @@ mod common {
     //! Quadrature helpers shared by the tests (independent of the crate's closed forms).
     #![allow(dead_code)]
 
-    use glidersim::design::geometry::Section;
+    use glidersim::aero::geometry::Section;
     use nalgebra::{Matrix3, Vector3};
 
     /// Gauss-Legendre nodes and weights on [0, 1] with `n` points, by Newton iteration on the
@@ -189,13 +189,11 @@ mod wing_segment {
 
     use super::*;
     use common::{central, naca4_thickness, quadrature_segment as quadrature, rel, simpson_01};
-    use glidersim::design::geometry::{Airfoil, Section};
-    use glidersim::design::mass::{
-        wing_segment, Half, MassError, MassProperties, ThicknessIntegrals,
-    };
+    use glidersim::aero::geometry::{Airfoil, Section};
+    use glidersim::design::mass::{wing_segment, Half, MassError, PartMass, ThicknessIntegrals};
     use nalgebra::Vector3;
 
-    fn six(p: &MassProperties) -> [f64; 6] {
+    fn six(p: &PartMass) -> [f64; 6] {
         [p.ixx(), p.iyy(), p.izz(), p.ixy(), p.ixz(), p.iyz()]
     }
 
@@ -576,9 +574,9 @@ mod assembly {
 
     use super::*;
     use common::{central, quadrature_segment};
-    use glidersim::design::geometry::{Airfoil, Section, Side, Surface};
+    use glidersim::aero::geometry::{Airfoil, Section, Side, Surface};
     use glidersim::design::mass::{
-        surface_mass_properties, MassError, MassProperties, ThicknessIntegrals,
+        surface_mass_properties, MassError, PartMass, ThicknessIntegrals,
     };
     use nalgebra::{Matrix3, Vector3};
 
@@ -685,20 +683,19 @@ mod assembly {
     #[test]
     fn combine_matches_point_masses_and_rejects_empty() {
         // Two point masses 1 and 3 slug at x = 0 and x = 4 ft: cg at 3, Iyy = Izz = 1*9 + 3*1 = 12.
-        let a = MassProperties::from_moments(1.0, Vector3::zeros(), [0.0; 3], [0.0; 3]);
-        let b = MassProperties::from_moments(3.0, Vector3::new(4.0, 0.0, 0.0), [0.0; 3], [0.0; 3]);
-        let c = MassProperties::combine(&[a, b]).unwrap();
+        let a = PartMass::from_moments(1.0, Vector3::zeros(), [0.0; 3], [0.0; 3]);
+        let b = PartMass::from_moments(3.0, Vector3::new(4.0, 0.0, 0.0), [0.0; 3], [0.0; 3]);
+        let c = PartMass::combine(&[a, b]).unwrap();
         assert!(
             (c.cg.x - 3.0).abs() < 1e-15 && (c.iyy() - 12.0).abs() < 1e-14 && c.ixx().abs() < 1e-15
         );
         // Two masses on the x = z diagonal: Ixz = ∫ x z dm > 0 in the course convention.
-        let p = MassProperties::from_moments(1.0, Vector3::new(1.0, 0.0, 1.0), [0.0; 3], [0.0; 3]);
-        let q =
-            MassProperties::from_moments(1.0, Vector3::new(-1.0, 0.0, -1.0), [0.0; 3], [0.0; 3]);
-        let d = MassProperties::combine(&[p, q]).unwrap();
+        let p = PartMass::from_moments(1.0, Vector3::new(1.0, 0.0, 1.0), [0.0; 3], [0.0; 3]);
+        let q = PartMass::from_moments(1.0, Vector3::new(-1.0, 0.0, -1.0), [0.0; 3], [0.0; 3]);
+        let d = PartMass::combine(&[p, q]).unwrap();
         assert!((d.ixz() - 2.0).abs() < 1e-15 && (d.inertia[(0, 2)] + 2.0).abs() < 1e-15);
-        let empty: [MassProperties; 0] = [];
-        assert_eq!(MassProperties::combine(&empty), Err(MassError::NoParts));
+        let empty: [PartMass; 0] = [];
+        assert_eq!(PartMass::combine(&empty), Err(MassError::NoParts));
         let s = Surface {
             sections: vec![],
             ..two_section_surface(Side::Both)
@@ -716,7 +713,7 @@ mod baseline {
     //! does not read /work/shared).
 
     use super::*;
-    use glidersim::design::geometry::{Airfoil, Section, Side, Surface};
+    use glidersim::aero::geometry::{Airfoil, Section, Side, Surface};
     use glidersim::design::mass::{
         aircraft_mass_properties, AircraftMass, Ballast, Materials, Tube, G_STANDARD,
     };

@@ -18,7 +18,7 @@
 
 mod common;
 
-use glidersim::design::lifting_line::{
+use glidersim::aero::lifting_line::{
     Coefficients, FlightCondition, LiftingLine, LiftingLineOptions, Reference, DEFAULT_ELEMENTS,
 };
 use glidersim::design::machupx::design_airspeed;

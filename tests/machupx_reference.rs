@@ -11,9 +11,7 @@ mod common;
 
 use std::path::Path;
 
-use glidersim::design::lifting_line::{
-    FlightCondition, LiftingLine, LiftingLineOptions, Reference,
-};
+use glidersim::aero::lifting_line::{FlightCondition, LiftingLine, LiftingLineOptions, Reference};
 use glidersim::design::machupx::{design_airspeed, machupx_airplane, machupx_scene};
 use glidersim::design::{design_from_machupx, load_design, mass_properties, Design};
 use serde_json::Value;

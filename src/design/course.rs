@@ -19,7 +19,7 @@ pub(crate) const GUST_MAGNITUDE: f64 = 2.0;
 /// What the course file needs besides the derivatives.
 pub(crate) struct CourseInputs<'a> {
     pub design: &'a Design,
-    pub total: &'a crate::design::mass::MassProperties,
+    pub total: &'a crate::design::mass::PartMass,
     /// Weight [lbf].
     pub weight: f64,
     /// Reference area S [ft^2] and span b [ft].

@@ -133,7 +133,7 @@ pub struct PartReport {
     pub iyz_slug_ft2: f64,
 }
 
-fn part_report(name: &str, p: &crate::design::mass::MassProperties) -> PartReport {
+fn part_report(name: &str, p: &crate::design::mass::PartMass) -> PartReport {
     PartReport {
         name: name.to_string(),
         weight_lbf: p.weight(G_STANDARD),

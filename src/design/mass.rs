@@ -10,7 +10,7 @@
 //!   mounting angle are ignored for mass, as in the papers.
 //! * Fuselage tube and ballast washer: hollow circular cylinders on the body x axis
 //!   ([`hollow_cylinder_x`]).
-//! * Assembly: parallel-axis theorem to the total CG ([`MassProperties::combine`],
+//! * Assembly: parallel-axis theorem to the total CG ([`PartMass::combine`],
 //!   [`aircraft_mass_properties`]).
 //!
 //! Units: slug, ft, rad; inertias in slug ft^2. Body axes: x forward, y right, z down
@@ -27,8 +27,8 @@
 //! This is the convention of the course JSON (Phillips, *Mechanics of Flight*): the baseline's
 //! `"Ixz[slug-ft^2]": 0.00227187` is `∫ x z dm > 0` (the fin sits aft of and above the CG,
 //! the ballast forward of and below it: both give x z > 0). MMoIpy prints the off-diagonal
-//! tensor element `-∫ x z dm`, hence its `-0.00227`. [`MassProperties::ixz`] returns the
-//! course value; [`MassProperties::inertia`] holds the tensor with the minus signs.
+//! tensor element `-∫ x z dm`, hence its `-0.00227`. [`PartMass::ixz`] returns the
+//! course value; [`PartMass::inertia`] holds the tensor with the minus signs.
 
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
@@ -115,7 +115,7 @@ pub fn weight(mass: f64, g: f64) -> f64 {
 /// Ixx = ∫(y²+z²) dm, Ixy = ∫ x y dm, ... relative to the CG (course convention, see the
 /// module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MassProperties {
+pub struct PartMass {
     /// \[slug\]
     pub mass: f64,
     /// \[ft\], body axes.
@@ -124,7 +124,7 @@ pub struct MassProperties {
     pub inertia: Matrix3<f64>,
 }
 
-impl MassProperties {
+impl PartMass {
     /// Builds the tensor from moments and course-convention products \[slug ft^2\].
     pub fn from_moments(
         mass: f64,
@@ -187,7 +187,7 @@ impl MassProperties {
     /// dᵢ = cgᵢ − cg (parallel-axis theorem).
     pub fn combine<'a, I>(parts: I) -> Result<Self, MassError>
     where
-        I: IntoIterator<Item = &'a MassProperties>,
+        I: IntoIterator<Item = &'a PartMass>,
         I::IntoIter: Clone,
     {
         let parts = parts.into_iter();
@@ -401,7 +401,7 @@ pub fn wing_segment(
     u: &ThicknessIntegrals,
     root_quarter_chord: Vector3<f64>,
     half: Half,
-) -> Result<MassProperties, MassError> {
+) -> Result<PartMass, MassError> {
     let b = positive("section span", section.span)?;
     let cr = positive("root chord", section.root_chord)?;
     let ct = positive("tip chord", section.tip_chord)?;
@@ -432,7 +432,7 @@ pub fn wing_segment(
     let pxy = -k * (u.u0 * tl * j(2, 2) + 0.25 * u.u1 * j(1, 3));
 
     // About the root quarter chord, local axes.
-    let about_root = MassProperties::from_moments(
+    let about_root = PartMass::from_moments(
         mass,
         Vector3::new(sx / mass, sy / mass, 0.0),
         [pyy + pzz, pxx + pzz, pxx + pyy],
@@ -444,7 +444,7 @@ pub fn wing_segment(
         about_root.inertia - mass * (Matrix3::identity() * c.norm_squared() - c * c.transpose());
 
     let r = dihedral_rotation(dihedral);
-    let right = MassProperties {
+    let right = PartMass {
         mass,
         cg: root_quarter_chord_right(root_quarter_chord, half) + r * c,
         inertia: r * i_cg_local * r.transpose(),
@@ -477,7 +477,7 @@ pub fn hollow_cylinder_x(
     inner_radius: f64,
     length: f64,
     aft_end_x: f64,
-) -> Result<MassProperties, MassError> {
+) -> Result<PartMass, MassError> {
     let rho = positive("cylinder density", density)?;
     let ro = positive("outer radius", outer_radius)?;
     let ri = finite("inner radius", inner_radius)?;
@@ -499,7 +499,7 @@ pub fn hollow_cylinder_x(
     let r2 = ro * ro + ri * ri;
     let ixx = 0.5 * mass * r2;
     let iyy = mass * (0.25 * r2 + l * l / 12.0);
-    Ok(MassProperties::from_moments(
+    Ok(PartMass::from_moments(
         mass,
         Vector3::new(x0 + 0.5 * l, 0.0, 0.0),
         [ixx, iyy, iyy],
@@ -508,10 +508,7 @@ pub fn hollow_cylinder_x(
 }
 
 /// The fuselage tube: [`hollow_cylinder_x`] with the materials' tube density and diameters.
-pub fn tube_mass_properties(
-    tube: &Tube,
-    materials: &Materials,
-) -> Result<MassProperties, MassError> {
+pub fn tube_mass_properties(tube: &Tube, materials: &Materials) -> Result<PartMass, MassError> {
     hollow_cylinder_x(
         materials.tube_density,
         0.5 * materials.tube_outer_diameter,
@@ -525,7 +522,7 @@ pub fn tube_mass_properties(
 pub fn ballast_mass_properties(
     ballast: &Ballast,
     materials: &Materials,
-) -> Result<MassProperties, MassError> {
+) -> Result<PartMass, MassError> {
     hollow_cylinder_x(
         materials.ballast_density,
         0.5 * ballast.outer_diameter,
@@ -542,7 +539,7 @@ pub fn surface_segments(
     surface: &Surface,
     density: f64,
     u: &ThicknessIntegrals,
-) -> Result<Vec<MassProperties>, MassError> {
+) -> Result<Vec<PartMass>, MassError> {
     if surface.sections.is_empty() {
         return Err(MassError::NoSections {
             name: surface.name.clone(),
@@ -562,13 +559,13 @@ pub fn surface_segments(
     Ok(out)
 }
 
-/// One surface as a single part: [`MassProperties::combine`] of [`surface_segments`].
+/// One surface as a single part: [`PartMass::combine`] of [`surface_segments`].
 pub fn surface_mass_properties(
     surface: &Surface,
     density: f64,
     u: &ThicknessIntegrals,
-) -> Result<MassProperties, MassError> {
-    MassProperties::combine(&surface_segments(surface, density, u)?)
+) -> Result<PartMass, MassError> {
+    PartMass::combine(&surface_segments(surface, density, u)?)
 }
 
 /// A named part of the assembly.
@@ -577,7 +574,7 @@ pub struct Part {
     /// Surface name, "tube" or "ballast".
     pub name: String,
     /// About the part's own CG.
-    pub props: MassProperties,
+    pub props: PartMass,
 }
 
 /// Per-part and total mass properties.
@@ -586,7 +583,7 @@ pub struct AircraftMass {
     /// Each surface (in input order), then the tube, then the ballast.
     pub parts: Vec<Part>,
     /// Whole aircraft about its CG.
-    pub total: MassProperties,
+    pub total: PartMass,
 }
 
 /// Mass properties of the glider: each surface ([`surface_mass_properties`] with the foam
@@ -614,6 +611,6 @@ pub fn aircraft_mass_properties(
         name: "ballast".into(),
         props: ballast_mass_properties(ballast, materials)?,
     });
-    let total = MassProperties::combine(parts.iter().map(|p| &p.props))?;
+    let total = PartMass::combine(parts.iter().map(|p| &p.props))?;
     Ok(AircraftMass { parts, total })
 }

@@ -2,7 +2,7 @@
 //! scratch crate `liftingline` (tests/common/mod.rs, planforms.rs, symmetry.rs, ground.rs,
 //! baseline.rs), one inline module per original file. No test reads files at run time.
 
-mod common {
+mod fixtures {
     //! Shared builders and independent reference methods for the tests.
     #![allow(dead_code)]
 
@@ -204,7 +204,7 @@ mod planforms {
     //! Elliptic and rectangular wings against classical lifting-line results.
 
     use super::*;
-    use common::*;
+    use fixtures::*;
     use glidersim::aero::lifting_line::{LiftingLine, LiftingLineOptions, Reference};
     use std::f64::consts::PI;
 
@@ -296,7 +296,7 @@ mod symmetry {
     //! Symmetry, section-splitting invariance, sign conventions and input validation.
 
     use super::*;
-    use common::*;
+    use fixtures::*;
     use glidersim::aero::geometry::{Airfoil, Side};
     use glidersim::aero::lifting_line::*;
 
@@ -510,7 +510,7 @@ mod ground {
     //! Ground effect by the image system.
 
     use super::*;
-    use common::*;
+    use fixtures::*;
     use glidersim::aero::lifting_line::*;
     use std::f64::consts::PI;
 
@@ -756,7 +756,7 @@ mod baseline {
     //! Baseline glider derivatives beside MachUp 6 (/work/shared/gliders/baseline.json).
 
     use super::*;
-    use common::*;
+    use fixtures::*;
     use glidersim::aero::lifting_line::*;
 
     /// Prints the table for the report. Asserts only CL_alpha within 5% and Cm_alpha within 8% of

@@ -3,7 +3,7 @@
 //! assembly.rs, baseline.rs), one inline module per original file. No test reads files at
 //! run time.
 
-mod common {
+mod fixtures {
     //! Quadrature helpers shared by the tests (independent of the crate's closed forms).
     #![allow(dead_code)]
 
@@ -138,7 +138,7 @@ mod thickness {
     //! (observed: <= 3e-12).
 
     use super::*;
-    use common::{naca4_thickness, simpson_01};
+    use fixtures::{naca4_thickness, simpson_01};
     use glidersim::design::mass::ThicknessIntegrals;
 
     fn quad(f: impl Fn(f64) -> f64) -> f64 {
@@ -188,7 +188,7 @@ mod wing_segment {
     //! rectangular segment against design.md §2's formulas.
 
     use super::*;
-    use common::{central, naca4_thickness, quadrature_segment as quadrature, rel, simpson_01};
+    use fixtures::{central, naca4_thickness, quadrature_segment as quadrature, rel, simpson_01};
     use glidersim::aero::geometry::{Airfoil, Section};
     use glidersim::design::mass::{wing_segment, Half, MassError, PartMass, ThicknessIntegrals};
     use nalgebra::Vector3;
@@ -419,7 +419,7 @@ mod cylinder {
     //! Hollow cylinder (tube, washer) against numerical quadrature and textbook limits.
 
     use super::*;
-    use common::{gauss_legendre_01, rel};
+    use fixtures::{gauss_legendre_01, rel};
     use glidersim::design::mass::{
         ballast_mass_properties, hollow_cylinder_x, tube_mass_properties, Ballast, MassError,
         Materials, Tube,
@@ -573,7 +573,7 @@ mod assembly {
     //! quadrature of every piece, summed as raw moments (no closed form, no parallel-axis step).
 
     use super::*;
-    use common::{central, quadrature_segment};
+    use fixtures::{central, quadrature_segment};
     use glidersim::aero::geometry::{Airfoil, Section, Side, Surface};
     use glidersim::design::mass::{
         surface_mass_properties, MassError, PartMass, ThicknessIntegrals,
@@ -719,7 +719,7 @@ mod baseline {
     };
     use std::f64::consts::PI;
 
-    use common::rel;
+    use fixtures::rel;
 
     /// From /work/shared/gliders/baseline.json ("aircraft" block), values copied when this test was written.
     const JSON_WEIGHT: f64 = 1.100913202; // "weight[lbf]"

@@ -1,13 +1,13 @@
-//! Integration tests of `glidersim::design::lifting_line` (and `geometry`), ported from the
+//! Integration tests of `glidersim::aero::lifting_line` (and `geometry`), ported from the
 //! scratch crate `liftingline` (tests/common/mod.rs, planforms.rs, symmetry.rs, ground.rs,
 //! baseline.rs), one inline module per original file. No test reads files at run time.
 
-mod common {
+mod fixtures {
     //! Shared builders and independent reference methods for the tests.
     #![allow(dead_code)]
 
-    use glidersim::design::geometry::{Airfoil, AirfoilData, Section, Side, Surface};
-    use glidersim::design::lifting_line::{
+    use glidersim::aero::geometry::{Airfoil, AirfoilData, Section, Side, Surface};
+    use glidersim::aero::lifting_line::{
         FlightCondition, LiftingLine, LiftingLineOptions, Reference,
     };
 
@@ -204,8 +204,8 @@ mod planforms {
     //! Elliptic and rectangular wings against classical lifting-line results.
 
     use super::*;
-    use common::*;
-    use glidersim::design::lifting_line::{LiftingLine, LiftingLineOptions, Reference};
+    use fixtures::*;
+    use glidersim::aero::lifting_line::{LiftingLine, LiftingLineOptions, Reference};
     use std::f64::consts::PI;
 
     const N_DEFAULT: usize = 20;
@@ -296,9 +296,9 @@ mod symmetry {
     //! Symmetry, section-splitting invariance, sign conventions and input validation.
 
     use super::*;
-    use common::*;
-    use glidersim::design::geometry::{Airfoil, Side};
-    use glidersim::design::lifting_line::*;
+    use fixtures::*;
+    use glidersim::aero::geometry::{Airfoil, Side};
+    use glidersim::aero::lifting_line::*;
 
     fn baseline_condition(alpha: f64, beta: f64) -> FlightCondition {
         FlightCondition {
@@ -510,8 +510,8 @@ mod ground {
     //! Ground effect by the image system.
 
     use super::*;
-    use common::*;
-    use glidersim::design::lifting_line::*;
+    use fixtures::*;
+    use glidersim::aero::lifting_line::*;
     use std::f64::consts::PI;
 
     fn ratios(ar: f64, taper: f64, hb: f64) -> GroundEffectRatios {
@@ -756,8 +756,8 @@ mod baseline {
     //! Baseline glider derivatives beside MachUp 6 (/work/shared/gliders/baseline.json).
 
     use super::*;
-    use common::*;
-    use glidersim::design::lifting_line::*;
+    use fixtures::*;
+    use glidersim::aero::lifting_line::*;
 
     /// Prints the table for the report. Asserts only CL_alpha within 5% and Cm_alpha within 8% of
     /// MachUp 6 (design.md §5: a few percent expected), and Cl_p within 5%; lateral terms printed only.

@@ -3,11 +3,11 @@
 //! assembly.rs, baseline.rs), one inline module per original file. No test reads files at
 //! run time.
 
-mod common {
+mod fixtures {
     //! Quadrature helpers shared by the tests (independent of the crate's closed forms).
     #![allow(dead_code)]
 
-    use glidersim::design::geometry::Section;
+    use glidersim::aero::geometry::Section;
     use nalgebra::{Matrix3, Vector3};
 
     /// Gauss-Legendre nodes and weights on [0, 1] with `n` points, by Newton iteration on the
@@ -138,7 +138,7 @@ mod thickness {
     //! (observed: <= 3e-12).
 
     use super::*;
-    use common::{naca4_thickness, simpson_01};
+    use fixtures::{naca4_thickness, simpson_01};
     use glidersim::design::mass::ThicknessIntegrals;
 
     fn quad(f: impl Fn(f64) -> f64) -> f64 {
@@ -188,14 +188,12 @@ mod wing_segment {
     //! rectangular segment against design.md §2's formulas.
 
     use super::*;
-    use common::{central, naca4_thickness, quadrature_segment as quadrature, rel, simpson_01};
-    use glidersim::design::geometry::{Airfoil, Section};
-    use glidersim::design::mass::{
-        wing_segment, Half, MassError, MassProperties, ThicknessIntegrals,
-    };
+    use fixtures::{central, naca4_thickness, quadrature_segment as quadrature, rel, simpson_01};
+    use glidersim::aero::geometry::{Airfoil, Section};
+    use glidersim::design::mass::{wing_segment, Half, MassError, PartMass, ThicknessIntegrals};
     use nalgebra::Vector3;
 
-    fn six(p: &MassProperties) -> [f64; 6] {
+    fn six(p: &PartMass) -> [f64; 6] {
         [p.ixx(), p.iyy(), p.izz(), p.ixy(), p.ixz(), p.iyz()]
     }
 
@@ -421,7 +419,7 @@ mod cylinder {
     //! Hollow cylinder (tube, washer) against numerical quadrature and textbook limits.
 
     use super::*;
-    use common::{gauss_legendre_01, rel};
+    use fixtures::{gauss_legendre_01, rel};
     use glidersim::design::mass::{
         ballast_mass_properties, hollow_cylinder_x, tube_mass_properties, Ballast, MassError,
         Materials, Tube,
@@ -575,10 +573,10 @@ mod assembly {
     //! quadrature of every piece, summed as raw moments (no closed form, no parallel-axis step).
 
     use super::*;
-    use common::{central, quadrature_segment};
-    use glidersim::design::geometry::{Airfoil, Section, Side, Surface};
+    use fixtures::{central, quadrature_segment};
+    use glidersim::aero::geometry::{Airfoil, Section, Side, Surface};
     use glidersim::design::mass::{
-        surface_mass_properties, MassError, MassProperties, ThicknessIntegrals,
+        surface_mass_properties, MassError, PartMass, ThicknessIntegrals,
     };
     use nalgebra::{Matrix3, Vector3};
 
@@ -685,20 +683,19 @@ mod assembly {
     #[test]
     fn combine_matches_point_masses_and_rejects_empty() {
         // Two point masses 1 and 3 slug at x = 0 and x = 4 ft: cg at 3, Iyy = Izz = 1*9 + 3*1 = 12.
-        let a = MassProperties::from_moments(1.0, Vector3::zeros(), [0.0; 3], [0.0; 3]);
-        let b = MassProperties::from_moments(3.0, Vector3::new(4.0, 0.0, 0.0), [0.0; 3], [0.0; 3]);
-        let c = MassProperties::combine(&[a, b]).unwrap();
+        let a = PartMass::from_moments(1.0, Vector3::zeros(), [0.0; 3], [0.0; 3]);
+        let b = PartMass::from_moments(3.0, Vector3::new(4.0, 0.0, 0.0), [0.0; 3], [0.0; 3]);
+        let c = PartMass::combine(&[a, b]).unwrap();
         assert!(
             (c.cg.x - 3.0).abs() < 1e-15 && (c.iyy() - 12.0).abs() < 1e-14 && c.ixx().abs() < 1e-15
         );
         // Two masses on the x = z diagonal: Ixz = ∫ x z dm > 0 in the course convention.
-        let p = MassProperties::from_moments(1.0, Vector3::new(1.0, 0.0, 1.0), [0.0; 3], [0.0; 3]);
-        let q =
-            MassProperties::from_moments(1.0, Vector3::new(-1.0, 0.0, -1.0), [0.0; 3], [0.0; 3]);
-        let d = MassProperties::combine(&[p, q]).unwrap();
+        let p = PartMass::from_moments(1.0, Vector3::new(1.0, 0.0, 1.0), [0.0; 3], [0.0; 3]);
+        let q = PartMass::from_moments(1.0, Vector3::new(-1.0, 0.0, -1.0), [0.0; 3], [0.0; 3]);
+        let d = PartMass::combine(&[p, q]).unwrap();
         assert!((d.ixz() - 2.0).abs() < 1e-15 && (d.inertia[(0, 2)] + 2.0).abs() < 1e-15);
-        let empty: [MassProperties; 0] = [];
-        assert_eq!(MassProperties::combine(&empty), Err(MassError::NoParts));
+        let empty: [PartMass; 0] = [];
+        assert_eq!(PartMass::combine(&empty), Err(MassError::NoParts));
         let s = Surface {
             sections: vec![],
             ..two_section_surface(Side::Both)
@@ -716,13 +713,13 @@ mod baseline {
     //! does not read /work/shared).
 
     use super::*;
-    use glidersim::design::geometry::{Airfoil, Section, Side, Surface};
+    use glidersim::aero::geometry::{Airfoil, Section, Side, Surface};
     use glidersim::design::mass::{
         aircraft_mass_properties, AircraftMass, Ballast, Materials, Tube, G_STANDARD,
     };
     use std::f64::consts::PI;
 
-    use common::rel;
+    use fixtures::rel;
 
     /// From /work/shared/gliders/baseline.json ("aircraft" block), values copied when this test was written.
     const JSON_WEIGHT: f64 = 1.100913202; // "weight[lbf]"

@@ -315,21 +315,8 @@ fn a_failed_rename_undoes_the_renames_already_done() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// Start a long logging flight, wait until its temporary holds data, send `signal`. The logs
-/// are assembled in memory and written at the end, so the write itself is short: when the run
-/// finishes before the signal lands (exit 0, the file written whole), it is tried again, up to
-/// five times. A signal that is not acted on gives exit 0 every time and fails.
+/// Start a long logging flight, wait until its temporary holds data, send `signal`.
 fn interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>) {
-    for attempt in 1..=5 {
-        if try_interrupt_a_write(&format!("{tag}-{attempt}"), signal, code, previous) {
-            return;
-        }
-    }
-    panic!("{signal}: the write finished before the signal in 5 attempts");
-}
-
-/// One attempt of [`interrupt_a_write`]: false when the run ended normally first.
-fn try_interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[u8]>) -> bool {
     let dir = common::temp_dir(tag);
     glider_in(&dir);
     let path = dir.join("big.mcap");
@@ -338,7 +325,21 @@ fn try_interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[
     }
     // A 6 ft-lbf flight lasts about 83 s: at 1 kHz the MCAP and the rerun log take seconds
     // to write.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_glidersim"))
+    let mut command = Command::new(env!("CARGO_BIN_EXE_glidersim"));
+    // The child starts with the default dispositions: glidersim keeps a signal that was ignored
+    // when it started (`nohup`, a background job of a script ignores HUP, INT and QUIT), and
+    // this test may itself run under one.
+    // SAFETY: only async-signal-safe calls between fork and exec.
+    unsafe {
+        use std::os::unix::process::CommandExt;
+        command.pre_exec(|| {
+            for s in [libc::SIGHUP, libc::SIGINT, libc::SIGQUIT, libc::SIGTERM] {
+                libc::signal(s, libc::SIG_DFL);
+            }
+            Ok(())
+        });
+    }
+    let mut child = command
         .current_dir(&dir)
         .args(["fly", "g.json", "--energy", "6", "--log-rate", "1000"])
         .args(["--mcap", "big.mcap", "--rrd", "big.rrd"])
@@ -370,10 +371,6 @@ fn try_interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[
     // SAFETY: kill(2) on our own child's pid.
     assert_eq!(unsafe { libc::kill(pid as libc::pid_t, number) }, 0);
     let status = child.wait().unwrap();
-    if status.success() {
-        std::fs::remove_dir_all(&dir).ok();
-        return false;
-    }
     assert_eq!(status.code(), Some(code), "{status:?}");
     assert!(!tmp.exists(), "{} left behind", tmp.display());
     match previous {
@@ -382,7 +379,6 @@ fn try_interrupt_a_write(tag: &str, signal: &str, code: i32, previous: Option<&[
     }
     assert_eq!(names(&dir).len(), 1 + usize::from(previous.is_some()));
     std::fs::remove_dir_all(&dir).ok();
-    true
 }
 
 #[test]

@@ -126,13 +126,6 @@ impl InputFile {
             _ => {}
         }
     }
-
-    /// A glider the command layer read from the copy, named by its own label again.
-    pub fn relabel_glider(&self, g: &mut Glider) {
-        if let Some(label) = &self.label {
-            g.file = label.clone();
-        }
-    }
 }
 
 /// A file's size and modification time.

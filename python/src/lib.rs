@@ -854,9 +854,10 @@ fn fly(
             "cannot go with initial_from_file=True (a free flight from the file's initial state)",
         ));
     }
-    let input = input_file(py, glider)?;
+    // The glider in memory, named by its own file label: no file is written or read per call.
+    let held = glider_arg(py, glider)?.get().glider.clone();
     let request = app::FlyRequest {
-        files: vec![input.path.clone()],
+        files: vec![held.file.clone()],
         energies: energy.into_iter().collect(),
         integrator: commands::choice(
             py,
@@ -887,9 +888,8 @@ fn fly(
         log_rate,
         ..Default::default()
     };
-    let outcome = detached(py, || app::fly(&request).map_err(|e| input.relabel_err(e)))?;
-    let mut glider = outcome.gliders.into_iter().next().expect("one file");
-    input.relabel_glider(&mut glider);
+    let outcome = detached(py, || app::fly_loaded(&request, vec![(*held).clone()]))?;
+    let glider = outcome.gliders.into_iter().next().expect("one file");
     let run = outcome.runs.into_iter().next().expect("one flight");
     Flight::new(Arc::new(glider), run.flight, run.summary)
 }

@@ -377,6 +377,25 @@ pub fn fly(req: &FlyRequest) -> Result<FlyOutcome> {
         .iter()
         .map(|f| crate::design::load_any(f))
         .collect::<Result<Vec<_>>>()?;
+    fly_gliders(req, gliders)
+}
+
+/// [`fly`] on gliders already in memory (a face that holds them, as the Python package does):
+/// `gliders[k]` stands for `req.files[k]`, which names it in labels and is checked against the
+/// outputs; no file is read.
+pub fn fly_loaded(req: &FlyRequest, gliders: Vec<Glider>) -> Result<FlyOutcome> {
+    req.validate()?;
+    if gliders.len() != req.files.len() {
+        return Err(Error::Invalid(format!(
+            "fly: {} gliders for {} files",
+            gliders.len(),
+            req.files.len()
+        )));
+    }
+    fly_gliders(req, gliders)
+}
+
+fn fly_gliders(req: &FlyRequest, gliders: Vec<Glider>) -> Result<FlyOutcome> {
     let planned = req.plan(&gliders)?;
     let plan = output_plan(req, &planned);
     plan.check(req)?;

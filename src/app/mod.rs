@@ -44,7 +44,7 @@ pub mod validate;
 pub use crate::error::OutputRole;
 pub use crosscheck::{crosscheck, CrosscheckOutcome, CrosscheckRequest};
 pub use design::{design, DesignOutcome, DesignRequest};
-pub use fly::{fly, FlownRun, FlyOutcome, FlyRequest, Integrator};
+pub use fly::{fly, fly_loaded, FlownRun, FlyOutcome, FlyRequest, Integrator};
 pub use inputs::{load_all, warnings};
 pub use modes::{modes, ModesOutcome, ModesRequest};
 pub use montecarlo::{montecarlo, MontecarloOutcome, MontecarloRequest};

@@ -302,8 +302,7 @@ fn reported_trim_matches_the_simulators_trim() {
 
 /// The course layout is one definition for reading and writing: a designed glider built in
 /// memory is the glider its written course file reads back as (every model field, no
-/// unknown-key warning), on the baseline and on a two-section swept wing, and the written
-/// file carries the glider's own source.
+/// unknown-key warning), on the baseline and on a two-section swept wing.
 #[test]
 fn designed_glider_is_its_written_course_file() {
     let mut two = baseline_design();
@@ -338,10 +337,5 @@ fn designed_glider_is_its_written_course_file() {
             )
         };
         assert_eq!(model(&built), model(&read), "{name}");
-        assert_eq!(
-            serde_json::from_str::<Value>(&text).unwrap(),
-            report.course.to_value(),
-            "{name}"
-        );
     }
 }

@@ -840,7 +840,8 @@ fn fly(
     log_rate: f64,
 ) -> PyResult<Flight> {
     let _running = errors::Running::function("fly");
-    // The CLI's argument parser refuses these together; FlyRequest ignores them instead.
+    // The command layer refuses these together too; checked here first so that the error
+    // names the keyword (a gust seed has no parameter of its own in the library's errors).
     if initial_from_file && (energy.is_some() || gust_seed.is_some()) {
         return Err(param_error(
             py,

@@ -55,6 +55,7 @@ from .errors import (
     InputError,
     InputWarning,
     NoFeasibleDesign,
+    SearchInterrupted,
     ParameterError,
     WriteError,
 )
@@ -84,6 +85,7 @@ __all__ = [
     "Sweep",
     "WriteError",
     "NoFeasibleDesign",
+    "SearchInterrupted",
     "defaults",
     "crosscheck",
     "design",

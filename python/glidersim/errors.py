@@ -20,6 +20,7 @@ __all__ = [
     "FlightError",
     "WriteError",
     "NoFeasibleDesign",
+    "SearchInterrupted",
     "InputWarning",
 ]
 
@@ -145,6 +146,25 @@ class NoFeasibleDesign(Error):
         super().__init__(message)
         self.evaluations = evaluations
         self.blocked = list(blocked)
+
+
+class SearchInterrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`glidersim.optimize`: the search stopped after its current
+    generation. A KeyboardInterrupt, so a script stops as on any Ctrl-C; a notebook can keep
+    the best design so far::
+
+        try:
+            r = glidersim.optimize(design)
+        except glidersim.SearchInterrupted as e:
+            r = e.result  # r.stopped_early == "cancelled"
+
+    Attributes:
+        result: the OptimizeResult of the best design so far.
+    """
+
+    def __init__(self, message: str, *, result=None) -> None:
+        super().__init__(message)
+        self.result = result
 
 
 class InputWarning(UserWarning):

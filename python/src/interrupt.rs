@@ -7,8 +7,10 @@
 //! stop, it sets a flag that the library's per-evaluation `tick` reads: the next tick on
 //! every worker unwinds (`resume_unwind`, which skips the panic hook, so nothing is printed),
 //! the library's parallel loop passes the unwind up to the work thread, and it ends. The
-//! command layer has no cancellation of its own (`app::montecarlo` and `app::optimize` take
-//! only a progress callback); this is the one place that relies on unwinding.
+//! Monte Carlo has no cancellation token in the command layer, so it stops by unwinding. A
+//! search given its [`Control`] token stops softly instead on the first Ctrl-C: the token is
+//! set, the search ends after its current generation and reports the best design so far
+//! (the caller sees `control.is_stopped()`); a second Ctrl-C while it reports unwinds.
 //! rayon still runs every job of a parallel loop already split off (each unwinds at its first
 //! tick, after its first item): the optimizer's loop is one generation, so it stops within one
 //! generation; the Monte Carlo's is the whole run, so it stops little earlier than it ends.
@@ -17,6 +19,7 @@ use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
+use glidersim::tools::Control;
 use pyo3::prelude::*;
 
 use crate::errors::to_py_err;
@@ -29,11 +32,13 @@ const POLL: Duration = Duration::from_millis(100);
 
 /// Run `work(tick)` (a command of `glidersim::app`, which runs on its own thread pool) on a
 /// thread of its own, calling `progress(done, total)` about every [`POLL`] and at the end,
-/// and stopping on Ctrl-C or an exception of `progress` (which is raised).
+/// and stopping on Ctrl-C or an exception of `progress` (which is raised). With a `control`
+/// token (the search's), the first Ctrl-C sets it and the work's result is returned.
 pub fn run<T, F>(
     py: Python<'_>,
     progress: Option<&Bound<'_, PyAny>>,
     total: u64,
+    control: Option<&Control>,
     work: F,
 ) -> PyResult<T>
 where
@@ -78,6 +83,11 @@ where
                 Ok(())
             };
             if let Err(e) = check() {
+                let ctrl_c = e.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py);
+                if let Some(c) = control.filter(|c| ctrl_c && !c.is_stopped()) {
+                    c.stop();
+                    continue;
+                }
                 stop.store(true, Ordering::Relaxed);
                 failure = Some(e);
                 break;

@@ -1160,7 +1160,7 @@ fn montecarlo(
     };
     // Refused before any flight, on the calling thread.
     request.validate().map_err(|e| to_py_err(py, e))?;
-    let outcome = interrupt::run(py, progress.as_ref(), runs as u64, |tick| {
+    let outcome = interrupt::run(py, progress.as_ref(), runs as u64, None, |tick| {
         app::montecarlo(&request, &|_| tick()).map_err(|e| input.relabel_err(e))
     })?;
     let mc = only(py, &input, outcome.results)?;
@@ -1256,10 +1256,11 @@ fn design(
 /// launch energy, under every rule and the stability constraints, as
 /// `glidersim optimize FILE --json` (same defaults: population 60, generations 70).
 ///
-/// Runs on the Rust threads with the GIL released. Ctrl-C stops the search within its current
-/// generation (the candidates already handed to the threads) and raises KeyboardInterrupt (no
-/// partial result here, unlike the CLI's first Ctrl-C, which uses the library's stop token and
-/// reports the best so far); so does an exception raised by `progress`, which then propagates.
+/// Runs on the Rust threads with the GIL released. The first Ctrl-C stops the search after its
+/// current generation, as the CLI's does, and raises SearchInterrupted (a KeyboardInterrupt)
+/// whose ``result`` is the best design so far (``stopped_early`` "cancelled"); a second
+/// Ctrl-C while it is being reported stops at once (a plain KeyboardInterrupt), as does an
+/// exception raised by `progress`, which then propagates.
 /// `time_limit` returns the best so far, marked ``stopped_early``. Raises NoFeasibleDesign when no candidate meets every
 /// constraint.
 ///
@@ -1365,19 +1366,44 @@ fn optimize(
     };
     request.validate().map_err(|e| to_py_err(py, e))?;
     let total = request.candidates() as u64;
-    let outcome = interrupt::run(py, progress.as_ref(), total, |tick| {
+    let control = request.options.de.control.clone();
+    let outcome = interrupt::run(py, progress.as_ref(), total, Some(&control), |tick| {
         app::optimize(&request, tick).map_err(|e| input.relabel_err(e))
-    })?;
+    });
+    let outcome = match outcome {
+        // Ctrl-C before a single candidate was scored: nothing to report.
+        Err(_) if control.is_stopped() => {
+            return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(
+                "optimize: stopped by Ctrl-C before any candidate was evaluated",
+            ))
+        }
+        other => other?,
+    };
     let r = &outcome.report;
     let data = result_value(&input, r)?;
     let label = format!("<optimum of {label}>");
     let design_ = glider_from_json(py, &r.design_json, &label)?;
     let glider_ = glider_from_json(py, &r.course_json, &label)?;
-    Ok(OptimizeResult {
+    let result = OptimizeResult {
         data,
         design_,
         glider_,
-    })
+    };
+    if !control.is_stopped() {
+        return Ok(result);
+    }
+    // The first Ctrl-C stopped the search softly: KeyboardInterrupt as Python expects, with
+    // the best design so far on it (the CLI writes that one as the optimum).
+    let message = format!(
+        "optimize: stopped by Ctrl-C after {} candidates; the best design so far is this exception's .result",
+        r.evaluations
+    );
+    let cls = py
+        .import("glidersim.errors")?
+        .getattr("SearchInterrupted")?;
+    let kwargs = pyo3::types::PyDict::new(py);
+    kwargs.set_item("result", Py::new(py, result)?)?;
+    Err(PyErr::from_value(cls.call((message,), Some(&kwargs))?))
 }
 
 /// The course report (handout IV.B, items 2-13) of a baseline and a new glider, as

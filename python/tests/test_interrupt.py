@@ -1,5 +1,5 @@
-"""Long runs: the progress callback, Ctrl-C (KeyboardInterrupt within about a second, the
-Rust threads stopped), and the GIL released while they work."""
+"""Long runs: the progress callback, Ctrl-C (KeyboardInterrupt within seconds, the Rust
+threads stopped; a search's best so far on it), and the GIL released while they work."""
 
 from __future__ import annotations
 
@@ -32,15 +32,27 @@ def test_progress_is_called_with_counts():
     assert r.evaluations >= 6 * 3
 
 
-def test_ctrl_c_during_optimize_raises_keyboard_interrupt_quickly():
+def test_ctrl_c_during_optimize_returns_the_best_so_far_on_keyboard_interrupt():
     timer = threading.Timer(1.0, _thread.interrupt_main)
     timer.start()
     start = time.monotonic()
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(glidersim.SearchInterrupted) as caught:
         glidersim.optimize(BASELINE_DESIGN, **LONG)
     elapsed = time.monotonic() - start
     timer.join()
-    assert elapsed < 1.0 + 3.0, f"stopped {elapsed - 1.0:.2f} s after Ctrl-C"
+    # A KeyboardInterrupt, so a script stops as on any Ctrl-C.
+    assert isinstance(caught.value, KeyboardInterrupt)
+    r = caught.value.result
+    assert r.stopped_early == "cancelled"
+    # Stopped after its current generation, far short of the 40 x 81 budget.
+    assert 40 <= r.evaluations < 40 * 81 / 4
+    # The best so far is a design of its own: it passes the rules, and its course file flies
+    # the range the search reports (the same check as a finished search's).
+    assert all(rule["passed"] for rule in r.optimum["rules"])
+    energy = r.design.launch_energy
+    assert glidersim.fly(r.glider, energy=energy).range_ft == pytest.approx(
+        r.optimum["at_launch_energy"]["range_ft"], rel=1e-6)
+    assert elapsed < 1.0 + 5.0, f"stopped {elapsed - 1.0:.2f} s after Ctrl-C"
     # The workers are gone and nothing is left half done: the next call works as ever.
     assert glidersim.fly(BASELINE, energy=8.0).range_ft > 0
 

@@ -121,3 +121,51 @@ fn sweep_baseline(b: divan::Bencher) {
                 .range_ft
         });
 }
+
+/// Gust flights per sample of the long-glide pair below.
+const LONG_RUNS: usize = 16;
+
+/// The Monte Carlo of a long glide (`optimized.json`, 232 s calm at its 2.7 ft-lbf, 2 threads),
+/// as the optimizer's gust objective flies it: fields first drawn to 1.25 times the calm
+/// flight's time.
+#[divan::bench(sample_count = 5)]
+fn long_glide_montecarlo(b: divan::Bencher) {
+    let g = scenario("optimized.json");
+    let e = g.launch_energy.unwrap();
+    let opts = mc_opts();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    b.counter(divan::counter::ItemsCount::new(LONG_RUNS))
+        .bench(|| pool.install(|| montecarlo(&g, e, LONG_RUNS, 1, &opts, &|| {}).unwrap()));
+}
+
+/// Baseline of the ratio: the same 16 flights replayed one by one from their seeds (fields
+/// first drawn to 128 s and every flight flown again with a longer one: what the Monte Carlo
+/// did before its first horizon followed the calm flight), 2 threads.
+#[divan::bench(sample_count = 5)]
+fn long_glide_replays(b: divan::Bencher) {
+    use rayon::prelude::*;
+    let g = scenario("optimized.json");
+    let e = g.launch_energy.unwrap();
+    let opts = mc_opts();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    b.counter(divan::counter::ItemsCount::new(LONG_RUNS))
+        .bench(|| {
+            pool.install(|| {
+                (0..LONG_RUNS)
+                    .into_par_iter()
+                    .map(|i| {
+                        gust_flight(&g, e, run_seed(1, i), &opts)
+                            .unwrap()
+                            .1
+                            .range_ft
+                    })
+                    .sum::<f64>()
+            })
+        });
+}

@@ -114,3 +114,110 @@ fn with_zero_gust_magnitude_the_gusty_flight_is_the_calm_flight() {
     );
     assert!((gusty.flight_time_s - calm.flight_time_s).abs() < 1e-9 * calm.flight_time_s);
 }
+
+#[test]
+fn montecarlo_runs_are_the_replays_of_their_seeds_whatever_the_first_horizon() {
+    // The Monte Carlo draws its fields first to 1.25 times the calm flight's time (290 s here)
+    // instead of 128 s; each replay below starts at 128 s and flies again with a longer field.
+    // The outcomes must not depend on it: same flights to the last bit.
+    let g = optimized();
+    let e = energy(&g);
+    let opts = mc_opts();
+    let mc = montecarlo(&g, e, 4, 9, &opts, &|| {}).unwrap();
+    for run in &mc.runs {
+        let (_, replay) = gust_flight(&g, e, run.seed, &opts).unwrap();
+        assert!(replay.flight_time_s > GUST_HORIZON);
+        assert_eq!(run.range_ft, replay.range_ft, "run {}", run.index);
+        assert_eq!(run.flight_time_s, replay.flight_time_s, "run {}", run.index);
+    }
+}
+
+/// The optimizer's problem on the shipped optimum (a 232 s calm glide), one objective.
+fn assess(objective: glidersim::tools::Objective) -> glidersim::tools::Assessment {
+    use glidersim::tools::{GliderProblem, OptimizeOptions};
+    let d = glidersim::design::load_design(&common::repo().join("scenarios/optimized-design.json"))
+        .unwrap();
+    let p = GliderProblem::new(
+        d.clone(),
+        OptimizeOptions {
+            objective,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let a = p.assess_design(&d, p.options.elements);
+    assert_eq!(a.violation, 0.0, "{:?} {:?}", a.error, a.constraints);
+    a
+}
+
+/// The search's flights: Dop853 at the optimizer's rtol = atol.
+fn search_opts() -> FlightOptions {
+    let rtol = glidersim::tools::OptimizeOptions::default().rtol;
+    FlightOptions {
+        method: glidersim::sim::Method::Dop853 { rtol, atol: rtol },
+        ..Default::default()
+    }
+}
+
+#[test]
+fn the_gust_objective_on_a_long_glide_is_the_percentile_of_its_replayed_flights() {
+    use glidersim::tools::{percentile, Objective};
+    let (runs, p, seed) = (8, 25.0, 3);
+    let a = assess(Objective::Gusts {
+        runs,
+        percentile: p,
+        seed,
+    });
+    let g = a.glider.as_ref().unwrap();
+    let e = a.energy.unwrap().energy_ft_lbf;
+    // Each flight flown alone from its seed (first horizon 128 s, flown again to land).
+    let mut ranges: Vec<f64> = (0..runs)
+        .map(|i| {
+            let (_, s) = gust_flight(g, e, run_seed(seed, i), &search_opts()).unwrap();
+            assert!(s.flight_time_s > GUST_HORIZON || s.stalled);
+            s.range_ft
+        })
+        .collect();
+    ranges.sort_by(f64::total_cmp);
+    assert_eq!(a.objective, percentile(&ranges, p));
+}
+
+#[test]
+fn the_backoff_objective_on_a_long_glide_is_the_best_range_a_dense_grid_finds_below_its_cliff() {
+    use glidersim::tools::{sweep, Objective};
+    let backoff = 0.5;
+    let a = assess(Objective::Backoff {
+        backoff_ft_lbf: backoff,
+    });
+    let g = a.glider.as_ref().unwrap();
+    let choice = a.energy.unwrap();
+    // The cliff by the sweep (a 0.05 ft-lbf grid refined to 1e-4), independent of the
+    // objective's step-down and bisection.
+    let opts = search_opts();
+    let s = sweep(g, (0.5, 20.0, 0.05), 1e-4, &opts).unwrap();
+    let cliff = s.cliff.expect("the optimum has a cliff").last_clean_ft_lbf;
+    let top = cliff - backoff;
+    assert!(
+        choice.energy_ft_lbf <= top + 0.05,
+        "{choice:?} against {top}"
+    );
+    // The longest clean flight on a 0.01 ft-lbf grid over the objective's interval [top/2,
+    // top], lowest searched energy 1 ft-lbf; the golden section stops at 0.25 ft-lbf, so the
+    // objective may fall short by the range's slope over that (about 10 ft per ft-lbf here).
+    let lo = (0.5 * top).max(glidersim::tools::MIN_SEARCH_ENERGY);
+    let best = (0..=((top - lo) / 0.01) as usize)
+        .map(|k| {
+            glidersim::competition_flight(g, lo + 0.01 * k as f64, &opts)
+                .unwrap()
+                .1
+        })
+        .filter(|f| !f.stalled)
+        .map(|f| f.range_ft)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        a.objective <= best + 1e-6 * best && a.objective >= best - 0.005 * best,
+        "objective {} against the grid's {best}",
+        a.objective
+    );
+    assert!(!choice.stalled);
+}

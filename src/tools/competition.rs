@@ -1087,13 +1087,22 @@ pub fn gust_flight(
     gust_seed: u64,
     opts: &FlightOptions,
 ) -> Result<(Flight, FlightSummary)> {
-    let f = gusty(glider, energy, gust_seed, opts)?;
+    let f = gusty(glider, energy, gust_seed, GUST_HORIZON, opts)?;
     let s = f.summary(glider, Some(energy.into()));
     Ok((f, s))
 }
 
-/// The flight of [`gust_flight`] without its summary.
-fn gusty(glider: &Glider, energy: f64, gust_seed: u64, opts: &FlightOptions) -> Result<Flight> {
+/// The flight of [`gust_flight`] without its summary, its field first drawn to
+/// `first_horizon` [s]. The flight does not depend on it: a field drawn further has the same
+/// events up to the old horizon, and a flight still airborne at the horizon is flown again
+/// with a field four times as long, so every event that starts before it lands is there.
+fn gusty(
+    glider: &Glider,
+    energy: f64,
+    gust_seed: u64,
+    first_horizon: f64,
+    opts: &FlightOptions,
+) -> Result<Flight> {
     check_energy(energy)
         .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
     // Scored flights run to touchdown under the safety cap, not the file's total time.
@@ -1102,7 +1111,7 @@ fn gusty(glider: &Glider, energy: f64, gust_seed: u64, opts: &FlightOptions) -> 
     let limit = time_limit(glider, &opts);
     let mut field = GustField::generate(
         glider.aero.gust_magnitude,
-        GUST_HORIZON.min(limit),
+        first_horizon.min(limit),
         gust_seed,
     );
     loop {
@@ -1121,6 +1130,17 @@ fn gusty(glider: &Glider, energy: f64, gust_seed: u64, opts: &FlightOptions) -> 
             other => return other,
         }
     }
+}
+
+/// The first horizon of a Monte Carlo's gust fields [s]: 1.25 times the calm flight's time,
+/// at least [`GUST_HORIZON`]. A glider that glides for minutes (the optimizer's, 290 s) would
+/// otherwise fly most runs twice, to 128 s and again from the launch; the runs' outcomes do
+/// not depend on it (see [`gusty`]), only the cost: one calm flight more.
+fn first_gust_horizon(glider: &Glider, energy: f64, opts: &FlightOptions) -> f64 {
+    competition_flight(glider, energy, opts)
+        .map(|(_, s)| 1.25 * s.flight_time_s)
+        .unwrap_or(GUST_HORIZON)
+        .max(GUST_HORIZON)
 }
 
 /// Whether a flight ended at its time limit, directly or as the source of a
@@ -1184,11 +1204,12 @@ pub fn montecarlo_with(
     check_energy(energy)
         .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
     opts.validate()?;
+    let horizon = first_gust_horizon(glider, energy, opts);
     let outcomes: Vec<std::result::Result<Run, RunFailure>> = (0..runs)
         .into_par_iter()
         .map(|i| {
             let s = run_seed(seed, i);
-            let out = gusty(glider, energy, s, opts)
+            let out = gusty(glider, energy, s, horizon, opts)
                 .map(|f| run_of(glider, i, s, &f, spiral_bank_limit_deg))
                 .map_err(|e| RunFailure {
                     index: i,

@@ -240,3 +240,124 @@ fn rate_pairs_match_exact_solves() {
     }
     println!("worst relative change of a rate derivative: {worst:e}");
 }
+
+/// `LiftingLine::solve_direction_pairs` (the influence matrix at alpha +- h and beta +- h to
+/// first order in the angle, iterated from the base solution) against exact solves at each
+/// perturbed angle (a new matrix each), at `derive`'s design state (alpha = beta = 0, no rates)
+/// and step (0.5 deg; environment `STEP_DEG` to change it): CL_alpha, Cm_alpha, CS_beta,
+/// Cl_beta, Cn_beta and the alpha_hat terms, relative difference (floor 1e-3) asserted below
+/// 1e-6. The alpha_hat terms are `K (slope_alone - slope_in)` with the horizontal tail's lift
+/// slope in the aircraft and alone (`derive_with`; here both over the main wing's qS), so their
+/// relative change is that of the difference of the slopes; each slope comes from a direction
+/// pair (the tail alone from its own lifting line). Cases: the baseline, the two-section swept
+/// wing with dihedral (tail in the wing's wake plane) and the flat wing with a tall fin.
+///
+/// FAILS (ignored; hence `derive` keeps exact solves for the angle pairs): worst relative
+/// difference at 0.5 deg CL_alpha 3.3e-5, Cm_alpha 1.4e-4, CS_beta 6.6e-3, Cl_beta 8.2e-4,
+/// Cn_beta 1.4e-2 (two-section swept wing), alpha_hat 1.3e-3; at 0.25 deg 1.1e-5, 4.8e-5,
+/// 2.4e-3, 1.5e-4, 5.0e-3, 4.2e-4; at 0.01 deg 1.7e-8, 7.3e-8, 4.5e-6, 2.8e-7, 9.3e-6,
+/// 6.4e-7. The difference falls as h^2 (the expansion's derivative is right), but its
+/// coefficient is large: the perturbed solutions see the O(h^2) matrix error with a response
+/// that itself changes with h, so the odd part of the error is O(h^3) and the central
+/// difference changes by O(h^2) of the legs' share (large where a fin or tail sits in
+/// trailing legs that sweep across it in sideslip).
+#[test]
+#[ignore]
+fn direction_pairs_match_exact_solves() {
+    let step_deg: f64 = std::env::var("STEP_DEG").map_or(0.5, |x| x.parse().unwrap());
+    let step = step_deg.to_radians();
+    type Pick = fn(&Coefficients) -> f64;
+    let alpha_terms: [(&str, Pick); 2] = [("CL_alpha", |k| k.lift), ("Cm_alpha", |k| k.pitch)];
+    let beta_terms: [(&str, Pick); 3] = [
+        ("CS_beta", |k| k.side),
+        ("Cl_beta", |k| k.roll),
+        ("Cn_beta", |k| k.yaw),
+    ];
+    let mut worst: Vec<(String, f64)> = Vec::new();
+    let mut record = |name: &str, got: f64, want: f64, case: &str| {
+        let rel = (got - want).abs() / want.abs().max(1e-3);
+        println!("{case:20} {name:14} {got:16.10} {want:16.10} {rel:9.2e}");
+        match worst.iter_mut().find(|w| w.0 == name) {
+            Some(w) => w.1 = w.1.max(rel),
+            None => worst.push((name.to_string(), rel)),
+        }
+        rel
+    };
+    let mut failures = Vec::new();
+    for case in ["baseline", "two-section-swept", "flat-tall-fin"] {
+        let d = design(case);
+        let mass = mass_properties(&d).unwrap();
+        let reference = Reference::from_main_wing(&d.surfaces).unwrap();
+        let v = design_airspeed(&d).unwrap();
+        let cg = mass.total.cg;
+        let cond = FlightCondition {
+            airspeed: v,
+            alpha: 0.0,
+            beta: 0.0,
+            rates: [0.0; 3],
+            density: d.density,
+            reference_point: [cg.x, cg.y, cg.z],
+            reference,
+            ground: None,
+        };
+        let at = |alpha: f64, beta: f64| FlightCondition {
+            alpha,
+            beta,
+            ..cond
+        };
+        let mut ll = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+        let (_, [[ap, am], [bp, bm]]) = ll.solve_direction_pairs(&cond, [step; 2]).unwrap();
+        let exact_ap = ll.solve(&at(step, 0.0)).unwrap();
+        let exact_am = ll.solve(&at(-step, 0.0)).unwrap();
+        let exact_bp = ll.solve(&at(0.0, step)).unwrap().coefficients;
+        let exact_bm = ll.solve(&at(0.0, -step)).unwrap().coefficients;
+        let central = |p: f64, m: f64| (p - m) / (2.0 * step);
+        for (name, f) in alpha_terms {
+            let got = central(f(&ap.coefficients), f(&am.coefficients));
+            let want = central(f(&exact_ap.coefficients), f(&exact_am.coefficients));
+            if record(name, got, want, case) >= 1e-6 {
+                failures.push(format!("{case} {name}: {got} vs {want}"));
+            }
+        }
+        for (name, f) in beta_terms {
+            let got = central(f(&bp.coefficients), f(&bm.coefficients));
+            let want = central(f(&exact_bp), f(&exact_bm));
+            if record(name, got, want, case) >= 1e-6 {
+                failures.push(format!("{case} {name}: {got} vs {want}"));
+            }
+        }
+        // The alpha_hat terms: the horizontal tail's lift slope in the aircraft and alone.
+        let tails: Vec<usize> = (0..d.surfaces.len())
+            .filter(|&i| {
+                !d.surfaces[i].is_main && d.surfaces[i].side == glidersim::design::Side::Both
+            })
+            .collect();
+        assert!(!tails.is_empty(), "{case}: no horizontal tail");
+        for t in tails {
+            let lift = |s: &glidersim::aero::lifting_line::Solution, index: usize, alpha: f64| {
+                let f = s.surfaces[index].force;
+                (f[0] * alpha.sin() - f[2] * alpha.cos())
+                    / (0.5 * d.density * v * v * reference.area)
+            };
+            let slope = |p: &glidersim::aero::lifting_line::Solution, m, index| {
+                central(lift(p, index, step), lift(m, index, -step))
+            };
+            let tail = std::slice::from_ref(&d.surfaces[t]);
+            let mut alone = LiftingLine::new(tail, LiftingLineOptions::default()).unwrap();
+            let (_, [[tp, tm], _]) = alone.solve_direction_pairs(&cond, [step; 2]).unwrap();
+            let (exact_tp, exact_tm) = (
+                alone.solve(&at(step, 0.0)).unwrap(),
+                alone.solve(&at(-step, 0.0)).unwrap(),
+            );
+            let got = slope(&tp, &tm, 0) - slope(&ap, &am, t);
+            let want = slope(&exact_tp, &exact_tm, 0) - slope(&exact_ap, &exact_am, t);
+            if record("alpha_hat", got, want, case) >= 1e-6 {
+                failures.push(format!("{case} alpha_hat: {got} vs {want}"));
+            }
+        }
+    }
+    for (name, rel) in &worst {
+        println!("worst {name:14} {rel:9.2e}");
+    }
+    assert!(failures.is_empty(), "{failures:?}");
+}

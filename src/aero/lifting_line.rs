@@ -379,6 +379,8 @@ pub struct LiftingLine {
     wc: [DVector<f64>; 3],
     /// `dV/d(omega_k / V)` ([`LiftingLine::solve_rate_pairs`]), `[axis][component]`.
     drate: Vec<[DMatrix<f64>; 3]>,
+    /// `dV/d(alpha)`, `dV/d(beta)` ([`LiftingLine::solve_direction_pairs`]).
+    ddir: Vec<[DMatrix<f64>; 3]>,
     gamma: DVector<f64>,
     rhs: DVector<f64>,
     jac: DMatrix<f64>,
@@ -469,15 +471,15 @@ fn check_condition(c: &FlightCondition) -> Result<(V3, V3, V3), LiftingLineError
 /// `dv = (du x r) f + (u x r) (du.r / (4 pi r (h^2 + delta^2)) - f 2 (u x r).(du x r) / (h^2 +
 /// delta^2))`, `f = (r + u.r) / (4 pi r (h^2 + delta^2))` (zero where the kernel is).
 #[inline]
-fn leg_velocity_derivative(r: V3, u: V3, delta2: f64, du: &[V3; 3]) -> [V3; 3] {
+fn leg_velocity_derivative<const N: usize>(r: V3, u: V3, delta2: f64, du: &[V3; N]) -> [V3; N] {
     let rn = r.norm();
     if rn < 1e-14 {
-        return [V3::zeros(); 3];
+        return [V3::zeros(); N];
     }
     let c = u.cross(&r);
     let h2 = c.norm_squared();
     if delta2 == 0.0 && h2 <= 1e-20 * rn * rn {
-        return [V3::zeros(); 3];
+        return [V3::zeros(); N];
     }
     let a = u.dot(&r);
     let rpa = if a >= 0.0 { rn + a } else { h2 / (rn - a) };
@@ -652,6 +654,7 @@ impl LiftingLine {
             w: vec![V3::zeros(); ne],
             wc: [DVector::zeros(ne), DVector::zeros(ne), DVector::zeros(ne)],
             drate: Vec::new(),
+            ddir: Vec::new(),
             gamma: DVector::zeros(ne),
             rhs: DVector::zeros(ne),
             jac: DMatrix::zeros(ne, ne),
@@ -874,17 +877,7 @@ impl LiftingLine {
             let which = match &dv {
                 Some(dv) => {
                     // dV was taken with respect to omega / V (the leg direction's variable).
-                    let h = sign * steps[k] / speed;
-                    for c in 0..3 {
-                        let (dst, v0, d) = (
-                            self.scratch[c].as_mut_slice(),
-                            self.cache[idx].v[c].as_slice(),
-                            dv[k][c].as_slice(),
-                        );
-                        for ((x, a), b) in dst.iter_mut().zip(v0).zip(d) {
-                            *x = a + h * b;
-                        }
-                    }
+                    self.expand_into_scratch(idx, &dv[k], sign * steps[k] / speed);
                     Influence::Scratch
                 }
                 None => Influence::Cached(idx),
@@ -901,11 +894,96 @@ impl LiftingLine {
         Ok((base, [p, q, r]))
     }
 
+    /// The solution at `cond` and at `cond` with the angle of attack changed by `+steps[0]` and
+    /// `-steps[0]` and the sideslip by `+steps[1]` and `-steps[1]` [rad]:
+    /// `(base, [[alpha+, alpha-], [beta+, beta-]])`, for central differences in alpha and beta
+    /// at the cost of one influence matrix and its direction derivative.
+    ///
+    /// Like [`Self::solve_rate_pairs`]: the legs follow the freestream (every wake model but
+    /// [`WakeModel::BodyX`]), so the exact matrix at a perturbed angle is a new build; here it
+    /// is `V(x + h) = V(x) + h dV/dx`, `x` = alpha or beta, with
+    /// `dV/dx = sum_legs (d v_leg / d u) (d u / d x)` ([`leg_velocity_derivative`] along the
+    /// change of each leg's direction with the freestream direction
+    /// `-(cos a cos b, sin b, sin a cos b)`). The freestream velocity at the control points is
+    /// exact (the right-hand side); only the matrix is expanded. The neglected `O(h^2)` matrix
+    /// term is even in `h`; its effect on a central difference is `O(h^2)` of the part of the
+    /// derivative that comes from the legs' turning, with a large coefficient: against exact
+    /// perturbed solves at 0.5 deg up to 1.4e-2 relative (Cn_beta of a two-section swept wing),
+    /// 3.3e-5 on CL_alpha (ignored test `direction_pairs_match_exact_solves`), so `derive` does
+    /// not use it; at 0.01 deg within 1e-5. Each perturbed solve starts from
+    /// the base solution and iterates with the base's factored matrix. With a ground plane the
+    /// perturbed matrices are built exactly.
+    pub fn solve_direction_pairs(
+        &mut self,
+        cond: &FlightCondition,
+        steps: [f64; 2],
+    ) -> Result<(Solution, [[Solution; 2]; 2]), LiftingLineError> {
+        let (v_air, omega, ref_point) = check_condition(cond)?;
+        if !steps.iter().all(|x| x.is_finite()) {
+            return Err(LiftingLineError::Input("non-finite angle step".into()));
+        }
+        let perturbed = |k: usize, sign: f64| {
+            let mut c = *cond;
+            if k == 0 {
+                c.alpha += sign * steps[0];
+            } else {
+                c.beta += sign * steps[1];
+            }
+            c
+        };
+        let depends = self.options.wake != WakeModel::BodyX;
+        if depends && cond.ground.is_some() {
+            let base = self.solve(cond)?;
+            let mut pair = |k: usize| -> Result<[Solution; 2], LiftingLineError> {
+                Ok([
+                    self.solve(&perturbed(k, 1.0))?,
+                    self.solve(&perturbed(k, -1.0))?,
+                ])
+            };
+            return Ok((base, [pair(0)?, pair(1)?]));
+        }
+        let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
+        let (base, lu) = self.solve_at(cond, Influence::Cached(idx), None)?;
+        let gamma0 = self.gamma.clone();
+        let mut ddir = std::mem::take(&mut self.ddir);
+        if depends {
+            let omega_n = omega / v_air.norm();
+            let u_air = |alpha: f64, beta: f64| {
+                let (sa, ca) = alpha.sin_cos();
+                let (sb, cb) = beta.sin_cos();
+                -V3::new(ca * cb, sb, sa * cb)
+            };
+            let dirs = self.leg_directions(u_air(cond.alpha, cond.beta), omega_n, ref_point);
+            let ddirs = self.direction_derivatives::<2>(|k, eps| {
+                let (a, b) = if k == 0 {
+                    (cond.alpha + eps, cond.beta)
+                } else {
+                    (cond.alpha, cond.beta + eps)
+                };
+                self.leg_directions(u_air(a, b), omega_n, ref_point)
+            });
+            self.influence_derivative(&dirs, &ddirs, &mut ddir);
+        }
+        let dv = depends.then_some(&ddir);
+        let mut solve_k = |k: usize, sign: f64| -> Result<Solution, LiftingLineError> {
+            let which = match &dv {
+                Some(dv) => {
+                    self.expand_into_scratch(idx, &dv[k], sign * steps[k]);
+                    Influence::Scratch
+                }
+                None => Influence::Cached(idx),
+            };
+            let warm = (gamma0.clone(), lu.clone());
+            Ok(self.solve_at(&perturbed(k, sign), which, Some(warm))?.0)
+        };
+        let alpha = [solve_k(0, 1.0)?, solve_k(0, -1.0)?];
+        let beta = [solve_k(1, 1.0)?, solve_k(1, -1.0)?];
+        self.ddir = ddir;
+        Ok((base, [alpha, beta]))
+    }
+
     /// `dV/d(omega_k / V)` for k = x, y, z at the freestream direction `u_air` and normalized
     /// rates `omega_n = omega / V`: `[axis][component]` matrices (see [`Self::solve_rate_pairs`]).
-    /// The leg directions' own derivative is a central difference of the (per-joint, cheap)
-    /// direction function with step 1e-6 ft^-1, which covers every wake model's projection
-    /// (error ~1e-10 relative).
     fn rate_influence_derivative(
         &self,
         u_air: V3,
@@ -913,32 +991,48 @@ impl LiftingLine {
         ref_point: V3,
         out: &mut Vec<[DMatrix<f64>; 3]>,
     ) {
-        let ne = self.elements.len();
         let dirs = self.leg_directions(u_air, omega_n, ref_point);
+        let ddirs = self.direction_derivatives::<3>(|k, eps| {
+            self.leg_directions(u_air, omega_n + eps * V3::ith(k, 1.0), ref_point)
+        });
+        self.influence_derivative(&dirs, &ddirs, out);
+    }
+
+    /// The derivatives of every leg direction with respect to N parameters, from `dirs(k, eps)`
+    /// (the leg directions with parameter k changed by eps): a central difference of the
+    /// (per-joint, cheap) direction function with step 1e-6, which covers every wake model's
+    /// projection (error ~1e-10 relative). `[chain][parameter]`.
+    fn direction_derivatives<const N: usize>(
+        &self,
+        dirs: impl Fn(usize, f64) -> Vec<LegDirs>,
+    ) -> Vec<[LegDirs; N]> {
         const EPS: f64 = 1e-6;
-        let ddirs: Vec<[LegDirs; 3]> = {
-            let d: Vec<(Vec<LegDirs>, Vec<LegDirs>)> = (0..3)
-                .map(|k| {
-                    let e = EPS * V3::ith(k, 1.0);
-                    (
-                        self.leg_directions(u_air, omega_n + e, ref_point),
-                        self.leg_directions(u_air, omega_n - e, ref_point),
-                    )
+        let d: Vec<(Vec<LegDirs>, Vec<LegDirs>)> =
+            (0..N).map(|k| (dirs(k, EPS), dirs(k, -EPS))).collect();
+        (0..self.elements.len())
+            .map(|j| {
+                std::array::from_fn(|k| {
+                    let (p, m) = (d[k].0[j], d[k].1[j]);
+                    ((p.0 - m.0) / (2.0 * EPS), (p.1 - m.1) / (2.0 * EPS))
                 })
-                .collect();
-            (0..ne)
-                .map(|j| {
-                    let diff = |k: usize| {
-                        let (p, m) = (d[k].0[j], d[k].1[j]);
-                        ((p.0 - m.0) / (2.0 * EPS), (p.1 - m.1) / (2.0 * EPS))
-                    };
-                    [diff(0), diff(1), diff(2)]
-                })
-                .collect()
-        };
-        if out.len() != 3 {
+            })
+            .collect()
+    }
+
+    /// `dV/dx_k = sum_legs (d v_leg / d u) (d u / d x_k)` for the N parameters of `ddirs`
+    /// (leg directions `dirs`, their derivatives `ddirs[chain][k]`), by the analytic derivative
+    /// of the leg kernel ([`leg_velocity_derivative`]); free air (the bound and joint segments
+    /// do not depend on the legs): `[parameter][component]` matrices into `out`.
+    fn influence_derivative<const N: usize>(
+        &self,
+        dirs: &[LegDirs],
+        ddirs: &[[LegDirs; N]],
+        out: &mut Vec<[DMatrix<f64>; 3]>,
+    ) {
+        let ne = self.elements.len();
+        if out.len() != N || out.first().is_some_and(|m| m[0].nrows() != ne) {
             let zero = || DMatrix::zeros(ne, ne);
-            *out = (0..3).map(|_| [zero(), zero(), zero()]).collect();
+            *out = (0..N).map(|_| [zero(), zero(), zero()]).collect();
         }
         for j in 0..ne {
             let (u0, u1) = dirs[j];
@@ -949,12 +1043,26 @@ impl LiftingLine {
                 let (chain, d2) = self.chain_seen(i, j);
                 let a = leg_velocity_derivative(p - chain.j1, u1, d2, &du1);
                 let b = leg_velocity_derivative(p - chain.j0, u0, d2, &du0);
-                for k in 0..3 {
+                for k in 0..N {
                     let dv = a[k] - b[k];
                     for c in 0..3 {
                         out[k][c][(i, j)] = dv[c];
                     }
                 }
+            }
+        }
+    }
+
+    /// The scratch influence `V0 + h dV`: `V0` the cache entry `idx`, `dv` a derivative.
+    fn expand_into_scratch(&mut self, idx: usize, dv: &[DMatrix<f64>; 3], h: f64) {
+        for c in 0..3 {
+            let (dst, v0, d) = (
+                self.scratch[c].as_mut_slice(),
+                self.cache[idx].v[c].as_slice(),
+                dv[c].as_slice(),
+            );
+            for ((x, a), b) in dst.iter_mut().zip(v0).zip(d) {
+                *x = a + h * b;
             }
         }
     }

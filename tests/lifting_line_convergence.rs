@@ -361,3 +361,71 @@ fn direction_pairs_match_exact_solves() {
     }
     assert!(failures.is_empty(), "{failures:?}");
 }
+
+/// `LiftingLine::solve_near` (each perturbed state on its own exact matrix, started from the
+/// base solution and factorization) gives the solutions of `LiftingLine::solve` to the Newton
+/// tolerance: every coefficient at derive's +-0.5 deg states (and at +-5 deg sideslip) within
+/// 1e-9 relative (floor 1e-6; measured 2.4e-11), on the baseline, the two-section swept wing and
+/// the flat wing with a tall fin.
+#[test]
+fn solve_near_matches_cold_solves() {
+    let coefficient = |k: &Coefficients, m: usize| {
+        [
+            k.lift,
+            k.drag,
+            k.side,
+            k.roll,
+            k.pitch,
+            k.yaw,
+            k.induced_drag,
+        ][m]
+    };
+    let mut worst: f64 = 0.0;
+    for case in ["baseline", "two-section-swept", "flat-tall-fin"] {
+        let d = design(case);
+        let mass = mass_properties(&d).unwrap();
+        let reference = Reference::from_main_wing(&d.surfaces).unwrap();
+        let cg = mass.total.cg;
+        let at = |alpha_deg: f64, beta_deg: f64| FlightCondition {
+            airspeed: design_airspeed(&d).unwrap(),
+            alpha: alpha_deg.to_radians(),
+            beta: beta_deg.to_radians(),
+            rates: [0.0; 3],
+            density: d.density,
+            reference_point: [cg.x, cg.y, cg.z],
+            reference,
+            ground: None,
+        };
+        let near = [
+            at(0.5, 0.0),
+            at(-0.5, 0.0),
+            at(0.0, 0.5),
+            at(0.0, -0.5),
+            at(0.0, 5.0),
+            at(0.0, -5.0),
+        ];
+        let mut ll = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+        let (_, warm) = ll.solve_near(&at(0.0, 0.0), &near).unwrap();
+        let mut cold = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+        for (c, w) in near.iter().zip(&warm) {
+            let s = cold.solve(c).unwrap();
+            println!(
+                "{case:20} alpha {:6.3} beta {:6.3}: iterations warm {} cold {}",
+                c.alpha.to_degrees(),
+                c.beta.to_degrees(),
+                w.iterations,
+                s.iterations
+            );
+            for m in 0..7 {
+                let (got, want) = (
+                    coefficient(&w.coefficients, m),
+                    coefficient(&s.coefficients, m),
+                );
+                let rel = (got - want).abs() / want.abs().max(1e-6);
+                worst = worst.max(rel);
+                assert!(rel < 1e-9, "{case} {c:?} coefficient {m}: {got} vs {want}");
+            }
+        }
+    }
+    println!("worst relative difference: {worst:e}");
+}

@@ -823,6 +823,34 @@ impl LiftingLine {
         Ok(self.solve_at(cond, Influence::Cached(idx), None)?.0)
     }
 
+    /// The solution at `base` and at each of `near` (conditions close to it: a few degrees in
+    /// alpha or beta, say), each with its own exact influence matrix, the solves of `near`
+    /// started from the base solution and iterating with the base's factored matrix while it
+    /// contracts the residual (see [`Self::solve`]; a new factorization where it does not).
+    /// Each solution meets the Newton tolerance on its own equations, so they are those of
+    /// [`Self::solve`] to that tolerance; what is saved is the linearized start's
+    /// factorization. Worth it within about a degree: at 5 deg of sideslip from zero the base
+    /// factorization did not contract by 10 per step and Newton refactored three times, where
+    /// a cold solve factors once (the linearized start's matrix then contracts).
+    pub fn solve_near(
+        &mut self,
+        base: &FlightCondition,
+        near: &[FlightCondition],
+    ) -> Result<(Solution, Vec<Solution>), LiftingLineError> {
+        let (v_air, omega, ref_point) = check_condition(base)?;
+        let idx = self.influence_index(v_air, omega, &base.ground, ref_point);
+        let (sol, lu) = self.solve_at(base, Influence::Cached(idx), None)?;
+        let gamma0 = self.gamma.clone();
+        let mut out = Vec::with_capacity(near.len());
+        for c in near {
+            let (v_air, omega, ref_point) = check_condition(c)?;
+            let idx = self.influence_index(v_air, omega, &c.ground, ref_point);
+            let warm = (gamma0.clone(), lu.clone());
+            out.push(self.solve_at(c, Influence::Cached(idx), Some(warm))?.0);
+        }
+        Ok((sol, out))
+    }
+
     /// The solution at `cond` and, for each body axis `k`, at `cond` with the rate `omega_k`
     /// changed by `+steps[k]` and by `-steps[k]` [rad/s]: `(base, [[p+, p-], [q+, q-], [r+, r-]])`,
     /// for central differences in the rates at the cost of one influence matrix.

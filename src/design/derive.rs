@@ -200,9 +200,6 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
         reference,
         ground: None,
     };
-    let mut solve = |alpha: f64, beta: f64, rates: [f64; 3]| -> Result<Solution> {
-        ll.solve(&condition(alpha, beta, rates)).map_err(ll_err)
-    };
     let c = |s: &Solution| s.coefficients;
     let central =
         |plus: &Coefficients, minus: &Coefficients, h: f64, f: fn(&Coefficients) -> f64| {
@@ -210,11 +207,24 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
         };
 
     // The design state and its alpha and beta derivatives.
-    let base = solve(0.0, 0.0, [0.0; 3])?;
-    let ap = solve(ANGLE_STEP, 0.0, [0.0; 3])?;
-    let am = solve(-ANGLE_STEP, 0.0, [0.0; 3])?;
-    let bp = c(&solve(0.0, ANGLE_STEP, [0.0; 3])?);
-    let bm = c(&solve(0.0, -ANGLE_STEP, [0.0; 3])?);
+    // The perturbed states with exact matrices, started from the design state's solution and
+    // factorization (`LiftingLine::solve_near`: the same solutions to the Newton tolerance,
+    // one factorization fewer each). The first-order matrix of the rate pairs is not used
+    // here: at 0.5 deg its central differences were up to 1.4e-2 from these
+    // (`LiftingLine::solve_direction_pairs`).
+    let (base, near) = ll
+        .solve_near(
+            &condition(0.0, 0.0, [0.0; 3]),
+            &[
+                condition(ANGLE_STEP, 0.0, [0.0; 3]),
+                condition(-ANGLE_STEP, 0.0, [0.0; 3]),
+                condition(0.0, ANGLE_STEP, [0.0; 3]),
+                condition(0.0, -ANGLE_STEP, [0.0; 3]),
+            ],
+        )
+        .map_err(ll_err)?;
+    let [ap, am, bp, bm]: [Solution; 4] = near.try_into().expect("four conditions");
+    let (bp, bm) = (c(&bp), c(&bm));
     let (b0, ap_c, am_c) = (c(&base), c(&ap), c(&am));
     let cl_alpha = central(&ap_c, &am_c, ANGLE_STEP, |k| k.lift);
     let cm_alpha = central(&ap_c, &am_c, ANGLE_STEP, |k| k.pitch);
@@ -224,10 +234,10 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
     // CD = CD(0) + CD_S2 CS^2 in sideslip (Eq. 14): the even part of CD against CS^2, over
     // +-5 deg like the polar (at +-0.5 deg the even part is 1e-5 of CD and changed 27% with the
     // grid on a swept wing).
-    let (sp, sm) = (
-        c(&solve(0.0, SIDESLIP_FIT, [0.0; 3])?),
-        c(&solve(0.0, -SIDESLIP_FIT, [0.0; 3])?),
-    );
+    // Cold starts at +-5 deg: from the design state the base's factorization does not contract
+    // fast enough there, and Newton would refactor three times instead of once.
+    let mut solve = |beta: f64| ll.solve(&condition(0.0, beta, [0.0; 3])).map_err(ll_err);
+    let (sp, sm) = (c(&solve(SIDESLIP_FIT)?), c(&solve(-SIDESLIP_FIT)?));
     let cs2 = 0.5 * (sp.side * sp.side + sm.side * sm.side);
     let cd_s2 = if cs2 > 0.0 {
         (0.5 * (sp.drag + sm.drag) - b0.drag) / cs2

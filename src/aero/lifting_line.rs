@@ -30,6 +30,7 @@ use super::discretize::{
 };
 use super::geometry::{AirfoilData, Side, Surface};
 use nalgebra::{DMatrix, DVector, Vector3};
+use std::borrow::Cow;
 use std::f64::consts::PI;
 
 type V3 = Vector3<f64>;
@@ -840,13 +841,17 @@ impl LiftingLine {
         let (v_air, omega, ref_point) = check_condition(base)?;
         let idx = self.influence_index(v_air, omega, &base.ground, ref_point);
         let (sol, lu) = self.solve_at(base, Influence::Cached(idx), None)?;
+        // A cold solve's factorization is owned: no copy.
+        let lu = lu.into_owned();
         let gamma0 = self.gamma.clone();
         let mut out = Vec::with_capacity(near.len());
         for c in near {
             let (v_air, omega, ref_point) = check_condition(c)?;
             let idx = self.influence_index(v_air, omega, &c.ground, ref_point);
-            let warm = (gamma0.clone(), lu.clone());
-            out.push(self.solve_at(c, Influence::Cached(idx), Some(warm))?.0);
+            out.push(
+                self.solve_at(c, Influence::Cached(idx), Some((&gamma0, &lu)))?
+                    .0,
+            );
         }
         Ok((sol, out))
     }
@@ -894,6 +899,8 @@ impl LiftingLine {
         }
         let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
         let (base, lu) = self.solve_at(cond, Influence::Cached(idx), None)?;
+        // A cold solve's factorization is owned: no copy.
+        let lu = lu.into_owned();
         let gamma0 = self.gamma.clone();
         let speed = v_air.norm();
         let mut drate = std::mem::take(&mut self.drate);
@@ -910,8 +917,8 @@ impl LiftingLine {
                 }
                 None => Influence::Cached(idx),
             };
-            let warm = (gamma0.clone(), lu.clone());
-            Ok(self.solve_at(&perturbed(k, sign), which, Some(warm))?.0)
+            let warm = Some((&gamma0, &lu));
+            Ok(self.solve_at(&perturbed(k, sign), which, warm)?.0)
         };
         let mut pairs = Vec::with_capacity(3);
         for k in 0..3 {
@@ -972,6 +979,8 @@ impl LiftingLine {
         }
         let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
         let (base, lu) = self.solve_at(cond, Influence::Cached(idx), None)?;
+        // A cold solve's factorization is owned: no copy.
+        let lu = lu.into_owned();
         let gamma0 = self.gamma.clone();
         let mut ddir = std::mem::take(&mut self.ddir);
         if depends {
@@ -1001,8 +1010,8 @@ impl LiftingLine {
                 }
                 None => Influence::Cached(idx),
             };
-            let warm = (gamma0.clone(), lu.clone());
-            Ok(self.solve_at(&perturbed(k, sign), which, Some(warm))?.0)
+            let warm = Some((&gamma0, &lu));
+            Ok(self.solve_at(&perturbed(k, sign), which, warm)?.0)
         };
         let alpha = [solve_k(0, 1.0)?, solve_k(0, -1.0)?];
         let beta = [solve_k(1, 1.0)?, solve_k(1, -1.0)?];
@@ -1096,14 +1105,14 @@ impl LiftingLine {
     }
 
     /// Solves at `c` (checked) with the influence `which`; `warm`: a start for Gamma and a
-    /// factored matrix to iterate with instead of the linearized start. Returns the solution
-    /// and the last factorization used.
-    fn solve_at(
+    /// factored matrix to iterate with instead of the linearized start (borrowed: a warm solve
+    /// that keeps it copies no matrix). Returns the solution and the last factorization used.
+    fn solve_at<'a>(
         &mut self,
         c: &FlightCondition,
         which: Influence,
-        warm: Option<(DVector<f64>, Lu)>,
-    ) -> Result<(Solution, Lu), LiftingLineError> {
+        warm: Option<(&DVector<f64>, &'a Lu)>,
+    ) -> Result<(Solution, Cow<'a, Lu>), LiftingLineError> {
         let (sa, ca) = c.alpha.sin_cos();
         let (sb, cb) = c.beta.sin_cos();
         let v_air = -c.airspeed * V3::new(ca * cb, sb, sa * cb);
@@ -1123,10 +1132,10 @@ impl LiftingLine {
         let mut diag = vec![0.0; ne];
         let mut lu = match warm {
             Some((gamma, lu)) => {
-                self.gamma.copy_from(&gamma);
-                lu
+                self.gamma.copy_from(gamma);
+                Cow::Borrowed(lu)
             }
-            None => self.linearized_start(which, &mut kvec, &mut diag)?,
+            None => Cow::Owned(self.linearized_start(which, &mut kvec, &mut diag)?),
         };
 
         // Newton, reusing the factored Jacobian while it contracts the residual fast (the
@@ -1190,7 +1199,7 @@ impl LiftingLine {
                 Influence::Scratch => &self.scratch,
             };
             assemble(&mut self.jac, v, &kvec, &diag);
-            lu = self.jac.clone().lu();
+            lu = Cow::Owned(self.jac.clone().lu());
             // rhs holds R; the step solves J d = -R.
             self.rhs.neg_mut();
             if !lu.solve_mut(&mut self.rhs) || self.rhs.iter().any(|g| !g.is_finite()) {

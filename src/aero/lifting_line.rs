@@ -1092,13 +1092,12 @@ impl LiftingLine {
 
     /// The scratch influence `V0 + h dV`: `V0` the cache entry `idx`, `dv` a derivative.
     fn expand_into_scratch(&mut self, idx: usize, dv: &[DMatrix<f64>; 3], h: f64) {
-        for c in 0..3 {
-            let (dst, v0, d) = (
+        for (c, d) in dv.iter().enumerate() {
+            let (dst, v0) = (
                 self.scratch[c].as_mut_slice(),
                 self.cache[idx].v[c].as_slice(),
-                dv[c].as_slice(),
             );
-            for ((x, a), b) in dst.iter_mut().zip(v0).zip(d) {
+            for ((x, a), b) in dst.iter_mut().zip(v0).zip(d.as_slice()) {
                 *x = a + h * b;
             }
         }

@@ -125,12 +125,20 @@ fn sweep_baseline(b: divan::Bencher) {
 /// Gust flights per sample of the long-glide pair below.
 const LONG_RUNS: usize = 16;
 
-/// The Monte Carlo of a long glide (`optimized.json`, 232 s calm at its 2.7 ft-lbf, 2 threads),
+/// The long glide of the tests (a former shipped optimum, 232 s calm at its 2.70 ft-lbf).
+fn long_glide() -> glidersim::model::Glider {
+    glidersim::model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/long-glide.json"),
+    )
+    .unwrap()
+}
+
+/// The Monte Carlo of the long glide (2 threads),
 /// as the optimizer's gust objective flies it: fields first drawn to 1.25 times the calm
 /// flight's time.
 #[divan::bench(sample_count = 5)]
 fn long_glide_montecarlo(b: divan::Bencher) {
-    let g = scenario("optimized.json");
+    let g = long_glide();
     let e = g.launch_energy.unwrap();
     let opts = mc_opts();
     let pool = rayon::ThreadPoolBuilder::new()
@@ -147,7 +155,7 @@ fn long_glide_montecarlo(b: divan::Bencher) {
 #[divan::bench(sample_count = 5)]
 fn long_glide_replays(b: divan::Bencher) {
     use rayon::prelude::*;
-    let g = scenario("optimized.json");
+    let g = long_glide();
     let e = g.launch_energy.unwrap();
     let opts = mc_opts();
     let pool = rayon::ThreadPoolBuilder::new()

@@ -1,8 +1,8 @@
 //! Quality and throughput of the optimizer: the default search from 5 seeds (best range found
 //! against wall time, a convergence table on stderr), the candidate evaluation (rules,
 //! derivatives, modes, energy choice, competition flight) on 2 threads, and the split between
-//! the lifting line and the flights. Run with `cargo bench --bench optimize`; set
-//! GLIDERSIM_BEST_KNOWN (ft) to print each seed's share of the best design known.
+//! the lifting line and the flights. Run with `cargo bench --bench optimize`; each seed's
+//! share is of `scenarios/best-known-design.json`'s range in the same build.
 
 use std::path::Path;
 
@@ -90,9 +90,7 @@ fn default_search(b: divan::Bencher, seed: u64) {
         },
         ..Default::default()
     };
-    let best_known: Option<f64> = std::env::var("GLIDERSIM_BEST_KNOWN")
-        .ok()
-        .and_then(|v| v.parse().ok());
+    let best_known = Some(best_known_range());
     b.bench(|| {
         let r = pool.install(|| optimize(&d, &opts, &|| {})).unwrap();
         let at = |t: f64| {
@@ -129,6 +127,24 @@ fn default_search(b: divan::Bencher, seed: u64) {
         );
         r.evaluations
     });
+}
+
+/// The range of `scenarios/best-known-design.json` in this build: derived at `design`'s grid
+/// and flown at its launch energy as `fly` flies it (the yardstick of each seed's share).
+fn best_known_range() -> f64 {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let d = load_design(&root.join("scenarios/best-known-design.json")).unwrap();
+    let g = derive_with(&d, LiftingLineOptions::default())
+        .unwrap()
+        .glider(&d.file)
+        .unwrap();
+    let e = d.launch_energy.expect("the file names its energy");
+    let range = competition_flight(&g, e, &FlightOptions::default())
+        .unwrap()
+        .1
+        .range_ft;
+    eprintln!("best known design: {range:.1} ft at {e:.3} ft-lbf");
+    range
 }
 
 /// The lifting-line part of one candidate: the derivatives at the search's grid.

@@ -1,6 +1,8 @@
 //! Gusty flights longer than the first gust horizon ([`GUST_HORIZON`], 128 s) run to
-//! touchdown: the shipped optimum glides about 218 s, and every one of its Monte Carlo flights
-//! used to fail with "did not reach the ground within the time limit of 128 s".
+//! touchdown, and the optimizer's gust and back-off objectives on such a glider. The glider is
+//! `tests/data/long-glide.json` (a former shipped optimum, 232 s calm at its 2.70 ft-lbf; its
+//! design file beside it): every one of its Monte Carlo flights once failed with "did not
+//! reach the ground within the time limit of 128 s".
 
 mod common;
 
@@ -10,8 +12,8 @@ use glidersim::model::{GustField, Wind};
 use glidersim::sim::{fly_in_wind, launch_state, FlightOptions, SCORED_TIME_CAP};
 use glidersim::tools::{gust_flight, montecarlo, run_seed, GUST_HORIZON, MONTECARLO_METHOD};
 
-fn optimized() -> glidersim::Glider {
-    glidersim::load(&common::repo().join("scenarios/optimized.json")).unwrap()
+fn long_glide() -> glidersim::Glider {
+    glidersim::load(&common::repo().join("tests/data/long-glide.json")).unwrap()
 }
 
 fn mc_opts() -> FlightOptions {
@@ -28,7 +30,7 @@ fn energy(g: &glidersim::Glider) -> f64 {
 
 #[test]
 fn a_gusty_flight_longer_than_the_first_horizon_lands_and_equals_one_drawn_to_the_cap() {
-    let g = optimized();
+    let g = long_glide();
     assert!(g.aero.gust_magnitude > 0.0);
     let e = energy(&g);
     let opts = mc_opts();
@@ -84,8 +86,8 @@ fn a_gust_field_drawn_further_starts_with_the_same_events() {
 }
 
 #[test]
-fn montecarlo_of_a_218_s_glide_lands_every_flight() {
-    let g = optimized();
+fn montecarlo_of_a_232_s_glide_lands_every_flight() {
+    let g = long_glide();
     let e = energy(&g);
     let mc = montecarlo(&g, e, 6, 1, &mc_opts(), &|| {}).unwrap();
     assert!(mc.failures.is_empty(), "{:?}", mc.failures);
@@ -99,7 +101,7 @@ fn montecarlo_of_a_218_s_glide_lands_every_flight() {
 
 #[test]
 fn with_zero_gust_magnitude_the_gusty_flight_is_the_calm_flight() {
-    let mut g = optimized();
+    let mut g = long_glide();
     g.aero.gust_magnitude = 0.0;
     let e = energy(&g);
     let opts = mc_opts();
@@ -120,7 +122,7 @@ fn montecarlo_runs_are_the_replays_of_their_seeds_whatever_the_first_horizon() {
     // The Monte Carlo draws its fields first to 1.25 times the calm flight's time (290 s here)
     // instead of 128 s; each replay below starts at 128 s and flies again with a longer field.
     // The outcomes must not depend on it: same flights to the last bit.
-    let g = optimized();
+    let g = long_glide();
     let e = energy(&g);
     let opts = mc_opts();
     let mc = montecarlo(&g, e, 4, 9, &opts, &|| {}).unwrap();
@@ -132,11 +134,12 @@ fn montecarlo_runs_are_the_replays_of_their_seeds_whatever_the_first_horizon() {
     }
 }
 
-/// The optimizer's problem on the shipped optimum (a 232 s calm glide), one objective.
+/// The optimizer's problem on the long glide's design file, one objective.
 fn assess(objective: glidersim::tools::Objective) -> glidersim::tools::Assessment {
     use glidersim::tools::{GliderProblem, OptimizeOptions};
-    let d = glidersim::design::load_design(&common::repo().join("scenarios/optimized-design.json"))
-        .unwrap();
+    let d =
+        glidersim::design::load_design(&common::repo().join("tests/data/long-glide-design.json"))
+            .unwrap();
     let p = GliderProblem::new(
         d.clone(),
         OptimizeOptions {

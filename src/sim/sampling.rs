@@ -12,7 +12,7 @@ use crate::sim::integration::state_at;
 /// staged until the file is complete), so this keeps a log within about 1 GB.
 pub const MAX_SAMPLES: usize = 250_000;
 
-/// Peak memory of a logged sample [bytes], measured: `fly scenarios/optimized.json
+/// Peak memory of a logged sample [bytes], measured: `fly tests/data/long-glide.json
 /// --log-rate 1000 --mcap` holds 218,000 samples at a 906 MB peak resident size.
 pub const BYTES_PER_LOGGED_SAMPLE: usize = 4_200;
 

@@ -54,6 +54,9 @@ pub enum Error {
         source: Box<Error>,
     },
     /// Every flight of a Monte Carlo failed; the first failure says why.
+    /// A long run stopped by its [`crate::tools::Control`] token before it was done.
+    #[error("stopped after {done} of {total} flights")]
+    Cancelled { done: usize, total: usize },
     #[error("all {flights} flights failed; {first}")]
     AllFlightsFailed { flights: usize, first: String },
     /// A flight of a glider file failed: which file and which flight, then why.

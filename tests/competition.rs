@@ -226,3 +226,58 @@ fn gust_velocity_averages_to_zero_within_its_statistical_bound() {
         assert!(n > 10_000.0);
     }
 }
+
+#[test]
+fn a_monte_carlo_stopped_by_its_token_flies_no_further_flight() {
+    use glidersim::tools::{montecarlo_until, Control, SPIRAL_BANK_LIMIT_DEG};
+    let g = glidersim::load(&common::repo().join("scenarios/baseline-10ftlbf.json")).unwrap();
+    let opts = FlightOptions::default();
+    let (runs, stop_at) = (400, 10);
+    let control = Control::default();
+    let flown = std::sync::atomic::AtomicUsize::new(0);
+    let progress = || {
+        if flown.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1 == stop_at {
+            control.stop();
+        }
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let err = pool
+        .install(|| {
+            montecarlo_until(
+                &g,
+                9.9,
+                runs,
+                1,
+                SPIRAL_BANK_LIMIT_DEG,
+                &opts,
+                &control,
+                &progress,
+            )
+        })
+        .unwrap_err();
+    let flown = flown.into_inner();
+    // The flights in the air when it stopped land (at most one per other thread); none starts.
+    assert!((stop_at..=stop_at + 1).contains(&flown), "{flown} flights");
+    match err {
+        glidersim::Error::Cancelled { done, total } => {
+            assert_eq!((done, total), (flown, runs));
+        }
+        other => panic!("{other}"),
+    }
+    // Not stopped, the same call flies every flight.
+    let mc = montecarlo_until(
+        &g,
+        9.9,
+        6,
+        1,
+        SPIRAL_BANK_LIMIT_DEG,
+        &opts,
+        &Control::default(),
+        &|| {},
+    )
+    .unwrap();
+    assert_eq!(mc.runs.len(), 6);
+}

@@ -242,5 +242,7 @@ pub fn to_py_err(py: Python<'_>, e: Error) -> PyErr {
             build().unwrap_or_else(|e| e)
         }
         Error::Invalid(text) => raise(py, "Error", text, &[]),
+        // Only a Ctrl-C sets a run's token here.
+        Error::Cancelled { .. } => pyo3::exceptions::PyKeyboardInterrupt::new_err(message),
     }
 }

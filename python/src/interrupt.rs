@@ -6,14 +6,14 @@
 //! handlers only on the main thread, never on the workers) and the progress callback. To
 //! stop, it sets a flag that the library's per-evaluation `tick` reads: the next tick on
 //! every worker unwinds (`resume_unwind`, which skips the panic hook, so nothing is printed),
-//! the library's parallel loop passes the unwind up to the work thread, and it ends. The
-//! Monte Carlo has no cancellation token in the command layer, so it stops by unwinding. A
-//! search given its [`Control`] token stops softly instead on the first Ctrl-C: the token is
-//! set, the search ends after its current generation and reports the best design so far
-//! (the caller sees `control.is_stopped()`); a second Ctrl-C while it reports unwinds.
-//! rayon still runs every job of a parallel loop already split off (each unwinds at its first
-//! tick, after its first item): the optimizer's loop is one generation, so it stops within one
-//! generation; the Monte Carlo's is the whole run, so it stops little earlier than it ends.
+//! the library's parallel loop passes the unwind up to the work thread, and it ends (an
+//! exception of `progress` always stops a run so).
+//!
+//! A run given its [`Control`] token stops softly instead on the first Ctrl-C: the token is
+//! set, a search ends after its current generation and reports the best design so far (the
+//! caller sees `control.is_stopped()`), a Monte Carlo starts no further flight and ends with
+//! `Error::Cancelled` (KeyboardInterrupt); a second Ctrl-C unwinds. When unwinding, rayon still runs every job of a parallel loop already split off (each
+//! unwinds at its first tick, after its first item).
 
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};

@@ -1115,9 +1115,7 @@ fn sweep(
 
 /// Competition flights through the file's seeded gust model, as one element of
 /// `glidersim montecarlo FILE --json`. Runs on the Rust threads. Ctrl-C raises
-/// KeyboardInterrupt, but only once the flights already handed to the threads have landed:
-/// the library's Monte Carlo is one parallel loop without cancellation, so in practice most of
-/// the run (optimize, by contrast, stops within its current generation).
+/// KeyboardInterrupt once the flights in the air have landed (no further flight starts).
 ///
 /// Args:
 ///     runs: number of flights, default 1000.
@@ -1160,7 +1158,10 @@ fn montecarlo(
     };
     // Refused before any flight, on the calling thread.
     request.validate().map_err(|e| to_py_err(py, e))?;
-    let outcome = interrupt::run(py, progress.as_ref(), runs as u64, None, |tick| {
+    // The first Ctrl-C sets the run's token: no flight starts after it, and the library's
+    // Error::Cancelled becomes KeyboardInterrupt.
+    let control = request.control.clone();
+    let outcome = interrupt::run(py, progress.as_ref(), runs as u64, Some(&control), |tick| {
         app::montecarlo(&request, &|_| tick()).map_err(|e| input.relabel_err(e))
     })?;
     let mc = only(py, &input, outcome.results)?;

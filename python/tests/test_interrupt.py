@@ -71,18 +71,22 @@ def test_an_exception_in_progress_stops_the_run():
     assert time.monotonic() - start < 10.0
 
 
-def test_ctrl_c_during_montecarlo():
-    # The library's Monte Carlo is one parallel loop with no cancellation: Ctrl-C is noticed at
-    # once (no progress after it, KeyboardInterrupt instead of a result), but the flights
-    # already handed to the threads finish first.
+def test_ctrl_c_during_montecarlo_stops_it_within_the_flights_in_the_air():
+    # The run's token is set on Ctrl-C: no flight starts after it (1,500 flights take several
+    # seconds; each lands within milliseconds), then KeyboardInterrupt instead of a result.
     calls = []
     timer = threading.Timer(0.5, _thread.interrupt_main)
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt) as caught:
         glidersim.montecarlo(BASELINE_10, runs=1500, progress=lambda d, t: calls.append((time.monotonic(), d)))
+    elapsed = time.monotonic() - start
     timer.join()
+    assert "of 1500 flights" in str(caught.value)
     assert calls and calls[-1][1] < 1500
-    assert calls[-1][0] - calls[0][0] < 1.0
+    assert elapsed < 0.5 + 1.0, f"stopped {elapsed - 0.5:.2f} s after Ctrl-C"
+    # The next run is whole.
+    assert glidersim.montecarlo(BASELINE_10, runs=4).flights == 4
 
 
 def test_sigint_to_a_python_process_running_optimize(tmp_path):

@@ -25,6 +25,9 @@ pub struct MontecarloRequest {
     pub bank_limit_deg: f64,
     /// A histogram of the ranges (one file only).
     pub histogram: Option<PathBuf>,
+    /// Stops the run when set (from another thread): no flight starts after it, and the
+    /// command ends with [`Error::Cancelled`].
+    pub control: tools::Control,
 }
 
 impl Default for MontecarloRequest {
@@ -38,6 +41,7 @@ impl Default for MontecarloRequest {
             rtol: tools::MONTECARLO_TOLERANCE,
             bank_limit_deg: tools::SPIRAL_BANK_LIMIT_DEG,
             histogram: None,
+            control: tools::Control::default(),
         }
     }
 }
@@ -97,18 +101,19 @@ pub fn montecarlo(
         let result = g.and_then(|g| {
             let e = crate::sim::resolve_energy(req.energy, &g)?;
             pool.install(|| {
-                tools::montecarlo_with(
+                tools::montecarlo_until(
                     &g,
                     e.energy,
                     req.runs,
                     req.seed,
                     req.bank_limit_deg,
                     &opts,
+                    &req.control,
                     &tick,
                 )
             })
         });
-        if let Err(e @ Error::OutOfRange { .. }) = result {
+        if let Err(e @ (Error::OutOfRange { .. } | Error::Cancelled { .. })) = result {
             return Err(e);
         }
         results.push((f.clone(), result));

@@ -17,6 +17,7 @@ use crate::sim::flight::{
 };
 use crate::sim::integration::Method;
 use crate::sim::launch::{check_energy, launch_state, resolve_energy, MAX_LAUNCH_ENERGY};
+use crate::tools::control::Control;
 
 /// Outcome of one rule check.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -1187,6 +1188,32 @@ pub fn montecarlo_with(
     opts: &FlightOptions,
     progress: &(dyn Fn() + Sync),
 ) -> Result<MonteCarlo> {
+    let control = Control::default();
+    montecarlo_until(
+        glider,
+        energy,
+        runs,
+        seed,
+        spiral_bank_limit_deg,
+        opts,
+        &control,
+        progress,
+    )
+}
+
+/// [`montecarlo_with`] that stops when `control` is set: no flight starts after it, and the
+/// run ends with [`Error::Cancelled`] (the flights in the air when it was set land first).
+#[allow(clippy::too_many_arguments)]
+pub fn montecarlo_until(
+    glider: &Glider,
+    energy: f64,
+    runs: usize,
+    seed: u64,
+    spiral_bank_limit_deg: f64,
+    opts: &FlightOptions,
+    control: &Control,
+    progress: &(dyn Fn() + Sync),
+) -> Result<MonteCarlo> {
     if runs == 0 || runs > MAX_RUNS {
         return Err(Error::out_of_range(
             Parameter::Runs,
@@ -1205,9 +1232,12 @@ pub fn montecarlo_with(
         .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
     opts.validate()?;
     let horizon = first_gust_horizon(glider, energy, opts);
-    let outcomes: Vec<std::result::Result<Run, RunFailure>> = (0..runs)
+    let outcomes: Vec<Option<std::result::Result<Run, RunFailure>>> = (0..runs)
         .into_par_iter()
         .map(|i| {
+            if control.is_stopped() {
+                return None;
+            }
             let s = run_seed(seed, i);
             let out = gusty(glider, energy, s, horizon, opts)
                 .map(|f| run_of(glider, i, s, &f, spiral_bank_limit_deg))
@@ -1217,12 +1247,18 @@ pub fn montecarlo_with(
                     error: e.to_string(),
                 });
             progress();
-            out
+            Some(out)
         })
         .collect();
+    if outcomes.iter().any(Option::is_none) {
+        return Err(Error::Cancelled {
+            done: outcomes.iter().flatten().count(),
+            total: runs,
+        });
+    }
     let mut done = Vec::with_capacity(runs);
     let mut failures = Vec::new();
-    for o in outcomes {
+    for o in outcomes.into_iter().flatten() {
         match o {
             Ok(r) => done.push(r),
             Err(f) => failures.push(f),

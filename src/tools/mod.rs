@@ -3,16 +3,18 @@
 //! [`crate::model`], [`crate::design`], [`crate::sim`] and [`crate::linear`].
 
 pub(crate) mod competition;
+pub(crate) mod control;
 pub(crate) mod optimize;
 pub(crate) mod polar;
 pub(crate) mod report_data;
 
 pub use competition::{
-    check_sweep, collect_files, flight_at, gust_flight, montecarlo, montecarlo_with, percentile,
-    point, run_seed, score, score_csv, sweep, sweep_with, sweep_with_budget, Cliff, Entry,
-    GustCriterion, GustyBest, Margin, MonteCarlo, RuleCheck, Run, RunFailure, SampleStats, Status,
-    Sweep, SweepFailure, SweepOptions, SweepPoint, GUST_HORIZON, MAX_RUNS, MAX_SWEEP_POINTS,
-    MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD, SPIRAL_BANK_LIMIT_DEG, SWEEP_EVALUATION_BUDGET,
+    check_sweep, collect_files, flight_at, gust_flight, montecarlo, montecarlo_until,
+    montecarlo_with, percentile, point, run_seed, score, score_csv, sweep, sweep_with,
+    sweep_with_budget, Cliff, Entry, GustCriterion, GustyBest, Margin, MonteCarlo, RuleCheck, Run,
+    RunFailure, SampleStats, Status, Sweep, SweepFailure, SweepOptions, SweepPoint, GUST_HORIZON,
+    MAX_RUNS, MAX_SWEEP_POINTS, MIN_SWEEP_TOLERANCE, MONTECARLO_METHOD, SPIRAL_BANK_LIMIT_DEG,
+    SWEEP_EVALUATION_BUDGET,
 };
 pub(crate) use competition::{check_threads, MONTECARLO_TOLERANCE};
 pub use optimize::{

@@ -284,6 +284,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 rtol: rtol.0,
                 bank_limit_deg: bank_limit,
                 histogram: hist,
+                // Ctrl-C ends the process (signals.rs): the token stays unset.
+                control: Default::default(),
             },
             json,
         ),

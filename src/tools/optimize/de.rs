@@ -17,8 +17,6 @@
 //! seed gives the same result on any thread count. A search stopped early (the token, the time
 //! limit) depends on when it stopped.
 
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
@@ -27,6 +25,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::model::SplitMix64;
 use crate::tools::competition::percentile;
+pub use crate::tools::control::Control;
 
 /// A candidate's score: maximize `objective` among candidates with `violation` 0 (feasible).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -53,54 +52,6 @@ pub fn better<D>(a: &Scored<D>, b: &Scored<D>) -> bool {
         va < vb || (va == vb && a.objective > b.objective)
     } else {
         a.objective > b.objective
-    }
-}
-
-/// A search's cancellation token and its best feasible objective so far, shared between the
-/// search and whoever watches it (a signal handler's thread, a progress bar, Python). Clones
-/// share one token. Tokens compare equal: they are not part of what a search computes.
-#[derive(Debug, Clone)]
-pub struct Control(Arc<ControlState>);
-
-#[derive(Debug)]
-struct ControlState {
-    stop: AtomicBool,
-    /// f64 bits of the best feasible objective (NaN: none yet).
-    best: AtomicU64,
-}
-
-impl Default for Control {
-    fn default() -> Self {
-        Control(Arc::new(ControlState {
-            stop: AtomicBool::new(false),
-            best: AtomicU64::new(f64::NAN.to_bits()),
-        }))
-    }
-}
-
-impl PartialEq for Control {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-impl Control {
-    /// Ask the search to stop: it evaluates no further candidate and returns its best.
-    pub fn stop(&self) {
-        self.0.stop.store(true, Ordering::Relaxed);
-    }
-    pub fn is_stopped(&self) -> bool {
-        self.0.stop.load(Ordering::Relaxed)
-    }
-    /// The best feasible objective found so far (after each generation), if any.
-    pub fn best_objective(&self) -> Option<f64> {
-        let v = f64::from_bits(self.0.best.load(Ordering::Relaxed));
-        v.is_finite().then_some(v)
-    }
-    fn publish<D>(&self, s: &Scored<D>) {
-        if s.violation == 0.0 && s.objective.is_finite() {
-            self.0.best.store(s.objective.to_bits(), Ordering::Relaxed);
-        }
     }
 }
 

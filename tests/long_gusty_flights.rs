@@ -224,3 +224,38 @@ fn the_backoff_objective_on_a_long_glide_is_the_best_range_a_dense_grid_finds_be
     );
     assert!(!choice.stalled);
 }
+
+#[test]
+fn the_range_objective_flies_the_clean_edge_of_the_cliff_a_sweep_finds() {
+    use glidersim::tools::{highest_clean_energy, sweep, Objective, CLIFF_TOLERANCE};
+    let a = assess(Objective::Range);
+    let g = a.glider.as_ref().unwrap();
+    let choice = a.energy.unwrap();
+    let opts = search_opts();
+    let s = sweep(g, (0.5, 20.0, 0.05), 1e-4, &opts).unwrap();
+    let cliff = s.cliff.expect("the long glide stalls at 20 ft-lbf");
+    // Within the objective's tolerance below the sweep's clean edge, clean, and its range the
+    // flight at that energy.
+    assert!(
+        choice.energy_ft_lbf <= cliff.energy_ft_lbf
+            && choice.energy_ft_lbf >= cliff.last_clean_ft_lbf - CLIFF_TOLERANCE,
+        "{choice:?} against {cliff:?}"
+    );
+    assert!(!choice.stalled);
+    let (_, f) = glidersim::competition_flight(g, choice.energy_ft_lbf, &opts).unwrap();
+    assert_eq!(a.objective, f.range_ft);
+    // A glider that flies clean at 20 ft-lbf (the best known design, no cliff in its sweep):
+    // one flight, there.
+    let d =
+        glidersim::design::load_design(&common::repo().join("scenarios/best-known-design.json"))
+            .unwrap();
+    let best = glidersim::design::derive(&d)
+        .unwrap()
+        .glider(&d.file)
+        .unwrap();
+    let (_, at20) = glidersim::competition_flight(&best, 20.0, &opts).unwrap();
+    assert!(!at20.stalled);
+    let top = highest_clean_energy(&best, CLIFF_TOLERANCE, &opts).unwrap();
+    assert_eq!((top.energy_ft_lbf, top.flights), (20.0, 1));
+    assert_eq!(top.range_ft, at20.range_ft);
+}

@@ -538,8 +538,21 @@ fn a_population_file_round_trips_and_resumes_a_search() {
     let text = glidersim::tools::population_json(&vars, &pts).to_string();
     let back = glidersim::tools::parse_population(&text, "p.json".as_ref(), &vars).unwrap();
     assert_eq!(back, pts);
-    // Another search's variables (no energy variable: the backoff objective) are refused.
-    let e = glidersim::tools::parse_population(&text, "p.json".as_ref(), &vars[..27])
+    // Another search's variables (the gust objective's: the energy is one of them) are refused.
+    let gusts = GliderProblem::new(
+        p.template.clone(),
+        OptimizeOptions {
+            objective: Objective::Gusts {
+                runs: 4,
+                percentile: 10.0,
+                seed: 1,
+            },
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(gusts.variables().len(), vars.len() + 1);
+    let e = glidersim::tools::parse_population(&text, "p.json".as_ref(), &gusts.variables())
         .unwrap_err()
         .to_string();
     assert!(e.contains("p.json") && e.contains("variables"), "{e}");
@@ -575,7 +588,41 @@ fn the_optimum_flies_as_fly_flies_its_written_file_and_its_rules_are_designs() {
             a.rule
         );
     }
-    // The robustness beside it: a sweep and gusty flights of that glider.
+    // The robustness beside it: the sweep's refined best is at least the written energy's
+    // range (to its 1e-4 ft-lbf refinement), and the gusty flights are those of the written
+    // file, each replayed alone from its seed (mean and p10; p10 can exceed the mean when a
+    // few flights stall).
     let rb = r.robustness.expect("the optimum's sweep and Monte Carlo");
-    assert!(rb.gust_p10_ft <= rb.gust_mean_ft && rb.best.range_ft >= s.range_ft - 1.0);
+    assert!(
+        rb.best.range_ft >= s.range_ft - 1.0,
+        "sweep best {} against {}",
+        rb.best.range_ft,
+        s.range_ft
+    );
+    let opts = glidersim::sim::FlightOptions {
+        method: glidersim::tools::MONTECARLO_METHOD,
+        ..Default::default()
+    };
+    let mut ranges: Vec<f64> = (0..rb.gust_runs)
+        .map(|i| {
+            let seed = glidersim::tools::run_seed(rb.gust_seed, i);
+            glidersim::tools::gust_flight(&g, e, seed, &opts)
+                .unwrap()
+                .1
+                .range_ft
+        })
+        .collect();
+    let mean = ranges.iter().sum::<f64>() / ranges.len() as f64;
+    ranges.sort_by(f64::total_cmp);
+    assert!(
+        (rb.gust_mean_ft - mean).abs() <= 1e-9 * mean,
+        "{} against {mean}",
+        rb.gust_mean_ft
+    );
+    let p10 = glidersim::tools::percentile(&ranges, 10.0);
+    assert!(
+        (rb.gust_p10_ft - p10).abs() <= 1e-9 * p10,
+        "{} against {p10}",
+        rb.gust_p10_ft
+    );
 }

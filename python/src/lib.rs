@@ -1267,7 +1267,8 @@ fn design(
 ///
 /// Args:
 ///     design: a design-file Glider, or a path or dict of a design file.
-///     objective: "range" (calm-air range, energy a variable), "backoff" (range at the best
+///     objective: "range" (calm-air range at the highest energy that does not
+///         stall: 20 ft-lbf, else the design's stall cliff), "backoff" (range at the best
 ///         energy below the stall cliff less `backoff` [ft-lbf]) or "gusts" (the `percentile`
 ///         of the range through `gust_runs` gust fields).
 ///     population, generations: the initial population and the budget in its generations

@@ -19,12 +19,12 @@ pub use competition::{
 pub(crate) use competition::{check_threads, MONTECARLO_TOLERANCE};
 pub use optimize::{
     active_set, better, check_objective, check_search, differential_evolution, energy_search,
-    evaluate_for_report, history_csv, optimize, parse_population, population_json, Active,
-    Assessment, ConstraintMargin, Control, DeOptions, DeResult, EnergyChoice, Evaluated,
-    Generation, GliderProblem, ModeSummary, Objective, OptimizeOptions, OptimizeReport, Outcome,
-    Problem, Robustness, Scored, Stability, Stage, StopReason, Variable, ENERGY_VARIABLE,
-    MAX_EVALUATIONS, MAX_GENERATIONS, MAX_GUST_RUNS, MAX_POPULATION, MIN_SEARCH_ENERGY,
-    REPORT_GUST_RUNS, VARIABLES,
+    evaluate_for_report, highest_clean_energy, history_csv, optimize, parse_population,
+    population_json, Active, Assessment, ConstraintMargin, Control, DeOptions, DeResult,
+    EnergyChoice, Evaluated, Generation, GliderProblem, ModeSummary, Objective, OptimizeOptions,
+    OptimizeReport, Outcome, Problem, Robustness, Scored, Stability, Stage, StopReason, Variable,
+    CLIFF_TOLERANCE, ENERGY_VARIABLE, MAX_EVALUATIONS, MAX_GENERATIONS, MAX_GUST_RUNS,
+    MAX_POPULATION, MIN_SEARCH_ENERGY, REPORT_GUST_RUNS, VARIABLES,
 };
 pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,

@@ -489,7 +489,7 @@ pub struct StepsOutput {
 
 #[derive(Clone, Copy, ValueEnum)]
 pub enum ObjectiveArg {
-    /// Calm-air range at the launch energy, itself a design variable.
+    /// Calm-air range at the highest energy that does not stall (20 ft-lbf, else the design's stall cliff).
     Range,
     /// Range at the best energy below the stall cliff, backed off by --backoff.
     Backoff,

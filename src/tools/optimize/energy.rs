@@ -36,49 +36,9 @@ pub fn energy_search(
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
     check_backoff(backoff)?;
-    let mut flights = 0;
-    let mut seen: Vec<(f64, f64, bool)> = Vec::new();
-    let mut fly = |e: f64, seen: &mut Vec<(f64, f64, bool)>| -> Result<(f64, bool)> {
-        let (_, s) = competition_flight(glider, e, opts)?;
-        flights += 1;
-        seen.push((e, s.range_ft, s.stalled));
-        Ok((s.range_ft, s.stalled))
-    };
-    let (_, stall_hi) = fly(MAX_LAUNCH_ENERGY, &mut seen)?;
-    let mut hi = MAX_LAUNCH_ENERGY;
-    let mut flying = MAX_LAUNCH_ENERGY;
-    if stall_hi {
-        // Slow launches can stall too (alpha rises as the glider sinks), so step down from
-        // the top in 2 ft-lbf steps to the first energy that flies, then bisect the cliff.
-        flying = f64::NAN;
-        // The last step is the lowest energy searched itself, so a glider whose whole clean
-        // band lies below the last 2 ft-lbf step (a light one: 1.0-1.68 ft-lbf) is found.
-        let mut e = MAX_LAUNCH_ENERGY - 2.0;
-        loop {
-            let at = e.max(MIN_SEARCH_ENERGY);
-            if !fly(at, &mut seen)?.1 {
-                flying = at;
-                break;
-            }
-            hi = at;
-            if at <= MIN_SEARCH_ENERGY {
-                break;
-            }
-            e -= 2.0;
-        }
-        if flying.is_finite() {
-            let mut lo = flying;
-            while hi - lo > tol {
-                let mid = 0.5 * (lo + hi);
-                if fly(mid, &mut seen)?.1 {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
-            flying = lo;
-        }
-    }
+    let mut seen = Seen::new();
+    let mut fly = flights_of(glider, opts);
+    let (flying, hi, stall_hi) = cliff(&mut fly, &mut seen, tol)?;
     if flying.is_finite() {
         let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
         if !seen.iter().any(|p| p.0 == top) {
@@ -103,19 +63,108 @@ pub fn energy_search(
                 range_ft: r,
                 stalled: s,
                 cliff_ft_lbf: if stall_hi { hi } else { MAX_LAUNCH_ENERGY },
-                flights,
+                flights: seen.len(),
             });
         }
     }
+    Ok(longest_stalled(&seen))
+}
+
+/// The flights of a search: (energy [ft-lbf], range [ft], stalled).
+type Seen = Vec<(f64, f64, bool)>;
+/// A flight of a search at an energy, recorded in its [`Seen`]: (range, stalled).
+type Fly<'a> = dyn FnMut(f64, &mut Seen) -> Result<(f64, bool)> + 'a;
+
+/// The competition flight at an energy, recorded in a search's [`Seen`].
+fn flights_of<'a>(
+    glider: &'a Glider,
+    opts: &'a FlightOptions,
+) -> impl FnMut(f64, &mut Seen) -> Result<(f64, bool)> + 'a {
+    move |e, seen| {
+        let (_, s) = competition_flight(glider, e, opts)?;
+        seen.push((e, s.range_ft, s.stalled));
+        Ok((s.range_ft, s.stalled))
+    }
+}
+
+/// The longest of flights that all stalled (no clean energy was found).
+fn longest_stalled(seen: &[(f64, f64, bool)]) -> EnergyChoice {
     let &(e, r, s) = seen
         .iter()
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .expect("flown");
-    Ok(EnergyChoice {
+    EnergyChoice {
         energy_ft_lbf: e,
         range_ft: r,
         stalled: s,
         cliff_ft_lbf: MIN_SEARCH_ENERGY,
-        flights,
+        flights: seen.len(),
+    }
+}
+
+/// The stall cliff below 20 ft-lbf: `(highest energy found that flies clean, lowest that
+/// stalls above it, whether 20 ft-lbf stalls)`; 20 when it flies, NaN when no energy down to
+/// [`MIN_SEARCH_ENERGY`] does. Slow launches can stall too (alpha rises as the glider sinks),
+/// so it steps down from the top in 2 ft-lbf steps to the first energy that flies (the last
+/// step the lowest energy itself, so a light glider's clean band of 1.0-1.68 ft-lbf is found;
+/// stalled flights end in seconds, so the steps are cheap), then bisects to `tol`.
+fn cliff(fly: &mut Fly<'_>, seen: &mut Seen, tol: f64) -> Result<(f64, f64, bool)> {
+    let mut hi = MAX_LAUNCH_ENERGY;
+    if !fly(MAX_LAUNCH_ENERGY, seen)?.1 {
+        return Ok((MAX_LAUNCH_ENERGY, hi, false));
+    }
+    let mut e = MAX_LAUNCH_ENERGY - 2.0;
+    loop {
+        let at = e.max(MIN_SEARCH_ENERGY);
+        if !fly(at, seen)?.1 {
+            let mut lo = at;
+            while hi - lo > tol {
+                let mid = 0.5 * (lo + hi);
+                if fly(mid, seen)?.1 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            return Ok((lo, hi, true));
+        }
+        hi = at;
+        if at <= MIN_SEARCH_ENERGY {
+            return Ok((f64::NAN, hi, true));
+        }
+        e -= 2.0;
+    }
+}
+
+/// Tolerance of [`highest_clean_energy`] in the `range` objective [ft-lbf]: below the cliff,
+/// range grows by about 30-35 ft per ft-lbf (the best known design's sweep), so the objective
+/// is within about 3.5 ft (0.1%) of the range at the cliff's edge.
+pub const CLIFF_TOLERANCE: f64 = 0.1;
+
+/// The highest launch energy that flies without stalling and its flight: 20 ft-lbf when it
+/// flies (one flight), else the clean side of the stall cliff to `tol` (the search of
+/// [`energy_search`] without its golden section: below the cliff, range grows with the
+/// energy for the designs it was measured on). All stalled: the longest of those flights.
+pub fn highest_clean_energy(
+    glider: &Glider,
+    tol: f64,
+    opts: &FlightOptions,
+) -> Result<EnergyChoice> {
+    let mut seen = Seen::new();
+    let mut fly = flights_of(glider, opts);
+    let (flying, hi, _) = cliff(&mut fly, &mut seen, tol)?;
+    if !flying.is_finite() {
+        return Ok(longest_stalled(&seen));
+    }
+    let &(e, r, s) = seen
+        .iter()
+        .find(|p| p.0 == flying)
+        .expect("the clean energy was flown");
+    Ok(EnergyChoice {
+        energy_ft_lbf: e,
+        range_ft: r,
+        stalled: s,
+        cliff_ft_lbf: hi,
+        flights: seen.len(),
     })
 }

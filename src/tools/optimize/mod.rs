@@ -16,7 +16,9 @@ pub use de::{
     better, differential_evolution, Control, DeOptions, DeResult, Generation, Problem, Scored,
     StopReason,
 };
-pub use energy::{energy_search, EnergyChoice, MIN_SEARCH_ENERGY};
+pub use energy::{
+    energy_search, highest_clean_energy, EnergyChoice, CLIFF_TOLERANCE, MIN_SEARCH_ENERGY,
+};
 
 use serde::Serialize;
 
@@ -39,7 +41,11 @@ use crate::tools::competition::{montecarlo, percentile};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Objective {
-    /// The calm-air competition range at the launch energy, a design variable.
+    /// The calm-air competition range at the highest launch energy that does not stall: 20
+    /// ft-lbf when the design flies there, else the clean edge of its stall cliff to
+    /// [`CLIFF_TOLERANCE`] ([`highest_clean_energy`]). Resolving the energy per candidate
+    /// turns the cliff into a fold: a change that makes a design stall at 20 ft-lbf costs it
+    /// the range lost down to its new cliff, not all of it.
     Range,
     /// The range at the best energy below the stall cliff backed off by `backoff_ft_lbf`,
     /// found per candidate by [`energy_search`] (0: the best energy).
@@ -557,8 +563,9 @@ impl GliderProblem {
         }
     }
 
+    /// Only the gust objective searches the energy (the others resolve it per candidate).
     fn energy_is_variable(&self) -> bool {
-        !matches!(self.options.objective, Objective::Backoff { .. })
+        matches!(self.options.objective, Objective::Gusts { .. })
     }
 
     /// The variables in use.
@@ -996,28 +1003,7 @@ impl GliderProblem {
         let opts = self.flight_options();
         let result: Result<(f64, EnergyChoice)> = match self.options.objective {
             Objective::Range => {
-                // Basin-hopping over the energy: the energy variable and the rule's 20 ft-lbf
-                // (the most energy, where a glider that does not stall there flies farthest),
-                // the longer flight counts; the optimum is written with its energy.
-                let e = d.launch_energy.unwrap_or(MAX_LAUNCH_ENERGY);
-                let fly = |e: f64| {
-                    competition_flight(&glider, e, &opts).map(|(_, s)| EnergyChoice {
-                        energy_ft_lbf: e,
-                        range_ft: s.range_ft,
-                        stalled: s.stalled,
-                        cliff_ft_lbf: f64::NAN,
-                        flights: 1,
-                    })
-                };
-                fly(e).and_then(|a| {
-                    if e >= MAX_LAUNCH_ENERGY {
-                        return Ok((a.range_ft, a));
-                    }
-                    let top = fly(MAX_LAUNCH_ENERGY)?;
-                    let mut c = if top.range_ft > a.range_ft { top } else { a };
-                    c.flights = 2;
-                    Ok((c.range_ft, c))
-                })
+                highest_clean_energy(&glider, CLIFF_TOLERANCE, &opts).map(|c| (c.range_ft, c))
             }
             Objective::Backoff { backoff_ft_lbf } => {
                 energy_search(&glider, backoff_ft_lbf, 0.05, &opts).map(|c| (c.range_ft, c))

@@ -1410,8 +1410,9 @@ fn robustness(g: &Glider, energy: f64) -> Result<Robustness> {
 /// Optimize a design: the given initial points (a previous run's population), the template
 /// (a design of any shape with a main wing, a tail and a fin) and its design-steps placement
 /// (if the steps succeed) seed the population; the optimum is re-derived at the final element
-/// count and its launch energy set to the search's energy (Range and Gusts objectives) or to
-/// the best energy backed off from the cliff (Backoff). A search stopped early (the options'
+/// count and its launch energy set to the gust search's energy variable (Gusts, if it still
+/// flies clean there), else to the best energy below the cliff (Range) backed off as asked
+/// (Backoff), found again at the final grid. A search stopped early (the options'
 /// control token, the time limit) reports the best design so far, marked so.
 pub fn optimize(
     template: &Design,
@@ -1445,7 +1446,7 @@ pub fn optimize(
     }
     let mut best_x = result.best_x.clone();
     if problem.energy_is_variable() && result.best.detail.energy_ft_lbf.is_finite() {
-        // The energy the best candidate's objective was flown at (its variable or 20 ft-lbf).
+        // The energy the best candidate's objective was flown at (its variable).
         if let Some(e) = best_x.last_mut() {
             *e = result.best.detail.energy_ft_lbf;
         }

@@ -28,6 +28,14 @@ fn mc_opts() -> FlightOptions {
     }
 }
 
+/// A rayon pool of `threads` workers.
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+}
+
 const RUNS: usize = 400;
 
 /// 400 baseline flights at 20 ft-lbf through 2 ft/s gusts (Dop853 at the Monte Carlo default).
@@ -35,10 +43,7 @@ const RUNS: usize = 400;
 fn montecarlo_flights(b: divan::Bencher, threads: usize) {
     let g = scenario("baseline.json");
     let opts = mc_opts();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
+    let pool = pool(threads);
     b.counter(divan::counter::ItemsCount::new(RUNS)).bench(|| {
         pool.install(|| {
             montecarlo(&g, 20.0, RUNS, 1, &opts, &|| {})
@@ -91,10 +96,7 @@ fn gusty_flight_10ftlbf(b: divan::Bencher) {
 fn montecarlo_10000_gusty_10ftlbf(b: divan::Bencher) {
     let g = scenario("baseline-10ftlbf.json");
     let opts = mc_opts();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap();
+    let pool = pool(2);
     b.counter(divan::counter::ItemsCount::new(10_000usize))
         .bench(|| {
             pool.install(|| {
@@ -141,10 +143,7 @@ fn long_glide_montecarlo(b: divan::Bencher) {
     let g = long_glide();
     let e = g.launch_energy.unwrap();
     let opts = mc_opts();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap();
+    let pool = pool(2);
     b.counter(divan::counter::ItemsCount::new(LONG_RUNS))
         .bench(|| pool.install(|| montecarlo(&g, e, LONG_RUNS, 1, &opts, &|| {}).unwrap()));
 }
@@ -158,10 +157,7 @@ fn long_glide_replays(b: divan::Bencher) {
     let g = long_glide();
     let e = g.launch_energy.unwrap();
     let opts = mc_opts();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap();
+    let pool = pool(2);
     b.counter(divan::counter::ItemsCount::new(LONG_RUNS))
         .bench(|| {
             pool.install(|| {

@@ -1373,11 +1373,13 @@ fn optimize(
         app::optimize(&request, tick).map_err(|e| input.relabel_err(e))
     });
     let outcome = match outcome {
-        // Ctrl-C before a single candidate was scored: nothing to report.
-        Err(_) if control.is_stopped() => {
-            return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(
-                "optimize: stopped by Ctrl-C before any candidate was evaluated",
-            ))
+        // Stopped by Ctrl-C with nothing to report (e.g. before a single candidate was
+        // scored): a KeyboardInterrupt that says why.
+        Err(e) if control.is_stopped() => {
+            return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(format!(
+                "optimize: stopped by Ctrl-C: {}",
+                e.value(py)
+            )))
         }
         other => other?,
     };

@@ -380,8 +380,6 @@ pub struct LiftingLine {
     wc: [DVector<f64>; 3],
     /// `dV/d(omega_k / V)` ([`LiftingLine::solve_rate_pairs`]), `[axis][component]`.
     drate: Vec<[DMatrix<f64>; 3]>,
-    /// `dV/d(alpha)`, `dV/d(beta)` ([`LiftingLine::solve_direction_pairs`]).
-    ddir: Vec<[DMatrix<f64>; 3]>,
     gamma: DVector<f64>,
     rhs: DVector<f64>,
     jac: DMatrix<f64>,
@@ -655,7 +653,6 @@ impl LiftingLine {
             w: vec![V3::zeros(); ne],
             wc: [DVector::zeros(ne), DVector::zeros(ne), DVector::zeros(ne)],
             drate: Vec::new(),
-            ddir: Vec::new(),
             gamma: DVector::zeros(ne),
             rhs: DVector::zeros(ne),
             jac: DMatrix::zeros(ne, ne),
@@ -866,10 +863,12 @@ impl LiftingLine {
     /// `V(omega + h e_k) = V(omega) + h dV/d(omega_k)`, with
     /// `dV/d(omega_k) = sum_legs (d v_leg / d u) (d u / d omega_k)` (the analytic derivative of
     /// the leg kernel, [`leg_velocity_derivative`], along the change of each leg's direction).
-    /// The neglected `O(h^2)` term is even in `h` and cancels in a central difference, which is
-    /// then changed by `O(h^2)` (measured against exact perturbed solves: within 5.7e-7 relative
-    /// on every rate derivative at `derive`'s step 1e-4 in the dimensionless rates, test
-    /// `rate_pairs_match_exact_solves`; 1.4e-3 at 0.005 on the qbar terms). Each perturbed solve starts from the base solution and
+    /// The neglected `O(h^2)` matrix term is even in `h`, but the perturbed solves' responses
+    /// to it are not, so it changes a central difference by `O(h^2)` (measured against exact
+    /// perturbed solves: within 5.7e-7 relative on every rate derivative at `derive`'s step
+    /// 1e-4 in the dimensionless rates, test `rate_pairs_match_exact_solves`; 1.4e-3 at 0.005
+    /// on the qbar terms; the same expansion in alpha and beta at 0.5 deg was 1.4e-2 off on
+    /// Cn_beta, README, Cost). Each perturbed solve starts from the base solution and
     /// iterates with the base's factored matrix (no new factorization while it contracts).
     /// With a ground plane the perturbed matrices are built exactly.
     pub fn solve_rate_pairs(
@@ -927,96 +926,6 @@ impl LiftingLine {
         self.drate = drate;
         let [p, q, r]: [[Solution; 2]; 3] = pairs.try_into().expect("three axes");
         Ok((base, [p, q, r]))
-    }
-
-    /// The solution at `cond` and at `cond` with the angle of attack changed by `+steps[0]` and
-    /// `-steps[0]` and the sideslip by `+steps[1]` and `-steps[1]` [rad]:
-    /// `(base, [[alpha+, alpha-], [beta+, beta-]])`, for central differences in alpha and beta
-    /// at the cost of one influence matrix and its direction derivative.
-    ///
-    /// Like [`Self::solve_rate_pairs`]: the legs follow the freestream (every wake model but
-    /// [`WakeModel::BodyX`]), so the exact matrix at a perturbed angle is a new build; here it
-    /// is `V(x + h) = V(x) + h dV/dx`, `x` = alpha or beta, with
-    /// `dV/dx = sum_legs (d v_leg / d u) (d u / d x)` ([`leg_velocity_derivative`] along the
-    /// change of each leg's direction with the freestream direction
-    /// `-(cos a cos b, sin b, sin a cos b)`). The freestream velocity at the control points is
-    /// exact (the right-hand side); only the matrix is expanded. The neglected `O(h^2)` matrix
-    /// term is even in `h`; its effect on a central difference is `O(h^2)` of the part of the
-    /// derivative that comes from the legs' turning, with a large coefficient: against exact
-    /// perturbed solves at 0.5 deg up to 1.4e-2 relative (Cn_beta of a two-section swept wing),
-    /// 3.3e-5 on CL_alpha (ignored test `direction_pairs_match_exact_solves`), so `derive` does
-    /// not use it; at 0.01 deg within 1e-5. Each perturbed solve starts from
-    /// the base solution and iterates with the base's factored matrix. With a ground plane the
-    /// perturbed matrices are built exactly.
-    pub fn solve_direction_pairs(
-        &mut self,
-        cond: &FlightCondition,
-        steps: [f64; 2],
-    ) -> Result<(Solution, [[Solution; 2]; 2]), LiftingLineError> {
-        let (v_air, omega, ref_point) = check_condition(cond)?;
-        if !steps.iter().all(|x| x.is_finite()) {
-            return Err(LiftingLineError::Input("non-finite angle step".into()));
-        }
-        let perturbed = |k: usize, sign: f64| {
-            let mut c = *cond;
-            if k == 0 {
-                c.alpha += sign * steps[0];
-            } else {
-                c.beta += sign * steps[1];
-            }
-            c
-        };
-        let depends = self.options.wake != WakeModel::BodyX;
-        if depends && cond.ground.is_some() {
-            let base = self.solve(cond)?;
-            let mut pair = |k: usize| -> Result<[Solution; 2], LiftingLineError> {
-                Ok([
-                    self.solve(&perturbed(k, 1.0))?,
-                    self.solve(&perturbed(k, -1.0))?,
-                ])
-            };
-            return Ok((base, [pair(0)?, pair(1)?]));
-        }
-        let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
-        let (base, lu) = self.solve_at(cond, Influence::Cached(idx), None)?;
-        // A cold solve's factorization is owned: no copy.
-        let lu = lu.into_owned();
-        let gamma0 = self.gamma.clone();
-        let mut ddir = std::mem::take(&mut self.ddir);
-        if depends {
-            let omega_n = omega / v_air.norm();
-            let u_air = |alpha: f64, beta: f64| {
-                let (sa, ca) = alpha.sin_cos();
-                let (sb, cb) = beta.sin_cos();
-                -V3::new(ca * cb, sb, sa * cb)
-            };
-            let dirs = self.leg_directions(u_air(cond.alpha, cond.beta), omega_n, ref_point);
-            let ddirs = self.direction_derivatives::<2>(|k, eps| {
-                let (a, b) = if k == 0 {
-                    (cond.alpha + eps, cond.beta)
-                } else {
-                    (cond.alpha, cond.beta + eps)
-                };
-                self.leg_directions(u_air(a, b), omega_n, ref_point)
-            });
-            self.influence_derivative(&dirs, &ddirs, &mut ddir);
-        }
-        let dv = depends.then_some(&ddir);
-        let mut solve_k = |k: usize, sign: f64| -> Result<Solution, LiftingLineError> {
-            let which = match &dv {
-                Some(dv) => {
-                    self.expand_into_scratch(idx, &dv[k], sign * steps[k]);
-                    Influence::Scratch
-                }
-                None => Influence::Cached(idx),
-            };
-            let warm = Some((&gamma0, &lu));
-            Ok(self.solve_at(&perturbed(k, sign), which, warm)?.0)
-        };
-        let alpha = [solve_k(0, 1.0)?, solve_k(0, -1.0)?];
-        let beta = [solve_k(1, 1.0)?, solve_k(1, -1.0)?];
-        self.ddir = ddir;
-        Ok((base, [alpha, beta]))
     }
 
     /// `dV/d(omega_k / V)` for k = x, y, z at the freestream direction `u_air` and normalized

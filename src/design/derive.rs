@@ -210,8 +210,7 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
     // The perturbed states with exact matrices, started from the design state's solution and
     // factorization (`LiftingLine::solve_near`: the same solutions to the Newton tolerance,
     // one factorization fewer each). The first-order matrix of the rate pairs is not used
-    // here: at 0.5 deg its central differences were up to 1.4e-2 from these
-    // (`LiftingLine::solve_direction_pairs`).
+    // here: at 0.5 deg its central differences were up to 1.4e-2 from these (README, Cost).
     let (base, near) = ll
         .solve_near(
             &condition(0.0, 0.0, [0.0; 3]),

@@ -46,10 +46,10 @@ impl Control {
         let v = f64::from_bits(self.0.best.load(Ordering::Relaxed));
         v.is_finite().then_some(v)
     }
-    /// Record a search's best candidate (only a feasible, finite one counts).
-    pub(crate) fn publish<D>(&self, s: &crate::tools::optimize::Scored<D>) {
-        if s.violation == 0.0 && s.objective.is_finite() {
-            self.0.best.store(s.objective.to_bits(), Ordering::Relaxed);
+    /// Record a search's best feasible objective (a non-finite one is not recorded).
+    pub(crate) fn publish(&self, objective: f64) {
+        if objective.is_finite() {
+            self.0.best.store(objective.to_bits(), Ordering::Relaxed);
         }
     }
 }

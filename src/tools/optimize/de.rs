@@ -169,6 +169,13 @@ fn normal(rng: &mut SplitMix64) -> f64 {
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.uniform()).cos()
 }
 
+/// Tell the watchers of `control` the best candidate so far, if it is feasible.
+fn publish<D>(control: &Control, s: &Scored<D>) {
+    if s.violation == 0.0 {
+        control.publish(s.objective);
+    }
+}
+
 /// Order of indices, best first by Deb's rules, ties by index.
 fn ranking<D>(scores: &[Scored<D>]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..scores.len()).collect();
@@ -346,7 +353,7 @@ pub fn differential_evolution<P: Problem>(
         }
     };
     let b = best_index(&scores);
-    opts.control.publish(&scores[b]);
+    publish(&opts.control, &scores[b]);
     history.push(record(0, evaluations, pop.len(), &scores[b], &scores));
     let h = opts.memory.max(1);
     let mut m_f = vec![opts.f.clamp(0.05, 1.0); h];
@@ -467,7 +474,7 @@ pub fn differential_evolution<P: Problem>(
             archive.truncate(target);
         }
         let b = best_index(&scores);
-        opts.control.publish(&scores[b]);
+        publish(&opts.control, &scores[b]);
         history.push(record(g, evaluations, pop.len(), &scores[b], &scores));
         stopped = ev.halted();
     }
@@ -503,7 +510,7 @@ pub fn differential_evolution<P: Problem>(
         if !moved {
             step *= 0.5;
         }
-        opts.control.publish(&best);
+        publish(&opts.control, &best);
         history.push(record(
             g,
             evaluations,

@@ -38,7 +38,7 @@ pub fn energy_search(
     check_backoff(backoff)?;
     let mut seen = Seen::new();
     let mut fly = flights_of(glider, opts);
-    let (flying, hi, stall_hi) = cliff(&mut fly, &mut seen, tol)?;
+    let (flying, hi) = cliff(&mut fly, &mut seen, tol)?;
     if flying.is_finite() {
         let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
         if !seen.iter().any(|p| p.0 == top) {
@@ -62,7 +62,7 @@ pub fn energy_search(
                 energy_ft_lbf: e,
                 range_ft: r,
                 stalled: s,
-                cliff_ft_lbf: if stall_hi { hi } else { MAX_LAUNCH_ENERGY },
+                cliff_ft_lbf: hi,
                 flights: seen.len(),
             });
         }
@@ -103,15 +103,15 @@ fn longest_stalled(seen: &[(f64, f64, bool)]) -> EnergyChoice {
 }
 
 /// The stall cliff below 20 ft-lbf: `(highest energy found that flies clean, lowest that
-/// stalls above it, whether 20 ft-lbf stalls)`; 20 when it flies, NaN when no energy down to
+/// stalls above it)`; `(20, 20)` when 20 ft-lbf flies, a NaN first when no energy down to
 /// [`MIN_SEARCH_ENERGY`] does. Slow launches can stall too (alpha rises as the glider sinks),
 /// so it steps down from the top in 2 ft-lbf steps to the first energy that flies (the last
 /// step the lowest energy itself, so a light glider's clean band of 1.0-1.68 ft-lbf is found;
 /// stalled flights end in seconds, so the steps are cheap), then bisects to `tol`.
-fn cliff(fly: &mut Fly<'_>, seen: &mut Seen, tol: f64) -> Result<(f64, f64, bool)> {
+fn cliff(fly: &mut Fly<'_>, seen: &mut Seen, tol: f64) -> Result<(f64, f64)> {
     let mut hi = MAX_LAUNCH_ENERGY;
     if !fly(MAX_LAUNCH_ENERGY, seen)?.1 {
-        return Ok((MAX_LAUNCH_ENERGY, hi, false));
+        return Ok((MAX_LAUNCH_ENERGY, hi));
     }
     let mut e = MAX_LAUNCH_ENERGY - 2.0;
     loop {
@@ -126,19 +126,19 @@ fn cliff(fly: &mut Fly<'_>, seen: &mut Seen, tol: f64) -> Result<(f64, f64, bool
                     lo = mid;
                 }
             }
-            return Ok((lo, hi, true));
+            return Ok((lo, hi));
         }
         hi = at;
         if at <= MIN_SEARCH_ENERGY {
-            return Ok((f64::NAN, hi, true));
+            return Ok((f64::NAN, hi));
         }
         e -= 2.0;
     }
 }
 
-/// Tolerance of [`highest_clean_energy`] in the `range` objective [ft-lbf]: below the cliff,
-/// range grows by about 30-35 ft per ft-lbf (the best known design's sweep), so the objective
-/// is within about 3.5 ft (0.1%) of the range at the cliff's edge.
+/// Tolerance of [`highest_clean_energy`] in the `range` objective [ft-lbf]: near 20 ft-lbf
+/// range grows by 32-37 ft per ft-lbf (the best known design's sweep), so the objective is
+/// within about 4 ft (0.1%) of the range at the cliff's edge.
 pub const CLIFF_TOLERANCE: f64 = 0.1;
 
 /// The highest launch energy that flies without stalling and its flight: 20 ft-lbf when it
@@ -152,7 +152,7 @@ pub fn highest_clean_energy(
 ) -> Result<EnergyChoice> {
     let mut seen = Seen::new();
     let mut fly = flights_of(glider, opts);
-    let (flying, hi, _) = cliff(&mut fly, &mut seen, tol)?;
+    let (flying, hi) = cliff(&mut fly, &mut seen, tol)?;
     if !flying.is_finite() {
         return Ok(longest_stalled(&seen));
     }

@@ -339,3 +339,47 @@ fn designed_glider_is_its_written_course_file() {
         assert_eq!(model(&built), model(&read), "{name}");
     }
 }
+
+/// `balance_for_margin` slides the washer to a static margin by the moment transfer along the
+/// body x axis (dCm = dx CZ / c). The independent check is the whole derivative set at the
+/// balanced design's own CG: its static margin -Cm_alpha / CL_alpha is the target to 1e-6
+/// (the transfer is exact for a CG moved along x at fixed mass; the lifting-line solution does
+/// not depend on the reference point, so what is left is the Newton tolerance, 1e-8 measured).
+/// Where the washer would leave the tube it stops at the tube's end, on the target's side.
+#[test]
+fn the_balanced_ballast_gives_its_static_margin_when_derived() {
+    use glidersim::design::{balance_for_margin, LiftingLineOptions};
+    let options = LiftingLineOptions::default();
+    for file in [
+        "scenarios/baseline-design.json",
+        "scenarios/best-known-design.json",
+        "scenarios/optimized-design.json",
+        "tests/data/long-glide-design.json",
+    ] {
+        let d = load_design(&common::repo().join(file)).unwrap();
+        let before = derive(&d).unwrap().derivatives.static_margin;
+        for target in [0.05, 0.12, 0.3] {
+            let b = balance_for_margin(&d, target, &options).unwrap();
+            assert_eq!(b.ballast.thickness, d.ballast.thickness);
+            let sm = derive(&b).unwrap().derivatives.static_margin;
+            let (aft, fore) = (
+                b.tube.aft_end_x,
+                b.tube.aft_end_x + b.tube.length - b.ballast.thickness,
+            );
+            let x = b.ballast.aft_face_x;
+            if x > aft + 1e-12 && x < fore - 1e-12 {
+                assert!(
+                    (sm - target).abs() < 1e-6,
+                    "{file}: margin {sm} for the target {target}"
+                );
+            } else {
+                // At a tube end: nearer the target than before, and short of it.
+                assert!(
+                    (sm - target).abs() <= (before - target).abs() + 1e-9
+                        && (sm - target).signum() == (before - target).signum(),
+                    "{file}: margin {sm} at the tube's end for {target} (from {before})"
+                );
+            }
+        }
+    }
+}

@@ -217,6 +217,8 @@ fn universal_table_matches_direct_solutions_off_its_nodes_and_converges() {
         (55.0, 0.97),
         (6.3, 0.55),
         (18.7, 0.19),
+        (69.2, 0.55),
+        (110.0, 0.3),
     ];
     let (mut worst_fine, mut worst_coarse) = (0.0f64, 0.0f64);
     for (ar, taper) in wings {
@@ -254,11 +256,11 @@ fn universal_table_matches_direct_solutions_off_its_nodes_and_converges() {
     );
 }
 
-/// Outside the grid (aspect ratio below 3 or above 60, taper above 1) a wing's table is the
+/// Outside the grid (aspect ratio below 3 or above 126.9, taper above 1) a wing's table is the
 /// direct solution.
 #[test]
 fn wings_outside_the_universal_grid_are_solved_directly() {
-    for (ar, taper) in [(2.5, 0.5), (75.0, 0.5), (12.0, 1.2)] {
+    for (ar, taper) in [(2.5, 0.5), (150.0, 0.5), (12.0, 1.2)] {
         assert!(UniversalTable::shipped()
             .unwrap()
             .node_ratios(ar, taper)

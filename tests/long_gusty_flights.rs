@@ -245,7 +245,7 @@ fn the_range_objective_flies_the_clean_edge_of_the_cliff_a_sweep_finds() {
     let (_, f) = glidersim::competition_flight(g, choice.energy_ft_lbf, &opts).unwrap();
     assert_eq!(a.objective, f.range_ft);
     // A glider that flies clean at 20 ft-lbf (the best known design, no cliff in its sweep):
-    // one flight, there.
+    // its probe and its whole flight, there.
     let d =
         glidersim::design::load_design(&common::repo().join("scenarios/best-known-design.json"))
             .unwrap();
@@ -256,6 +256,50 @@ fn the_range_objective_flies_the_clean_edge_of_the_cliff_a_sweep_finds() {
     let (_, at20) = glidersim::competition_flight(&best, 20.0, &opts).unwrap();
     assert!(!at20.stalled);
     let top = highest_clean_energy(&best, CLIFF_TOLERANCE, &opts).unwrap();
-    assert_eq!((top.energy_ft_lbf, top.flights), (20.0, 1));
+    assert_eq!((top.energy_ft_lbf, top.flights), (20.0, 2));
     assert_eq!(top.range_ft, at20.range_ft);
+}
+
+/// The range objective asks "does it stall" of launch probes flown for
+/// [`PROBE_HORIZON_S`]: on the long glide and an earlier light optimum, at every energy from
+/// 1 to 20 ft-lbf and on a fine grid across each one's cliff, the probe's answer is the whole
+/// flight's (a stall comes in the launch's first pull-up), and a probe that lands was the
+/// whole flight.
+#[test]
+fn a_launch_probe_says_what_the_whole_flight_says_about_stalling() {
+    use glidersim::sim::{competition_flight, launch_probe};
+    use glidersim::tools::PROBE_HORIZON_S;
+    let opts = FlightOptions {
+        method: glidersim::sim::Method::Dop853 {
+            rtol: 1e-6,
+            atol: 1e-6,
+        },
+        ..Default::default()
+    };
+    for file in [
+        "tests/data/long-glide.json",
+        "tests/data/light-optimum.json",
+    ] {
+        let g = glidersim::load(&common::repo().join(file)).unwrap();
+        let cliff = glidersim::tools::highest_clean_energy(&g, 0.01, &opts).unwrap();
+        let mut energies: Vec<f64> = (1..=20).map(f64::from).collect();
+        energies.extend((-5..=5).map(|k| cliff.energy_ft_lbf + 0.02 * f64::from(k)));
+        let (mut stalled, mut clean) = (0, 0);
+        for e in energies.into_iter().filter(|e| (1.0..=20.0).contains(e)) {
+            let p = launch_probe(&g, e, PROBE_HORIZON_S, &opts).unwrap();
+            let (_, whole) = competition_flight(&g, e, &opts).unwrap();
+            assert_eq!(p.stalled, whole.stalled, "{file} at {e} ft-lbf");
+            assert_eq!(p.landed, whole.flight_time_s <= PROBE_HORIZON_S);
+            if whole.stalled {
+                stalled += 1;
+            } else {
+                clean += 1;
+            }
+        }
+        // Both answers are exercised.
+        assert!(
+            stalled > 3 && clean > 3,
+            "{file}: {stalled} stalled, {clean} clean"
+        );
+    }
 }

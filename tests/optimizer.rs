@@ -385,6 +385,20 @@ fn the_wing_variable_is_its_share_of_the_eq1_limit_and_encoding_inverts_the_desi
             // Airfoil variables come back as 0.25 or 0.75 (the same airfoil).
             if k == 12 || k == 18 {
                 assert_eq!(*a < 0.5, *b < 0.5);
+            } else if k == 26 {
+                // The static margin share: the ballast slides to it (a margin the lifting
+                // line gives the design back to its Newton tolerance), unless the washer
+                // stopped at an end of the tube short of it.
+                let (aft, fore) = (
+                    design.tube.aft_end_x,
+                    design.tube.aft_end_x + design.tube.length - design.ballast.thickness,
+                );
+                let inside = design.ballast.aft_face_x > aft + 1e-12
+                    && design.ballast.aft_face_x < fore - 1e-12;
+                assert!(
+                    !inside || (a - b).abs() < 1e-6,
+                    "static margin share {a} against {b}"
+                );
             } else {
                 assert!(
                     (a - b).abs() < 1e-9 * (1.0 + b.abs()),

@@ -16,7 +16,7 @@ use crate::error::{Error, Result};
 use crate::model::{steady_airspeed, CourseFile, G_STANDARD};
 
 /// Angle step of the alpha and beta central differences [rad] (0.5 deg, design.md section 4).
-const ANGLE_STEP: f64 = 0.5 * std::f64::consts::PI / 180.0;
+pub(crate) const ANGLE_STEP: f64 = 0.5 * std::f64::consts::PI / 180.0;
 /// Sideslip of the CD_S2 fit [rad] (5 deg, the polar's range).
 const SIDESLIP_FIT: f64 = 5.0 * std::f64::consts::PI / 180.0;
 /// Step of the dimensionless rates pbar, qbar, rbar in their central differences. Small because
@@ -168,6 +168,15 @@ fn horizontal_tails(surfaces: &[Surface]) -> Vec<usize> {
         .collect()
 }
 
+/// The design state's airspeed [ft/s]: the file's, or lift equals weight at its design lift
+/// coefficient, V = sqrt(2 W / (rho S CL)).
+pub(crate) fn design_airspeed(d: &Design, weight: f64, reference: &Reference) -> f64 {
+    match d.design_point {
+        DesignPoint::Airspeed(v) => v,
+        DesignPoint::LiftCoefficient(cl) => steady_airspeed(weight, d.density, reference.area, cl),
+    }
+}
+
 /// Derive the whole course JSON of a design, with the lifting line at its default options.
 pub fn derive(d: &Design) -> Result<DesignReport> {
     derive_with(d, LiftingLineOptions::default())
@@ -182,10 +191,7 @@ pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignRepo
     let cg = [mass.total.cg.x, mass.total.cg.y, mass.total.cg.z];
     let mut ll = LiftingLine::new(&d.surfaces, options.clone()).map_err(ll_err)?;
     let rho = d.density;
-    let airspeed = match d.design_point {
-        DesignPoint::Airspeed(v) => v,
-        DesignPoint::LiftCoefficient(cl) => steady_airspeed(weight, rho, reference.area, cl),
-    };
+    let airspeed = design_airspeed(d, weight, &reference);
     let condition = |alpha: f64, beta: f64, rates: [f64; 3]| FlightCondition {
         airspeed,
         alpha,

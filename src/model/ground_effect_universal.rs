@@ -80,13 +80,14 @@ pub struct Grid {
 }
 
 impl Grid {
-    /// The grid of the shipped table: aspect ratio 3 to 60 (the course baseline is 12, the
-    /// optimizer's designs 10-40), taper ratio 0 to 1.
+    /// The grid of the shipped table: aspect ratio 3 to 126.9 (the course baseline is 12; the
+    /// optimizer's wings at their Eq. 1 limit reach 70), taper ratio 0 to 1.
     pub const SHIPPED: Grid = Grid {
         log_aspect_ratio: Axis {
             lo: 1.098_612_288_668_109_8, // ln 3
-            hi: 4.094_344_562_222_100_5, // ln 60
-            count: 17,
+            // ln(3 20^1.25): the nodes of ln 3..ln 60 in 16 steps, four steps further.
+            hi: 4.843_277_630_610_598, // ln 126.9
+            count: 21,
         },
         sqrt_taper: Axis {
             lo: 0.0,

@@ -302,6 +302,41 @@ pub fn competition_flight(
     Ok((flight, summary))
 }
 
+/// What the first `horizon` seconds of a competition launch show.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LaunchProbe {
+    /// |alpha| passed the stall model's blend angle at an accepted step (as in
+    /// [`FlightSummary::stalled`]).
+    pub stalled: bool,
+    /// It touched down within the horizon (the probe was the whole flight).
+    pub landed: bool,
+}
+
+/// The competition launch at `energy` flown for at most `horizon` seconds [s]: whether it
+/// stalls there, and whether it lands first. A launch that stalls does so in its first
+/// pull-up (within 3.4 s on the optimizer's candidates, `tools::PROBE_HORIZON_S`), so a
+/// probe answers "does it stall" for a few percent of a 300-500 s glide; a flight that only
+/// stalls later is seen by whoever flies it whole.
+pub fn launch_probe(
+    glider: &Glider,
+    energy: f64,
+    horizon: f64,
+    opts: &FlightOptions,
+) -> Result<LaunchProbe> {
+    check_energy(energy)
+        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
+    let opts = FlightOptions {
+        time_limit: Some(horizon),
+        ..*opts
+    };
+    let start = launch_state(glider, energy, opts.gravity);
+    let flight = fly_unnamed(glider, &start, &opts, None, true)?;
+    Ok(LaunchProbe {
+        stalled: flight.summary(glider, Some(energy.into())).stalled,
+        landed: flight.solution.termination != Termination::TimeLimit,
+    })
+}
+
 /// Fly from `start` to ground contact in calm air.
 pub fn fly(glider: &Glider, start: &InitialState, opts: &FlightOptions) -> Result<Flight> {
     fly_in_wind(glider, start, opts, None)
@@ -315,7 +350,7 @@ pub fn fly_in_wind(
     wind: Option<std::sync::Arc<dyn crate::model::wind::Wind>>,
 ) -> Result<Flight> {
     let gusty = wind.is_some();
-    fly_unnamed(glider, start, opts, wind).map_err(|e| match e {
+    fly_unnamed(glider, start, opts, wind, false).map_err(|e| match e {
         // Bad options name their parameter, not a flight.
         Error::OutOfRange { .. } => e,
         _ => Error::Flight {
@@ -348,11 +383,14 @@ fn check_ground_effect_table(glider: &Glider, opts: &FlightOptions) -> Result<()
     }
 }
 
+/// A flight to ground contact; `partial`: to the time limit if it comes first (a launch
+/// probe; the energy check then waits for a flight that lands).
 fn fly_unnamed(
     glider: &Glider,
     start: &InitialState,
     opts: &FlightOptions,
     wind: Option<std::sync::Arc<dyn crate::model::wind::Wind>>,
+    partial: bool,
 ) -> Result<Flight> {
     opts.validate()?;
     check_ground_effect_table(glider, opts)?;
@@ -376,14 +414,14 @@ fn fly_unnamed(
         .map(|w| w.breakpoints())
         .unwrap_or_default();
     let solution = integrate_with_breaks(&f, y0, 0.0, limit, opts.method, &event, &breaks)?;
-    if solution.termination == Termination::TimeLimit {
+    if solution.termination == Termination::TimeLimit && !partial {
         let (_, y) = solution.trajectory.last();
         return Err(Error::TimeLimit {
             limit,
             height_agl: event.value(&y),
         });
     }
-    if !gusty && model.thrust == 0.0 {
+    if !gusty && model.thrust == 0.0 && solution.termination != Termination::TimeLimit {
         check_energy_budget(&model, &solution, glider.simulation.ground_altitude, opts)?;
     }
     let mut notes = Vec::new();

@@ -15,9 +15,9 @@ pub use dynamics::{
     State,
 };
 pub use flight::{
-    competition_flight, fly, fly_in_wind, rigid_body, time_limit, DensityChoice, Flight,
-    FlightOptions, FlightSummary, GroundContact, Note, NoteKind, DEFAULT_TIME_LIMIT,
-    DEFAULT_TOLERANCE, SCORED_TIME_CAP,
+    competition_flight, fly, fly_in_wind, launch_probe, rigid_body, time_limit, DensityChoice,
+    Flight, FlightOptions, FlightSummary, GroundContact, LaunchProbe, Note, NoteKind,
+    DEFAULT_TIME_LIMIT, DEFAULT_TOLERANCE, SCORED_TIME_CAP,
 };
 pub use integration::{
     integrate, Event, IntegrationStats, Method, Never, Solution, Termination, Trajectory,

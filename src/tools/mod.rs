@@ -24,7 +24,7 @@ pub use optimize::{
     EnergyChoice, Evaluated, Generation, GliderProblem, ModeSummary, Objective, OptimizeOptions,
     OptimizeReport, Outcome, Problem, Robustness, Scored, Stability, Stage, StopReason, Variable,
     CLIFF_TOLERANCE, ENERGY_VARIABLE, MAX_EVALUATIONS, MAX_GENERATIONS, MAX_GUST_RUNS,
-    MAX_POPULATION, MIN_SEARCH_ENERGY, REPORT_GUST_RUNS, VARIABLES,
+    MAX_POPULATION, MIN_SEARCH_ENERGY, PROBE_HORIZON_S, REPORT_GUST_RUNS, VARIABLES,
 };
 pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,

@@ -5,7 +5,7 @@ use serde::Serialize;
 use super::check_backoff;
 use crate::error::Result;
 use crate::model::Glider;
-use crate::sim::{competition_flight, FlightOptions, MAX_LAUNCH_ENERGY};
+use crate::sim::{competition_flight, launch_probe, FlightOptions, MAX_LAUNCH_ENERGY};
 
 /// Lowest energy the energy search considers [ft-lbf].
 pub const MIN_SEARCH_ENERGY: f64 = 1.0;
@@ -38,7 +38,7 @@ pub fn energy_search(
     check_backoff(backoff)?;
     let mut seen = Seen::new();
     let mut fly = flights_of(glider, opts);
-    let (flying, hi) = cliff(&mut fly, &mut seen, tol)?;
+    let (flying, hi) = cliff(&mut |e| Ok(fly(e, &mut seen)?.1), tol)?;
     if flying.is_finite() {
         let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
         if !seen.iter().any(|p| p.0 == top) {
@@ -72,8 +72,8 @@ pub fn energy_search(
 
 /// The flights of a search: (energy [ft-lbf], range [ft], stalled).
 type Seen = Vec<(f64, f64, bool)>;
-/// A flight of a search at an energy, recorded in its [`Seen`]: (range, stalled).
-type Fly<'a> = dyn FnMut(f64, &mut Seen) -> Result<(f64, bool)> + 'a;
+/// Does the launch at an energy stall.
+type Stalls<'a> = dyn FnMut(f64) -> Result<bool> + 'a;
 
 /// The competition flight at an energy, recorded in a search's [`Seen`].
 fn flights_of<'a>(
@@ -108,19 +108,19 @@ fn longest_stalled(seen: &[(f64, f64, bool)]) -> EnergyChoice {
 /// so it steps down from the top in 2 ft-lbf steps to the first energy that flies (the last
 /// step the lowest energy itself, so a light glider's clean band of 1.0-1.68 ft-lbf is found;
 /// stalled flights end in seconds, so the steps are cheap), then bisects to `tol`.
-fn cliff(fly: &mut Fly<'_>, seen: &mut Seen, tol: f64) -> Result<(f64, f64)> {
+fn cliff(stalls: &mut Stalls<'_>, tol: f64) -> Result<(f64, f64)> {
     let mut hi = MAX_LAUNCH_ENERGY;
-    if !fly(MAX_LAUNCH_ENERGY, seen)?.1 {
+    if !stalls(MAX_LAUNCH_ENERGY)? {
         return Ok((MAX_LAUNCH_ENERGY, hi));
     }
     let mut e = MAX_LAUNCH_ENERGY - 2.0;
     loop {
         let at = e.max(MIN_SEARCH_ENERGY);
-        if !fly(at, seen)?.1 {
+        if !stalls(at)? {
             let mut lo = at;
             while hi - lo > tol {
                 let mid = 0.5 * (lo + hi);
-                if fly(mid, seen)?.1 {
+                if stalls(mid)? {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -141,18 +141,64 @@ fn cliff(fly: &mut Fly<'_>, seen: &mut Seen, tol: f64) -> Result<(f64, f64)> {
 /// within about 4 ft (0.1%) of the range at the cliff's edge.
 pub const CLIFF_TOLERANCE: f64 = 0.1;
 
+/// How long a launch probe of [`highest_clean_energy`] flies [s]. Stalls come in the
+/// launch's first pull-up: over 1,203 stalled flights of 150 random feasible candidates at
+/// nine energies from 1 to 20 ft-lbf, the first stall came at a median 0.11 s, a 99th
+/// percentile of 2.42 s and at most 3.37 s (on three optima of the search, 2.1-2.7 s), so
+/// this is 2.4 times the latest. A later stall is still caught: the chosen energy is flown
+/// whole, and a stall there repeats the search with whole flights.
+pub const PROBE_HORIZON_S: f64 = 8.0;
+
 /// The highest launch energy that flies without stalling and its flight: 20 ft-lbf when it
 /// flies (one flight), else the clean side of the stall cliff to `tol` (the search of
 /// [`energy_search`] without its golden section: below the cliff, range grows with the
 /// energy for the designs it was measured on). All stalled: the longest of those flights.
+///
+/// The cliff's "does it stall" questions are asked of [`launch_probe`]s of
+/// [`PROBE_HORIZON_S`] (a clean glide of 300-500 s is not flown whole to answer them), and
+/// only the chosen energy is flown whole. Where that whole flight stalls after all (a stall
+/// later than the horizon), or nothing flies clean, the search is made again with whole
+/// flights.
 pub fn highest_clean_energy(
+    glider: &Glider,
+    tol: f64,
+    opts: &FlightOptions,
+) -> Result<EnergyChoice> {
+    let mut probes = 0;
+    let (flying, hi) = cliff(
+        &mut |e| {
+            probes += 1;
+            Ok(launch_probe(glider, e, PROBE_HORIZON_S, opts)?.stalled)
+        },
+        tol,
+    )?;
+    if flying.is_finite() {
+        let (_, s) = competition_flight(glider, flying, opts)?;
+        if !s.stalled {
+            return Ok(EnergyChoice {
+                energy_ft_lbf: flying,
+                range_ft: s.range_ft,
+                stalled: false,
+                cliff_ft_lbf: hi,
+                flights: probes + 1,
+            });
+        }
+        probes += 1;
+    }
+    let mut c = clean_energy_by_whole_flights(glider, tol, opts)?;
+    c.flights += probes;
+    Ok(c)
+}
+
+/// [`highest_clean_energy`] with every question asked of a whole flight.
+fn clean_energy_by_whole_flights(
     glider: &Glider,
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
     let mut seen = Seen::new();
     let mut fly = flights_of(glider, opts);
-    let (flying, hi) = cliff(&mut fly, &mut seen, tol)?;
+    let (flying, hi) = cliff(&mut |e| Ok(fly(e, &mut seen)?.1), tol)?;
     if !flying.is_finite() {
         return Ok(longest_stalled(&seen));
     }

@@ -18,14 +18,16 @@ pub use de::{
 };
 pub use energy::{
     energy_search, highest_clean_energy, EnergyChoice, CLIFF_TOLERANCE, MIN_SEARCH_ENERGY,
+    PROBE_HORIZON_S,
 };
 
 use serde::Serialize;
 
 use crate::design::{
-    check_rules, derive_with, design_steps, mass_properties, planform_area, structural_checks,
-    tail_indices, Airfoil, Ballast, Design, DesignPoint, DesignReport, DesignRule,
-    LiftingLineOptions, Section, Side, StepTargets, Surface, Tube, MAX_TUBE_LENGTH,
+    balance_for_margin, check_rules, derive_with, design_steps, margin_line, mass_properties,
+    planform_area, structural_checks, tail_indices, Airfoil, Ballast, Design, DesignPoint,
+    DesignReport, DesignRule, LiftingLineOptions, Section, Side, StepTargets, Surface, Tube,
+    MAX_TUBE_LENGTH,
 };
 use crate::error::{Error, Parameter, Result};
 use crate::linear::{analyze, ModeName, ModesOptions};
@@ -246,10 +248,16 @@ pub const VARIABLES: [Variable; 27] = [
         (0.25, SEARCH),
     ),
     var(
-        "ballast position along the tube (0 aft, 1 fore)",
+        "static margin: share from its floor to its ceiling (the ballast slides to it)",
         "",
-        (0.0, "rule: ballast within the tube (I.B)"),
-        (1.0, "rule: ballast within the tube (I.B)"),
+        (
+            0.0,
+            "constraint: the static margin floor (--static-margin-min)",
+        ),
+        (
+            1.0,
+            "constraint: the static margin ceiling (--static-margin-max)",
+        ),
     ),
 ];
 /// Index of the launch-energy variable (after [`VARIABLES`]).
@@ -599,11 +607,29 @@ impl GliderProblem {
         let area = x[2] * foam;
         let c = (area / (k * k * x[0] * lambda)).powf(0.25);
         let s = area / (2.0 * k * c);
-        if c.is_finite() && s.is_finite() && c > 0.0 && s > 0.0 {
+        let d = if c.is_finite() && s.is_finite() && c > 0.0 && s > 0.0 {
             self.design_with_wing(&x, s, c)
         } else {
             unit
-        }
+        };
+        self.balanced(d, x[26])
+    }
+
+    /// The static margin of a share of [floor, ceiling].
+    fn margin_of_share(&self, share: f64) -> f64 {
+        let st = &self.options.stability;
+        st.static_margin_min + share * (st.static_margin_max - st.static_margin_min)
+    }
+
+    /// The design with its ballast slid along the tube to the static margin of `share`
+    /// ([`balance_for_margin`] at the search's grid; unchanged where the lifting line fails,
+    /// which the assessment then reports).
+    fn balanced(&self, d: Design, share: f64) -> Design {
+        let options = LiftingLineOptions {
+            elements_per_semispan: self.options.elements,
+            ..Default::default()
+        };
+        balance_for_margin(&d, self.margin_of_share(share), &options).unwrap_or(d)
     }
 
     /// The design of a clamped point with the given wing semispan and root chord.
@@ -667,7 +693,8 @@ impl GliderProblem {
         let aft = x[16].min(x[22]);
         let length = -aft + x[23] * (MAX_TUBE_LENGTH + aft).max(0.0);
         let thickness = x[25];
-        let ballast_x = aft + x[26] * (length - thickness);
+        // Provisionally mid-tube; [`GliderProblem::design`] slides it to the static margin.
+        let ballast_x = aft + 0.5 * (length - thickness);
         let span = 2.0 * sw;
         let area = planform_area(&wing);
         let s = StepTargets::default();
@@ -749,8 +776,6 @@ impl GliderProblem {
         };
         let fore = d.tube.aft_end_x + d.tube.length;
         let aft = h.root_quarter_chord[0].min(v.root_quarter_chord[0]);
-        let length = -aft
-            + ((fore - 0.0) / (MAX_TUBE_LENGTH + aft)).clamp(0.0, 1.0) * (MAX_TUBE_LENGTH + aft);
         let hspan: f64 = h.sections.iter().map(|s| s.span).sum();
         let vspan: f64 = v.sections.iter().map(|s| s.span).sum();
         let foam = crate::design::FOAM_SHEET_AREA - planform_area(h) - planform_area(v);
@@ -781,7 +806,7 @@ impl GliderProblem {
             fore / (MAX_TUBE_LENGTH + aft),
             d.ballast.outer_diameter,
             d.ballast.thickness,
-            (d.ballast.aft_face_x - aft) / (length - d.ballast.thickness),
+            self.share_of_margin(d),
         ];
         if self.energy_is_variable() {
             x.push(d.launch_energy.unwrap_or(8.0));
@@ -794,6 +819,22 @@ impl GliderProblem {
             };
         }
         Some(x)
+    }
+
+    /// A design's static margin as a share of [floor, ceiling] (NaN when the lifting line
+    /// fails: `encode` then takes the middle).
+    fn share_of_margin(&self, d: &Design) -> f64 {
+        let st = &self.options.stability;
+        let options = LiftingLineOptions {
+            elements_per_semispan: self.options.elements,
+            ..Default::default()
+        };
+        margin_line(d, &options)
+            .map(|l| {
+                (l.static_margin - st.static_margin_min)
+                    / (st.static_margin_max - st.static_margin_min)
+            })
+            .unwrap_or(f64::NAN)
     }
 
     fn flight_options(&self) -> FlightOptions {

@@ -1,7 +1,7 @@
 //! The long search behind `scenarios/best-known-design.json`, the best design known for the
 //! baseline's design space (issue 23's yardstick for the default `optimize`): the default
 //! search (the `range` objective) from five seeds, then one larger run whose initial population
-//! holds the five optima, and a last one from its population. About 35,000 candidates, 20-30
+//! holds the five optima, and a last one from its population. About 40,000 candidates, 8
 //! minutes on two cores.
 //!
 //!     cargo run --release --example best_known_search -- OUTPUT.json
@@ -49,7 +49,7 @@ fn main() {
         };
         let r = differential_evolution(&problem, &de, &|| {}).unwrap();
         eprintln!(
-            "seed {seed}, {population} x {generations} from the optima: {:.1} ft at {:.4} ft-lbf, {} candidates",
+            "seed {seed}, {population} x {generations} (from the five optima, then from the last population): {:.1} ft at {:.4} ft-lbf, {} candidates",
             r.best.objective, r.best.detail.energy_ft_lbf, r.evaluations
         );
         starts = r.population.clone();

@@ -355,6 +355,7 @@ fn the_balanced_ballast_gives_its_static_margin_when_derived() {
         "scenarios/best-known-design.json",
         "scenarios/optimized-design.json",
         "tests/data/long-glide-design.json",
+        "tests/data/heavy-glider-design.json",
     ] {
         let d = load_design(&common::repo().join(file)).unwrap();
         let before = derive(&d).unwrap().derivatives.static_margin;

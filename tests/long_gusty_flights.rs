@@ -244,10 +244,10 @@ fn the_range_objective_flies_the_clean_edge_of_the_cliff_a_sweep_finds() {
     assert!(!choice.stalled);
     let (_, f) = glidersim::competition_flight(g, choice.energy_ft_lbf, &opts).unwrap();
     assert_eq!(a.objective, f.range_ft);
-    // A glider that flies clean at 20 ft-lbf (the best known design, no cliff in its sweep):
-    // its probe and its whole flight, there.
+    // A glider that flies clean at 20 ft-lbf (a heavy glider, no cliff in its sweep): its
+    // probe and its whole flight, there.
     let d =
-        glidersim::design::load_design(&common::repo().join("scenarios/best-known-design.json"))
+        glidersim::design::load_design(&common::repo().join("tests/data/heavy-glider-design.json"))
             .unwrap();
     let best = glidersim::design::derive(&d)
         .unwrap()

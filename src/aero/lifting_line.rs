@@ -781,7 +781,9 @@ impl LiftingLine {
         if uses_dir {
             key.extend(u.iter().map(|x| x.to_bits()));
         }
-        if uses_dir && self.options.wake_rotation {
+        // The reference point enters the legs only through omega x (r - r_ref): a zero-rate
+        // matrix is the same about any point (so a CG moved by the ballast keeps it).
+        if uses_dir && self.options.wake_rotation && omega != V3::zeros() {
             let w = omega / v_air.norm();
             key.extend(w.iter().chain(ref_point.iter()).map(|x| x.to_bits()));
         }

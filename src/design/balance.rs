@@ -10,7 +10,9 @@
 //! depend on the CG (it is only the moment's reference point) nor on the weight at a design
 //! lift coefficient, so the pair is the one [`crate::design::derive_with`] solves.
 
-use crate::design::derive::{design_airspeed, mass_properties, ANGLE_STEP};
+use crate::design::derive::{
+    derive_on, design_airspeed, mass_properties, DesignReport, ANGLE_STEP,
+};
 use crate::design::file::Design;
 use crate::design::lifting_line::{FlightCondition, LiftingLine, LiftingLineOptions, Reference};
 use crate::design::mass::{ballast_mass_properties, Materials};
@@ -38,11 +40,24 @@ impl MarginLine {
 /// A design's [`MarginLine`] from the alpha pair of its design state (+-0.5 deg, the steps of
 /// the derivative set), at the given lifting-line options.
 pub fn margin_line(d: &Design, options: &LiftingLineOptions) -> Result<MarginLine> {
-    let err = |e: crate::design::LiftingLineError| Error::Field {
+    margin_line_on(d, &mut lifting_line(d, options)?)
+}
+
+fn surfaces_error(d: &Design, e: crate::design::LiftingLineError) -> Error {
+    Error::Field {
         file: d.file.clone(),
         path: "surfaces".into(),
         reason: e.to_string(),
-    };
+    }
+}
+
+fn lifting_line(d: &Design, options: &LiftingLineOptions) -> Result<LiftingLine> {
+    LiftingLine::new(&d.surfaces, options.clone()).map_err(|e| surfaces_error(d, e))
+}
+
+/// [`margin_line`] on a lifting line built for `d.surfaces`.
+fn margin_line_on(d: &Design, ll: &mut LiftingLine) -> Result<MarginLine> {
+    let err = |e| surfaces_error(d, e);
     let mass = mass_properties(d)?;
     let reference = Reference::from_main_wing(&d.surfaces).map_err(err)?;
     let weight = mass.total.weight(G_STANDARD);
@@ -58,7 +73,6 @@ pub fn margin_line(d: &Design, options: &LiftingLineOptions) -> Result<MarginLin
         reference,
         ground: None,
     };
-    let mut ll = LiftingLine::new(&d.surfaces, options.clone()).map_err(err)?;
     let (_, near) = ll
         .solve_near(
             &condition(0.0),
@@ -83,7 +97,24 @@ pub fn margin_line(d: &Design, options: &LiftingLineOptions) -> Result<MarginLin
 /// the washer cannot reach it, the margin is the nearest the tube allows. The washer's size,
 /// and so the weight, is unchanged.
 pub fn balance_for_margin(d: &Design, target: f64, options: &LiftingLineOptions) -> Result<Design> {
-    let line = margin_line(d, options)?;
+    balance_on(d, target, &mut lifting_line(d, options)?)
+}
+
+/// [`balance_for_margin`] and the balanced design's [`crate::design::derive_with`], on one
+/// lifting line (the derivation reuses the balance's zero-rate matrices).
+pub fn derive_balanced(
+    d: &Design,
+    target: f64,
+    options: &LiftingLineOptions,
+) -> Result<(Design, DesignReport)> {
+    let mut ll = lifting_line(d, options)?;
+    let balanced = balance_on(d, target, &mut ll)?;
+    let report = derive_on(&balanced, &mut ll, options.clone())?;
+    Ok((balanced, report))
+}
+
+fn balance_on(d: &Design, target: f64, ll: &mut LiftingLine) -> Result<Design> {
+    let line = margin_line_on(d, ll)?;
     let mass = mass_properties(d)?;
     let washer = ballast_mass_properties(&d.ballast, &Materials::default())
         .map_err(|e| Error::Invalid(format!("{}: ballast: {e}", d.file.display())))?;

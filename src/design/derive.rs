@@ -184,12 +184,23 @@ pub fn derive(d: &Design) -> Result<DesignReport> {
 
 /// [`derive`] with given lifting-line options (element count, wake).
 pub fn derive_with(d: &Design, options: LiftingLineOptions) -> Result<DesignReport> {
+    let mut ll = LiftingLine::new(&d.surfaces, options.clone())
+        .map_err(|e| design_error(d, "surfaces", e))?;
+    derive_on(d, &mut ll, options)
+}
+
+/// [`derive_with`] on a lifting line already built for `d.surfaces` at `options`, whose cached
+/// influence matrices it reuses (those of the zero-rate states do not depend on the CG).
+pub(crate) fn derive_on(
+    d: &Design,
+    ll: &mut LiftingLine,
+    options: LiftingLineOptions,
+) -> Result<DesignReport> {
     let mass = mass_properties(d)?;
     let ll_err = |e: LiftingLineError| design_error(d, "surfaces", e);
     let reference = Reference::from_main_wing(&d.surfaces).map_err(ll_err)?;
     let weight = mass.total.weight(G_STANDARD);
     let cg = [mass.total.cg.x, mass.total.cg.y, mass.total.cg.z];
-    let mut ll = LiftingLine::new(&d.surfaces, options.clone()).map_err(ll_err)?;
     let rho = d.density;
     let airspeed = design_airspeed(d, weight, &reference);
     let condition = |alpha: f64, beta: f64, rates: [f64; 3]| FlightCondition {

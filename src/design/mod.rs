@@ -35,7 +35,7 @@ pub(crate) mod rules;
 pub mod spread;
 pub(crate) mod steps;
 
-pub use balance::{balance_for_margin, margin_line, MarginLine};
+pub use balance::{balance_for_margin, derive_balanced, margin_line, MarginLine};
 pub use course::to_glider;
 pub use derive::{
     cylinder_drag, derive, derive_with, mass_properties, DerivativeSet, DesignReport, PartReport,

@@ -5,8 +5,10 @@
 //! The variables carry the rules where a rule is a bound: the wing's size is its aspect ratio
 //! as a share of its Eq. 1 limit (the limit does not depend on the span: the wing's weight grows
 //! with it), the tube runs from the aftmost tail root to a share of what the 6 ft rule leaves
-//! beyond the wing root, the ballast sits at a share of the tube, the energy is at most 20
-//! ft-lbf. A search then meets those rules at a bound, where the midpoint repair of the
+//! beyond the wing root, the energy is at most 20 ft-lbf. The static margin is a variable
+//! between its floor and ceiling, and the ballast slides along the tube to give it
+//! ([`crate::design::balance_for_margin`]): the margin floor, active at the best designs, is
+//! then a bound too. A search meets those rules at a bound, where the midpoint repair of the
 //! evolution converges, instead of on a constraint surface it can only approach.
 
 pub mod de;
@@ -24,10 +26,10 @@ pub use energy::{
 use serde::Serialize;
 
 use crate::design::{
-    balance_for_margin, check_rules, derive_with, design_steps, margin_line, mass_properties,
-    planform_area, structural_checks, tail_indices, Airfoil, Ballast, Design, DesignPoint,
-    DesignReport, DesignRule, LiftingLineOptions, Section, Side, StepTargets, Surface, Tube,
-    MAX_TUBE_LENGTH,
+    balance_for_margin, check_rules, derive_balanced, derive_with, design_steps, margin_line,
+    mass_properties, planform_area, structural_checks, tail_indices, Airfoil, Ballast, Design,
+    DesignPoint, DesignReport, DesignRule, LiftingLineOptions, Section, Side, StepTargets, Surface,
+    Tube, MAX_TUBE_LENGTH,
 };
 use crate::error::{Error, Parameter, Result};
 use crate::linear::{analyze, ModeName, ModesOptions};
@@ -129,8 +131,10 @@ const TAIL_X_AFT: &str =
     "rule: the tube (at most 6 ft, I.A) joins this root and the wing's at the origin (I.B)";
 const TAIL_X_FORE: &str = "search range, not a rule: behind a 1.2 ft wing chord";
 
-/// The design variables: a two-section main wing, a one-section tail and fin, tube, ballast,
-/// airfoils (a value below 0.5 is NACA 0012, else 2412) and the launch energy.
+/// The design variables: a two-section main wing, a one-section tail and fin, tube, ballast
+/// size, airfoils (a value below 0.5 is NACA 0012, else 2412) and the static margin (the
+/// ballast's place on the tube is solved for it); [`ENERGY_VARIABLE`] follows for the gust
+/// objective.
 pub const VARIABLES: [Variable; 27] = [
     var(
         "wing aspect ratio / its Eq. 1 limit",
@@ -587,6 +591,13 @@ impl GliderProblem {
 
     /// The design of a point (clamped to the bounds).
     pub fn design(&self, x: &[f64]) -> Design {
+        let (d, share) = self.unbalanced(x);
+        self.balanced(d, share)
+    }
+
+    /// The design of a point with its ballast mid-tube, and the static margin share it is to
+    /// be balanced to.
+    fn unbalanced(&self, x: &[f64]) -> (Design, f64) {
         let vars = self.variables();
         let x: Vec<f64> = x
             .iter()
@@ -612,7 +623,14 @@ impl GliderProblem {
         } else {
             unit
         };
-        self.balanced(d, x[26])
+        (d, x[26])
+    }
+
+    fn search_grid(&self) -> LiftingLineOptions {
+        LiftingLineOptions {
+            elements_per_semispan: self.options.elements,
+            ..Default::default()
+        }
     }
 
     /// The static margin of a share of [floor, ceiling].
@@ -625,11 +643,7 @@ impl GliderProblem {
     /// ([`balance_for_margin`] at the search's grid; unchanged where the lifting line fails,
     /// which the assessment then reports).
     fn balanced(&self, d: Design, share: f64) -> Design {
-        let options = LiftingLineOptions {
-            elements_per_semispan: self.options.elements,
-            ..Default::default()
-        };
-        balance_for_margin(&d, self.margin_of_share(share), &options).unwrap_or(d)
+        balance_for_margin(&d, self.margin_of_share(share), &self.search_grid()).unwrap_or(d)
     }
 
     /// The design of a clamped point with the given wing semispan and root chord.
@@ -911,6 +925,11 @@ impl GliderProblem {
     /// Rules, derivatives, stability and the objective of a design with `elements` per
     /// semispan.
     pub fn assess_design(&self, d: &Design, elements: usize) -> Assessment {
+        self.assess(d, elements, None)
+    }
+
+    /// [`Self::assess_design`], with the derivation given when it was made already.
+    fn assess(&self, d: &Design, elements: usize, derived: Option<DesignReport>) -> Assessment {
         let mut a = Assessment {
             stage: Stage::Rules,
             objective: f64::NAN,
@@ -940,7 +959,11 @@ impl GliderProblem {
             elements_per_semispan: elements,
             ..Default::default()
         };
-        let glider = derive_with(d, options.clone()).and_then(|r| {
+        let glider = match derived {
+            Some(r) => Ok(r),
+            None => derive_with(d, options.clone()),
+        }
+        .and_then(|r| {
             let g = r.glider(&d.file)?;
             Ok((r, g))
         });
@@ -1111,8 +1134,20 @@ impl Problem for GliderProblem {
             .collect()
     }
     fn evaluate(&self, x: &[f64]) -> Scored<Outcome> {
-        let d = self.design(x);
-        let a = self.assess_design(&d, self.options.elements);
+        // Balanced and derived on one lifting line, once the rules pass (they do not depend
+        // on where the washer sits in the tube): a design that breaks one costs no solve.
+        let (d, share) = self.unbalanced(x);
+        let elements = self.options.elements;
+        let rules_pass = mass_properties(&d)
+            .map(|m| check_rules(&d, &m).iter().all(|r| r.passed))
+            .unwrap_or(false);
+        let derived = rules_pass
+            .then(|| derive_balanced(&d, self.margin_of_share(share), &self.search_grid()).ok())
+            .flatten();
+        let a = match derived {
+            Some((d, report)) => self.assess(&d, elements, Some(report)),
+            None => self.assess_design(&d, elements),
+        };
         self.tally(&a);
         Scored {
             objective: if a.objective.is_finite() {

@@ -521,8 +521,10 @@ impl GliderProblem {
             blocked: Default::default(),
         };
         // Every candidate has the optimizer's three surfaces: check both element counts on
-        // the shape of the first.
-        let shape = problem.design(&problem.bounds().iter().map(|b| b.0).collect::<Vec<_>>());
+        // the shape of the first, before any lifting line is built (the balanced design
+        // would build one at the count being checked).
+        let (shape, _) =
+            problem.unbalanced(&problem.bounds().iter().map(|b| b.0).collect::<Vec<_>>());
         for n in [problem.options.elements, problem.options.final_elements] {
             crate::design::check_elements(
                 &shape.surfaces,

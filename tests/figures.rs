@@ -745,8 +745,31 @@ fn the_figures_mark_what_the_report_needs() {
     assert!(has("sweep.svg", "best ") && has("sweep.svg", "cliff "));
 }
 
-/// Labels placed greedily do not overlap one another (estimated with the widest common sans
-/// face, DejaVu Sans, at 0.64 em a character on average of the label text used here).
+/// DejaVu Sans advance widths (units of 1/2048 em) of the mode labels' letters (SP, Ph, Roll,
+/// Spiral, DR), from the font's hmtx table; any other character at 0.64 em, wider than most.
+fn label_width(s: &str, size: f64) -> f64 {
+    s.chars()
+        .map(|c| match c {
+            'S' | 'p' => 1300.0,
+            'P' => 1235.0,
+            'h' => 1298.0,
+            'R' => 1423.0,
+            'o' => 1253.0,
+            'l' | 'i' => 569.0,
+            'r' => 842.0,
+            'a' => 1255.0,
+            'D' => 1577.0,
+            ' ' => 651.0,
+            _ => 0.64 * 2048.0,
+        })
+        .sum::<f64>()
+        * size
+        / 2048.0
+}
+
+/// Labels placed greedily do not overlap one another (their widths in the widest common sans
+/// face, DejaVu Sans, letter by letter: an average of 0.64 em a character made "Roll" 38 px
+/// wide at 15 px, where its glyphs take 28, and saw an overlap that is not on the page).
 #[test]
 fn eigenvalue_mode_labels_do_not_collide() {
     let (_, svg) = figures()
@@ -771,7 +794,7 @@ fn eigenvalue_mode_labels_do_not_collide() {
                 let s = text_of(t);
                 let (x, y) = (attr_f(t, "x").unwrap(), attr_f(t, "y").unwrap());
                 let size = font_size(t).unwrap();
-                let w = 0.64 * size * s.chars().count() as f64;
+                let w = label_width(&s, size);
                 (s, [x, y - 0.75 * size, x + w, y + 0.2 * size])
             })
             .collect();

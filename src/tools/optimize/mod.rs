@@ -256,11 +256,11 @@ pub const VARIABLES: [Variable; 27] = [
         "",
         (
             0.0,
-            "constraint: the static margin floor (--static-margin-min)",
+            "constraint: the smallest static margin allowed (Stability)",
         ),
         (
             1.0,
-            "constraint: the static margin ceiling (--static-margin-max)",
+            "constraint: the largest static margin allowed (Stability)",
         ),
     ),
 ];
@@ -841,11 +841,7 @@ impl GliderProblem {
     /// fails: `encode` then takes the middle).
     fn share_of_margin(&self, d: &Design) -> f64 {
         let st = &self.options.stability;
-        let options = LiftingLineOptions {
-            elements_per_semispan: self.options.elements,
-            ..Default::default()
-        };
-        margin_line(d, &options)
+        margin_line(d, &self.search_grid())
             .map(|l| {
                 (l.static_margin - st.static_margin_min)
                     / (st.static_margin_max - st.static_margin_min)

@@ -589,11 +589,18 @@ fn the_report_prints_the_librarys_results() {
                 .chain(&a.lateral.modes)
                 .find(|m| m.name == name)
                 .unwrap();
-            let level = m.handling_quality.as_ref().unwrap().level.unwrap();
-            let text = if level <= 3 {
-                format!("Level {level}")
-            } else {
-                "worse than Level 3".into()
+            // A mode the criteria do not apply to (an overdamped Dutch roll: MIL-F-8785C
+            // 3.3.1.1 rates the oscillation) has no level, and the table says so.
+            let text = match m.handling_quality.as_ref().and_then(|h| h.level) {
+                Some(level) if level <= 3 => format!("Level {level}"),
+                Some(_) => "worse than Level 3".into(),
+                None => {
+                    assert!(
+                        m.damping_ratio.is_none(),
+                        "{who} {label}: unrated but oscillatory"
+                    );
+                    "not assessed".into()
+                }
             };
             assert_eq!(row(hq, label)[k], text, "{who} {label}");
         }

@@ -301,5 +301,14 @@ fn a_launch_probe_says_what_the_whole_flight_says_about_stalling() {
             stalled > 3 && clean > 3,
             "{file}: {stalled} stalled, {clean} clean"
         );
+        // An energy above the rule's 20 ft-lbf and a horizon that is not a positive time are
+        // refused with their parameter, before any flight.
+        for (e, h) in [(20.5, 8.0), (5.0, 0.0), (5.0, f64::NAN)] {
+            let err = launch_probe(&g, e, h, &opts).unwrap_err();
+            assert!(
+                matches!(err, glidersim::Error::OutOfRange { .. }),
+                "{e} ft-lbf, {h} s: {err}"
+            );
+        }
     }
 }

@@ -330,7 +330,14 @@ pub fn launch_probe(
         ..*opts
     };
     let start = launch_state(glider, energy, opts.gravity);
-    let flight = fly_unnamed(glider, &start, &opts, None, true)?;
+    let flight = fly_unnamed(glider, &start, &opts, None, true).map_err(|e| match e {
+        Error::OutOfRange { .. } => e,
+        _ => Error::Flight {
+            file: glider.file.clone(),
+            flight: format!("launch probe at {energy} ft-lbf"),
+            source: Box::new(e),
+        },
+    })?;
     Ok(LaunchProbe {
         stalled: flight.summary(glider, Some(energy.into())).stalled,
         landed: flight.solution.termination != Termination::TimeLimit,

@@ -53,10 +53,10 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
-    /// Every flight of a Monte Carlo failed; the first failure says why.
     /// A long run stopped by its [`crate::tools::Control`] token before it was done.
     #[error("stopped after {done} of {total} flights")]
     Cancelled { done: usize, total: usize },
+    /// Every flight of a Monte Carlo failed; the first failure says why.
     #[error("all {flights} flights failed; {first}")]
     AllFlightsFailed { flights: usize, first: String },
     /// A flight of a glider file failed: which file and which flight, then why.

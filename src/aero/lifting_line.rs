@@ -470,15 +470,15 @@ fn check_condition(c: &FlightCondition) -> Result<(V3, V3, V3), LiftingLineError
 /// `dv = (du x r) f + (u x r) (du.r / (4 pi r (h^2 + delta^2)) - f 2 (u x r).(du x r) / (h^2 +
 /// delta^2))`, `f = (r + u.r) / (4 pi r (h^2 + delta^2))` (zero where the kernel is).
 #[inline]
-fn leg_velocity_derivative<const N: usize>(r: V3, u: V3, delta2: f64, du: &[V3; N]) -> [V3; N] {
+fn leg_velocity_derivative(r: V3, u: V3, delta2: f64, du: &[V3; 3]) -> [V3; 3] {
     let rn = r.norm();
     if rn < 1e-14 {
-        return [V3::zeros(); N];
+        return [V3::zeros(); 3];
     }
     let c = u.cross(&r);
     let h2 = c.norm_squared();
     if delta2 == 0.0 && h2 <= 1e-20 * rn * rn {
-        return [V3::zeros(); N];
+        return [V3::zeros(); 3];
     }
     let a = u.dot(&r);
     let rpa = if a >= 0.0 { rn + a } else { h2 / (rn - a) };
@@ -940,23 +940,23 @@ impl LiftingLine {
         out: &mut Vec<[DMatrix<f64>; 3]>,
     ) {
         let dirs = self.leg_directions(u_air, omega_n, ref_point);
-        let ddirs = self.direction_derivatives::<3>(|k, eps| {
+        let ddirs = self.direction_derivatives(|k, eps| {
             self.leg_directions(u_air, omega_n + eps * V3::ith(k, 1.0), ref_point)
         });
         self.influence_derivative(&dirs, &ddirs, out);
     }
 
-    /// The derivatives of every leg direction with respect to N parameters, from `dirs(k, eps)`
+    /// The derivatives of every leg direction with respect to three parameters, from `dirs(k, eps)`
     /// (the leg directions with parameter k changed by eps): a central difference of the
     /// (per-joint, cheap) direction function with step 1e-6, which covers every wake model's
     /// projection (error ~1e-10 relative). `[chain][parameter]`.
-    fn direction_derivatives<const N: usize>(
+    fn direction_derivatives(
         &self,
         dirs: impl Fn(usize, f64) -> Vec<LegDirs>,
-    ) -> Vec<[LegDirs; N]> {
+    ) -> Vec<[LegDirs; 3]> {
         const EPS: f64 = 1e-6;
         let d: Vec<(Vec<LegDirs>, Vec<LegDirs>)> =
-            (0..N).map(|k| (dirs(k, EPS), dirs(k, -EPS))).collect();
+            (0..3).map(|k| (dirs(k, EPS), dirs(k, -EPS))).collect();
         (0..self.elements.len())
             .map(|j| {
                 std::array::from_fn(|k| {
@@ -967,20 +967,20 @@ impl LiftingLine {
             .collect()
     }
 
-    /// `dV/dx_k = sum_legs (d v_leg / d u) (d u / d x_k)` for the N parameters of `ddirs`
+    /// `dV/dx_k = sum_legs (d v_leg / d u) (d u / d x_k)` for the three parameters of `ddirs`
     /// (leg directions `dirs`, their derivatives `ddirs[chain][k]`), by the analytic derivative
     /// of the leg kernel ([`leg_velocity_derivative`]); free air (the bound and joint segments
     /// do not depend on the legs): `[parameter][component]` matrices into `out`.
-    fn influence_derivative<const N: usize>(
+    fn influence_derivative(
         &self,
         dirs: &[LegDirs],
-        ddirs: &[[LegDirs; N]],
+        ddirs: &[[LegDirs; 3]],
         out: &mut Vec<[DMatrix<f64>; 3]>,
     ) {
         let ne = self.elements.len();
-        if out.len() != N || out.first().is_some_and(|m| m[0].nrows() != ne) {
+        if out.len() != 3 || out.first().is_some_and(|m| m[0].nrows() != ne) {
             let zero = || DMatrix::zeros(ne, ne);
-            *out = (0..N).map(|_| [zero(), zero(), zero()]).collect();
+            *out = (0..3).map(|_| [zero(), zero(), zero()]).collect();
         }
         for j in 0..ne {
             let (u0, u1) = dirs[j];
@@ -991,7 +991,7 @@ impl LiftingLine {
                 let (chain, d2) = self.chain_seen(i, j);
                 let a = leg_velocity_derivative(p - chain.j1, u1, d2, &du1);
                 let b = leg_velocity_derivative(p - chain.j0, u0, d2, &du0);
-                for k in 0..N {
+                for k in 0..3 {
                     let dv = a[k] - b[k];
                     for c in 0..3 {
                         out[k][c][(i, j)] = dv[c];

@@ -10,7 +10,7 @@ use crate::sim::dynamics::{body_to_earth, idx, initial_state, unit_quaternion, R
 use crate::sim::integration::{
     integrate_with_breaks, Event, IntegrationStats, Method, Solution, Termination,
 };
-use crate::sim::launch::{check_energy, launch_state, LaunchEnergy};
+use crate::sim::launch::{check_given_energy, launch_state, LaunchEnergy};
 
 /// Default rtol and atol of the adaptive integrators: on the baseline competition flight
 /// Dop853 at 1e-9 gives the range within 1e-8 ft of its 1e-12 solution.
@@ -281,8 +281,7 @@ pub fn competition_flight(
 ) -> Result<(Flight, FlightSummary)> {
     let energy = energy.into();
     let opts = &opts.scored();
-    check_energy(energy.energy)
-        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy.energy, reason))?;
+    check_given_energy(energy.energy)?;
     let start = launch_state(glider, energy.energy, opts.gravity);
     let mut flight = fly(glider, &start, opts).map_err(|e| match e {
         Error::Flight { file, source, .. } => Error::Flight {
@@ -323,21 +322,14 @@ pub fn launch_probe(
     horizon: f64,
     opts: &FlightOptions,
 ) -> Result<LaunchProbe> {
-    check_energy(energy)
-        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
+    check_given_energy(energy)?;
     let opts = FlightOptions {
         time_limit: Some(horizon),
         ..*opts
     };
     let start = launch_state(glider, energy, opts.gravity);
-    let flight = fly_unnamed(glider, &start, &opts, None, true).map_err(|e| match e {
-        Error::OutOfRange { .. } => e,
-        _ => Error::Flight {
-            file: glider.file.clone(),
-            flight: format!("launch probe at {energy} ft-lbf"),
-            source: Box::new(e),
-        },
-    })?;
+    let flight = fly_unnamed(glider, &start, &opts, None, true)
+        .map_err(|e| named(glider, format!("launch probe at {energy} ft-lbf"), e))?;
     Ok(LaunchProbe {
         stalled: flight.summary(glider, Some(energy.into())).stalled,
         landed: flight.solution.termination != Termination::TimeLimit,
@@ -356,21 +348,25 @@ pub fn fly_in_wind(
     opts: &FlightOptions,
     wind: Option<std::sync::Arc<dyn crate::model::wind::Wind>>,
 ) -> Result<Flight> {
-    let gusty = wind.is_some();
-    fly_unnamed(glider, start, opts, wind, false).map_err(|e| match e {
-        // Bad options name their parameter, not a flight.
+    let what = if wind.is_some() {
+        "flight through gusts"
+    } else {
+        "flight"
+    };
+    fly_unnamed(glider, start, opts, wind, false).map_err(|e| named(glider, what.into(), e))
+}
+
+/// A flight's failure as the error of the glider's file and that flight; bad options name
+/// their parameter, not a flight.
+fn named(glider: &Glider, flight: String, e: Error) -> Error {
+    match e {
         Error::OutOfRange { .. } => e,
         _ => Error::Flight {
             file: glider.file.clone(),
-            flight: if gusty {
-                "flight through gusts"
-            } else {
-                "flight"
-            }
-            .into(),
+            flight,
             source: Box::new(e),
         },
-    })
+    }
 }
 
 /// Build the wing's lifting-line ground-effect table now if this flight uses it, so that a

@@ -56,6 +56,13 @@ pub fn resolve_energy(given: Option<f64>, glider: &Glider) -> Result<LaunchEnerg
     Ok(LaunchEnergy { energy, source })
 }
 
+/// [`check_energy`] as the error a flight or run with a given energy returns: out of range,
+/// naming the launch energy.
+pub fn check_given_energy(energy: f64) -> Result<()> {
+    check_energy(energy)
+        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))
+}
+
 /// The rule check on a launch energy.
 pub fn check_energy(energy: f64) -> std::result::Result<(), String> {
     if !energy.is_finite() || energy <= 0.0 {

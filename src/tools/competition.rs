@@ -16,7 +16,9 @@ use crate::sim::flight::{
     competition_flight, fly_in_wind, time_limit, Flight, FlightOptions, FlightSummary,
 };
 use crate::sim::integration::Method;
-use crate::sim::launch::{check_energy, launch_state, resolve_energy, MAX_LAUNCH_ENERGY};
+use crate::sim::launch::{
+    check_energy, check_given_energy, launch_state, resolve_energy, MAX_LAUNCH_ENERGY,
+};
 use crate::tools::control::Control;
 
 /// Outcome of one rule check.
@@ -1104,8 +1106,7 @@ fn gusty(
     first_horizon: f64,
     opts: &FlightOptions,
 ) -> Result<Flight> {
-    check_energy(energy)
-        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
+    check_given_energy(energy)?;
     // Scored flights run to touchdown under the safety cap, not the file's total time.
     let opts = opts.scored();
     let start = launch_state(glider, energy, opts.gravity);
@@ -1228,8 +1229,7 @@ pub fn montecarlo_until(
             "must be a bank angle in (0, 180) deg (|bank| is at most 180 deg, and 0 counts every flight)",
         ));
     }
-    check_energy(energy)
-        .map_err(|reason| Error::out_of_range(Parameter::LaunchEnergy, energy, reason))?;
+    check_given_energy(energy)?;
     opts.validate()?;
     let horizon = first_gust_horizon(glider, energy, opts);
     let outcomes: Vec<Option<std::result::Result<Run, RunFailure>>> = (0..runs)

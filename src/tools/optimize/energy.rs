@@ -150,7 +150,7 @@ pub const CLIFF_TOLERANCE: f64 = 0.1;
 pub const PROBE_HORIZON_S: f64 = 8.0;
 
 /// The highest launch energy that flies without stalling and its flight: 20 ft-lbf when it
-/// flies (one flight), else the clean side of the stall cliff to `tol` (the search of
+/// flies (its probe and one whole flight), else the clean side of the stall cliff to `tol` (the search of
 /// [`energy_search`] without its golden section: below the cliff, range grows with the
 /// energy for the designs it was measured on). All stalled: the longest of those flights.
 ///

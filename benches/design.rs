@@ -38,6 +38,18 @@ fn derivative_set_elements(b: divan::Bencher, n: usize) {
     b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
 }
 
+/// The derivative set with the near wake off (discrete legs seen from every surface, as in
+/// MachUpX): the baseline of the near wake's cost, in the same run.
+#[divan::bench]
+fn derivative_set_discrete_legs(b: divan::Bencher) {
+    let d = baseline();
+    let options = LiftingLineOptions {
+        near_wake_spread: false,
+        ..Default::default()
+    };
+    b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
+}
+
 /// One solve of the baseline at the design state, influence matrices already built.
 #[divan::bench]
 fn one_lifting_line_solve(b: divan::Bencher) {

@@ -236,7 +236,9 @@ fn impossible_designs_name_the_field_and_the_reason() {
 }
 
 /// The derivatives converge as the element count doubles (10, 20, 40, 80 per semispan), and
-/// the shipped 20 elements per semispan are within 0.2% of 80.
+/// the shipped 20 elements per semispan are within 0.3% of 80 (Cn_beta 0.235%: the fin root
+/// sees the tail's root legs spread into a sheet, README "near wake"; 0.15% with discrete legs;
+/// the grid-convergence property of the README is 0.5%).
 #[test]
 fn derivatives_converge_with_the_element_count() {
     let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
@@ -268,7 +270,7 @@ fn derivatives_converge_with_the_element_count() {
             "derivative {k}: differences {d1:e} {d2:e} {d3:e}"
         );
         let rel = ((runs[1][k] - runs[3][k]) / runs[3][k]).abs();
-        assert!(rel < 2e-3, "derivative {k}: 20 vs 80 elements {rel:e}");
+        assert!(rel < 3e-3, "derivative {k}: 20 vs 80 elements {rel:e}");
     }
 }
 

@@ -8,11 +8,11 @@
 //! 0.002 for the force and moment derivatives (the MachUpX comparison's absolute floor),
 //! 1e-4 for the drag-polar terms, whose magnitudes are 1e-3 to 1e-2.
 //!
-//! Not met: the alpha_hat pair (downwash lag) changes by 0.5% (cranked) to 12% (high aspect
-//! ratio) from 20 elements, printed only. It is not a cancellation problem: from 40 elements it
-//! changes by 0.12% at most (README): the tail in the wing's wake plane sees the wing's legs one
-//! by one at coarse grids, the same error as the slow terms of the ignored test. Terms above
-//! 0.5% but asserted at their measured bound are listed in `EXCEPTIONS`. CD_L2qbar
+//! The alpha_hat pair (downwash lag) is asserted like every other term: it changed by up to 12%
+//! (high aspect ratio) from 20 elements while the tail in the wing's wake plane saw the wing's
+//! legs one by one; with the near wake spread into a sheet ([`LiftingLineOptions`]'s
+//! `near_wake_spread`) it changes by 0.30% at most. Terms above 0.5% but asserted at their
+//! measured bound are listed in `EXCEPTIONS`. CD_L2qbar
 //! (-0.06 on the swept wing) changes by up to 0.0037 (6%; asserted 0.005 absolute): it enters
 //! the drag as CD_L2qbar CL^2 qbar, under 2e-5 of CD in flight (qbar < 0.01).
 
@@ -28,8 +28,6 @@ use glidersim::design::{
 
 type Term = (&'static str, fn(&DerivativeSet) -> f64, f64);
 
-/// Marker floor of the alpha_hat pair: their own tolerance, see the module docs.
-const ALPHA_HAT: f64 = -1.0;
 /// Marker of CD_L2qbar: asserted on its absolute change, see the module docs.
 const CD_L2QBAR: f64 = -2.0;
 
@@ -38,7 +36,7 @@ const TERMS: [Term; 27] = [
     ("CL0", |x| x.cl0, 0.002),
     ("CL_alpha", |x| x.cl_alpha, 0.002),
     ("CL_qbar", |x| x.cl_qbar, 0.002),
-    ("CL_alpha_hat", |x| x.cl_alpha_hat, ALPHA_HAT),
+    ("CL_alpha_hat", |x| x.cl_alpha_hat, 0.002),
     ("CS_beta", |x| x.cs_beta, 0.002),
     ("CS_pbar", |x| x.cs_pbar, 0.002),
     ("CS_Lpbar", |x| x.cs_lpbar, 0.002),
@@ -57,7 +55,7 @@ const TERMS: [Term; 27] = [
     ("Cm0", |x| x.cm0, 0.002),
     ("Cm_alpha", |x| x.cm_alpha, 0.002),
     ("Cm_qbar", |x| x.cm_qbar, 0.002),
-    ("Cm_alpha_hat", |x| x.cm_alpha_hat, ALPHA_HAT),
+    ("Cm_alpha_hat", |x| x.cm_alpha_hat, 0.002),
     ("Cn_beta", |x| x.cn_beta, 0.002),
     ("Cn_pbar", |x| x.cn_pbar, 0.002),
     ("Cn_Lpbar", |x| x.cn_lpbar, 0.002),
@@ -89,7 +87,7 @@ fn report(case: &str, n: usize) -> DesignReport {
 const EXCEPTIONS: [(&str, &str, f64); 5] = [
     ("cranked", "CD_L2", 0.01),
     ("two-section-swept", "CD_L2", 0.015),
-    ("tapered-twisted", "CS_Lpbar", 0.015),
+    ("tapered-twisted", "CS_Lpbar", 0.02),
     ("flat-tall-fin", "CS_Lpbar", 0.35),
     ("flat-tall-fin", "CS_pbar", 0.08),
 ];
@@ -107,9 +105,6 @@ fn check(case: &str) -> Vec<String> {
         let (x, y) = (f(&a.derivatives), f(&b.derivatives));
         let rel = (x - y).abs() / y.abs().max(if floor < 0.0 { 0.002 } else { floor });
         println!("{case:24} {name:14} {x:12.6} {y:12.6} {:8.3}%", 100.0 * rel);
-        if floor == ALPHA_HAT {
-            continue; // printed only: not converged (module docs)
-        }
         if floor == CD_L2QBAR {
             if (x - y).abs() >= 0.005 {
                 failures.push(format!("{case} {name}: {x} -> {y}"));
@@ -158,12 +153,13 @@ fn swept_and_cranked_wings_are_grid_converged() {
 }
 
 /// The other geometries (run with `--ignored`; the README's table is its output). FAILS at
-/// the default of 20 elements: the two-section swept wing, the high-aspect-ratio wing, the
-/// tapered wing (CD_S2 0.61%) and the shipped optimum have terms at 0.5-1.3% (CS_Lpbar 3.3% on
-/// the optimum). The errors fall fast with the count: environment `N0=40` (default count 40,
-/// reference 320) passes on all but the optimum's CS_Lpbar (0.72%, 1.3e-4 absolute); `N0=30`
-/// on all but three terms of the optimum. `CASES=a,b` restricts the geometries. The default
-/// stays 20 for the cost budget (README, Cost).
+/// the default of 20 elements, on terms of the wing itself and of a fin root in the tail's
+/// legs: the two-section swept wing (CD_L 0.65%, CD_L2 1.2%), the high-aspect-ratio wing
+/// (CS_Lpbar 1.0%, Cl_beta 0.77%, which the wing alone shows too: 0.80%), the flat wing with a
+/// tall fin (Cl_beta 0.51%) and the shipped optimum (CS_Lpbar 3.0%, CD_Lqbar 1.1%, CD_L2 1.0%,
+/// CL_qbar 0.73%, Cn_Lpbar 0.53%). `N0=30` or `N0=40` runs it at another default count;
+/// `CASES=a,b` restricts the geometries. The default stays 20 for the cost budget (README,
+/// Cost).
 #[test]
 #[ignore]
 fn all_geometries_are_grid_converged() {
@@ -307,4 +303,37 @@ fn solve_near_matches_cold_solves() {
         }
     }
     println!("worst relative difference: {worst:e}");
+}
+
+/// The near wake changes the coarse grid, not the answer it converges to: at 8 times the
+/// default count, with and without the spread, every term agrees within 0.1% (floors as in
+/// `check`; trim alpha within 0.005 deg) on the geometries where the tail or the fin sits in
+/// another surface's legs. At 20 elements the two differ by up to 12% (the alpha_hat pair of the
+/// high-aspect wing), so this bites.
+#[test]
+fn near_wake_spread_vanishes_with_refinement() {
+    let n = 8 * DEFAULT_ELEMENTS;
+    for case in ["high-aspect", "two-section-swept", "baseline"] {
+        let d = design(case);
+        let at = |spread: bool| {
+            let o = LiftingLineOptions {
+                elements_per_semispan: n,
+                near_wake_spread: spread,
+                ..Default::default()
+            };
+            derive_with(&d, o).unwrap()
+        };
+        let (a, b) = (at(true), at(false));
+        for (name, f, floor) in TERMS {
+            let (x, y) = (f(&a.derivatives), f(&b.derivatives));
+            let floor = if floor < 0.0 { 0.002 } else { floor };
+            let rel = (x - y).abs() / y.abs().max(floor);
+            assert!(
+                rel < 1e-3,
+                "{case} {name}: {x} with, {y} without the spread"
+            );
+        }
+        let trim = (a.trim_alpha_deg.unwrap() - b.trim_alpha_deg.unwrap()).abs();
+        assert!(trim < 0.005, "{case}: trim alpha {trim} deg");
+    }
 }

@@ -207,6 +207,8 @@ fn the_backoff_objective_on_a_long_glide_is_the_best_range_a_dense_grid_finds_be
     // The longest clean flight on a 0.01 ft-lbf grid over the objective's interval [top/2,
     // top], lowest searched energy 1 ft-lbf; the golden section stops at 0.25 ft-lbf, so the
     // objective may fall short by the range's slope over that (about 10 ft per ft-lbf here).
+    // It may also lie between the grid's energies, above the grid's best by the range's
+    // curvature over half a step (measured 1.8e-6 relative): 1e-5 allows for that.
     let lo = (0.5 * top).max(glidersim::tools::MIN_SEARCH_ENERGY);
     let best = (0..=((top - lo) / 0.01) as usize)
         .map(|k| {
@@ -218,7 +220,7 @@ fn the_backoff_objective_on_a_long_glide_is_the_best_range_a_dense_grid_finds_be
         .map(|f| f.range_ft)
         .fold(f64::NEG_INFINITY, f64::max);
     assert!(
-        a.objective <= best + 1e-6 * best && a.objective >= best - 0.005 * best,
+        a.objective <= best + 1e-5 * best && a.objective >= best - 0.005 * best,
         "objective {} against the grid's {best}",
         a.objective
     );

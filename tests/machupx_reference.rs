@@ -248,13 +248,17 @@ fn print_grid_study() {
 }
 
 /// Terms outside the tolerance today (README, MachUpX table): the 0.05-chord core between
-/// surfaces is not negligible where the tail sits in the wing's wake plane.
-const KNOWN_DISAGREEMENTS: [&str; 5] = [
+/// surfaces is not negligible where the tail sits in the wing's wake plane (the two-section
+/// wing), and the fin root sees the tail's root legs spread into a sheet at glidersim's default
+/// grid, MachUpX's discrete (baseline CS_beta 1.07%, 0.98% with discrete legs; high-aspect
+/// CS_pbar 1.10%).
+const KNOWN_DISAGREEMENTS: [&str; 6] = [
+    "baseline CS_beta",
     "two-section-swept Cm_alpha",
-    "two-section-swept CS_rbar",
     "two-section-swept Cn_rbar",
     "two-section-swept CD_L2",
     "two-section-swept trim_alpha_deg",
+    "high-aspect CS_pbar",
 ];
 
 /// Terms of the polar: compared with an absolute floor of 1e-4 instead of 0.002.

@@ -21,6 +21,10 @@
 //!   cos Lambda)`.
 //! - The exact Biot-Savart kernel within a surface; between surfaces a Scully core of 0.05 mean
 //!   chord of the shedding surface (see [`LiftingLineOptions::core_fraction`]).
+//! - The near wake between surfaces ([`super::near_wake`]): a control point within about one
+//!   element of another surface's trailing legs sees each node's leg spread into a sheet of 8
+//!   sub-legs between the control points either side of it (a tail in the wing's wake plane
+//!   otherwise sees the legs one by one, and its terms change with the grid).
 //! - At each control point the nonlinear equation
 //!   `|V_i x dl_i| Gamma_i = 1/2 |V_p,i|^2 dA_i CL_i(alpha_i)` is solved by Newton's method with
 //!   the analytic Jacobian, starting from the linearized solution.
@@ -29,6 +33,7 @@ use super::discretize::{
     discretize_surface, effective_chains, span_order, swept_axial, Chain, ElementGeometry,
 };
 use super::geometry::{AirfoilData, Side, Surface};
+use super::near_wake::{fans, near_candidate, near_weight, Fan, SPREAD};
 use nalgebra::{DMatrix, DVector, Vector3};
 use std::borrow::Cow;
 use std::f64::consts::PI;
@@ -170,6 +175,10 @@ pub struct LiftingLineOptions {
     /// and moves no term of the diagnostic with the tail out of the wake plane by more than
     /// 0.3% (README, "Lifting line: modelling choices").
     pub core_fraction: f64,
+    /// Whether another surface's control points within a few element widths of a surface's
+    /// trailing legs see them spread into a sheet ([`super::near_wake`]; default true). False
+    /// is the discrete legs of MachUpX.
+    pub near_wake_spread: bool,
     /// If set, every section uses these airfoil data instead of the handout table (idealized
     /// studies and tests, e.g. a 2 pi lift slope).
     pub airfoil_override: Option<AirfoilData>,
@@ -195,6 +204,7 @@ impl Default for LiftingLineOptions {
             joint_length: 0.15,
             blending_distance: 1.0,
             core_fraction: 0.05,
+            near_wake_spread: true,
             airfoil_override: None,
             tolerance: 1e-12,
             max_iterations: 30,
@@ -367,6 +377,10 @@ pub struct LiftingLine {
     own_pos: Vec<usize>,
     /// Core radius squared per surface [ft^2].
     core2: Vec<f64>,
+    /// The near wake ([`super::near_wake`]): the fans of each element's two nodes, and per
+    /// element j the control points of other surfaces that may see a fan of it.
+    fans: Vec<[Fan; 2]>,
+    near: Vec<Vec<usize>>,
     /// Influence of the bound and joint segments (free air, geometry only), x, y, z.
     bound: [DMatrix<f64>; 3],
     options: LiftingLineOptions,
@@ -553,6 +567,58 @@ fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
     x - 2.0 * (x - plane.0).dot(&plane.1) * plane.1
 }
 
+/// The near wake: the fans of every element and, per element, the control points of other
+/// surfaces that may see either fan ([`super::near_wake`]).
+fn near_wake(geo: &[ElementGeometry], own: &[Vec<usize>]) -> (Vec<[Fan; 2]>, Vec<Vec<usize>>) {
+    let fans = fans(geo, own);
+    let near = (0..geo.len())
+        .map(|j| {
+            (0..geo.len())
+                .filter(|&i| geo[i].surface != geo[j].surface)
+                .filter(|&i| {
+                    fans[j]
+                        .iter()
+                        .any(|f| near_candidate(geo[i].control_point, f))
+                })
+                .collect()
+        })
+        .collect();
+    (fans, near)
+}
+
+/// Unit-strength fixed segments of a fan against its node's single joint segment, at `p`:
+/// `1/k sum_m (n -> X_m + X_m -> X_m + (J - n)) - (n -> J)`.
+fn fan_fixed_excess(p: V3, f: &Fan, d2: f64) -> V3 {
+    let mut v = V3::zeros();
+    for m in 0..SPREAD {
+        v += segment_velocity(p - f.node, p - f.places[m], d2)
+            + segment_velocity(p - f.places[m], p - f.sub_joint(m), d2);
+    }
+    v / SPREAD as f64 - segment_velocity(p - f.node, p - f.joint, d2)
+}
+
+/// Unit-strength legs along `u` of a fan against its node's single leg, at `p`.
+fn fan_leg_excess(p: V3, f: &Fan, u: V3, d2: f64) -> V3 {
+    let mut v = V3::zeros();
+    for m in 0..SPREAD {
+        v += leg_velocity(p - f.sub_joint(m), u, d2);
+    }
+    v / SPREAD as f64 - leg_velocity(p - f.joint, u, d2)
+}
+
+/// [`leg_velocity_derivative`] of [`fan_leg_excess`].
+fn fan_leg_excess_derivative(p: V3, f: &Fan, u: V3, d2: f64, du: &[V3; 3]) -> [V3; 3] {
+    let mut v = [V3::zeros(); 3];
+    for m in 0..SPREAD {
+        let d = leg_velocity_derivative(p - f.sub_joint(m), u, d2, du);
+        for k in 0..3 {
+            v[k] += d[k] / SPREAD as f64;
+        }
+    }
+    let d = leg_velocity_derivative(p - f.joint, u, d2, du);
+    std::array::from_fn(|k| v[k] - d[k])
+}
+
 impl LiftingLine {
     /// Discretizes the surfaces (see [`super::discretize`]) and computes the geometry-only
     /// influence of the bound and joint segments.
@@ -629,6 +695,11 @@ impl LiftingLine {
             ));
         }
         let ne = elements.len();
+        let (fans, near) = if options.near_wake_spread {
+            near_wake(&geometry, &own)
+        } else {
+            (Vec::new(), vec![Vec::new(); ne])
+        };
         let mut ll = LiftingLine {
             names: surfaces.iter().map(|s| s.name.clone()).collect(),
             bound: [
@@ -642,6 +713,8 @@ impl LiftingLine {
             eff_start,
             own_pos,
             core2,
+            fans,
+            near,
             options,
             cache: Vec::new(),
             scratch: [
@@ -697,6 +770,30 @@ impl LiftingLine {
         }
     }
 
+    /// The near-wake correction of element j (leg directions `u0`, `u1`; freestream direction
+    /// `u`) at each control point that sees it ([`super::near_wake`]): its fans' fixed segments
+    /// and legs against the chain's, weighted per fan.
+    fn near_excess(&self, j: usize, u: V3, (u0, u1): LegDirs, f: &mut impl FnMut(usize, V3)) {
+        if self.near[j].is_empty() {
+            return;
+        }
+        let d2 = self.core2[self.geometry[j].surface];
+        let [f0, f1] = &self.fans[j];
+        for &i in &self.near[j] {
+            let p = self.elements[i].control_point;
+            let (s0, s1) = (near_weight(p, f0, u), near_weight(p, f1, u));
+            let mut v = V3::zeros();
+            // The chain runs j0 -> p0 -> p1 -> j1: out of the lifting line at p1, into it at p0.
+            if s1 > 0.0 {
+                v += s1 * (fan_fixed_excess(p, f1, d2) + fan_leg_excess(p, f1, u1, d2));
+            }
+            if s0 > 0.0 {
+                v -= s0 * (fan_fixed_excess(p, f0, d2) + fan_leg_excess(p, f0, u0, d2));
+            }
+            f(i, v);
+        }
+    }
+
     /// Leg directions of every chain for the freestream `v_air` (air relative to the aircraft),
     /// rates `omega` about `ref_point`, under the wake model.
     fn leg_directions(&self, v_air: V3, omega: V3, ref_point: V3) -> Vec<LegDirs> {
@@ -727,7 +824,12 @@ impl LiftingLine {
     }
 
     /// Full influence (fixed segments + legs + images) for the given leg directions and ground.
-    fn build_influence(&self, dirs: &[LegDirs], image: Option<(V3, V3)>) -> [DMatrix<f64>; 3] {
+    fn build_influence(
+        &self,
+        u_air: V3,
+        dirs: &[LegDirs],
+        image: Option<(V3, V3)>,
+    ) -> [DMatrix<f64>; 3] {
         let ne = self.elements.len();
         let mut v = self.bound.clone();
         // Column by column: the matrices are column-major.
@@ -745,6 +847,11 @@ impl LiftingLine {
                     v[c][(i, j)] += vij[c];
                 }
             }
+            self.near_excess(j, u_air, dirs[j], &mut |i, dv| {
+                for c in 0..3 {
+                    v[c][(i, j)] += dv[c];
+                }
+            });
         }
         v
     }
@@ -799,7 +906,7 @@ impl LiftingLine {
             return k;
         }
         let dirs = self.leg_directions(u, omega / v_air.norm(), ref_point);
-        let v = self.build_influence(&dirs, image);
+        let v = self.build_influence(u, &dirs, image);
         if self.cache.len() >= self.options.cache_size.max(1) {
             self.cache.remove(0);
         }
@@ -943,7 +1050,7 @@ impl LiftingLine {
         let ddirs = self.direction_derivatives(|k, eps| {
             self.leg_directions(u_air, omega_n + eps * V3::ith(k, 1.0), ref_point)
         });
-        self.influence_derivative(&dirs, &ddirs, out);
+        self.influence_derivative(u_air, &dirs, &ddirs, out);
     }
 
     /// The derivatives of every leg direction with respect to three parameters, from `dirs(k, eps)`
@@ -973,6 +1080,7 @@ impl LiftingLine {
     /// do not depend on the legs): `[parameter][component]` matrices into `out`.
     fn influence_derivative(
         &self,
+        u_air: V3,
         dirs: &[LegDirs],
         ddirs: &[[LegDirs; 3]],
         out: &mut Vec<[DMatrix<f64>; 3]>,
@@ -995,6 +1103,26 @@ impl LiftingLine {
                     let dv = a[k] - b[k];
                     for c in 0..3 {
                         out[k][c][(i, j)] = dv[c];
+                    }
+                }
+            }
+            if self.near[j].is_empty() {
+                continue;
+            }
+            let d2 = self.core2[self.geometry[j].surface];
+            let [f0, f1] = &self.fans[j];
+            for &i in &self.near[j] {
+                let p = self.elements[i].control_point;
+                let (s0, s1) = (near_weight(p, f0, u_air), near_weight(p, f1, u_air));
+                if s0 == 0.0 && s1 == 0.0 {
+                    continue;
+                }
+                let a = fan_leg_excess_derivative(p, f1, u1, d2, &du1);
+                let b = fan_leg_excess_derivative(p, f0, u0, d2, &du0);
+                for k in 0..3 {
+                    let dv = s1 * a[k] - s0 * b[k];
+                    for c in 0..3 {
+                        out[k][c][(i, j)] += dv[c];
                     }
                 }
             }

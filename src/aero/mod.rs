@@ -6,3 +6,4 @@
 pub(crate) mod discretize;
 pub mod geometry;
 pub mod lifting_line;
+pub(crate) mod near_wake;

@@ -439,7 +439,7 @@ pub fn design(r: &glidersim::design::DesignReport) {
         _ => outln!("  trim (Cm = 0): none (Cm_alpha is zero or the trim CL is not positive)"),
     }
     outln!(
-        "  lifting line: {} horseshoe elements (cosine-clustered), constrained wake",
+        "  lifting line: {} horseshoe elements (cosine-clustered), trailing legs along the local freestream, seen as a sheet near another surface",
         r.elements
     );
     let d = &r.derivatives;

@@ -1,7 +1,7 @@
 //! Mass properties (item 3) and the structural check of Eq. 1 (item 5).
 
 use super::doc::{header2, rows2, Doc};
-use super::format::{fixed, inertia, opt};
+use super::format::{fixed, inertia, opt, sig};
 use crate::tools::{GliderData, Report};
 
 /// Weight, CG and inertia of a glider: the design's total, else the course file's.
@@ -171,9 +171,11 @@ pub(super) fn structure(doc: &mut Doc, r: &Report) {
                     fixed(s.thickness, 3),
                     fixed(s.max_stress_lbf_ft2, 1),
                     fixed(s.specific_weight_lbf_ft3, 3),
-                    fixed(s.surface_weight_lbf, 6),
-                    fixed(s.fuselage_weight_lbf, 6),
-                    fixed(s.span_ft, 4),
+                    // Significant digits: a small tail's weight (0.001 lbf) in fixed
+                    // notation would keep four, too few to recompute its limit from.
+                    sig(s.surface_weight_lbf, 6),
+                    sig(s.fuselage_weight_lbf, 6),
+                    sig(s.span_ft, 6),
                     fixed(s.aspect_ratio, 3),
                     fixed(s.limit, 3),
                     fixed(s.margin(), 3),

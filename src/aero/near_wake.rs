@@ -1,0 +1,147 @@
+//! The near wake of one surface as another surface sees it.
+//!
+//! A horseshoe sheds its circulation at its two nodes, so the trailing vorticity of a surface
+//! is a row of discrete legs one element apart. Seen from afar that row acts like the
+//! continuous sheet it stands for; seen from a control point within about one element of it
+//! (a tail in the wing's wake plane, a fin root in the tail's root legs) the point sees the
+//! legs one by one, and the answer then changes with the grid (the error of a row of vortices
+//! against its sheet falls off like `exp(-2 pi d / h)` at distance `d`, spacing `h`).
+//!
+//! Where that happens, each element is seen as `k` sub-horseshoes of strength `1/k`
+//! ([`spread_chains`]): its legs spread evenly along the lifting line between the control points
+//! on either side of each node, which is the trailing vorticity of a circulation that varies
+//! linearly between control points. The converged answer is unchanged (the spread is one
+//! element wide and vanishes with refinement); the coarse grid gets the sheet's answer.
+//!
+//! The spread costs `k` times the chain's kernels, so it is used only near the legs: the weight
+//! [`near_weight`] is 1 within `NEAR_INNER` element widths of an element's joints (measured
+//! across body x, widened by the legs' possible angle to body x), 0 beyond `NEAR_OUTER`, a
+//! smooth step between; the influence is `(1 - s) v_chain + s v_spread`. The weight is geometry
+//! only, so the influence stays linear in the legs' kernels and the rate derivatives of the
+//! legs' directions carry over unchanged.
+
+use super::discretize::ElementGeometry;
+use nalgebra::Vector3;
+
+type V3 = Vector3<f64>;
+
+/// Sub-legs per node in the near wake (README: 4 / 8 / 16 give the same grid study within
+/// 0.02% on every term but the alpha_hat pair, 0.6% at 4).
+pub(crate) const SPREAD: usize = 8;
+
+/// Inside this many node widths of a joint the spread is used in full...
+const NEAR_INNER: f64 = 1.0;
+/// ...and beyond this many not at all.
+const NEAR_OUTER: f64 = 2.0;
+/// Slope of the legs to body x up to which the candidates of [`near_candidate`] hold
+/// (tan 26.6 deg, beyond the lifting line's range of alpha and beta).
+const CANDIDATE_SLOPE: f64 = 0.5;
+
+/// The spread legs of one node of one element: the node, its joint, and the `SPREAD` places
+/// its sub-legs leave the lifting line (shares `(m + 1/2) / SPREAD` of the path from the
+/// control point before the node, through it, to the control point after it), and the node's
+/// width (that path's length) [ft]. Both elements of a node see the same fan.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Fan {
+    pub node: V3,
+    pub joint: V3,
+    pub places: [V3; SPREAD],
+    pub width: f64,
+}
+
+impl Fan {
+    /// Where sub-leg `m`'s joint is: its place moved by the node's joint offset.
+    pub fn sub_joint(&self, m: usize) -> V3 {
+        self.places[m] + (self.joint - self.node)
+    }
+}
+
+/// A point at share `t` of the path `a -> b -> e`, by length.
+fn along(a: V3, b: V3, e: V3, t: f64) -> V3 {
+    let (l1, l2) = ((b - a).norm(), (e - b).norm());
+    let s = t * (l1 + l2);
+    if s <= l1 {
+        a + (b - a) * (s / l1.max(f64::MIN_POSITIVE))
+    } else {
+        b + (e - b) * ((s - l1) / l2.max(f64::MIN_POSITIVE))
+    }
+}
+
+/// The control points on either side of element `pos` of `list` (one surface in span order):
+/// the neighbour's where it shares the node, else the element's own reflected through the node
+/// (a tip, or the root of a one-sided surface).
+fn neighbours(geo: &[ElementGeometry], list: &[usize], pos: usize) -> (V3, V3) {
+    let g = &geo[list[pos]];
+    let c = g.chain;
+    let shares = |node: V3, other: Option<usize>| -> Option<V3> {
+        let o = &geo[other?];
+        let tol = 1e-9 * (1.0 + node.norm());
+        ((o.chain.p0 - node).norm() < tol || (o.chain.p1 - node).norm() < tol)
+            .then_some(o.control_point)
+    };
+    let prev =
+        shares(c.p0, pos.checked_sub(1).map(|q| list[q])).unwrap_or(2.0 * c.p0 - g.control_point);
+    let next = shares(c.p1, list.get(pos + 1).copied()).unwrap_or(2.0 * c.p1 - g.control_point);
+    (prev, next)
+}
+
+fn fan(before: V3, node: V3, after: V3, joint: V3) -> Fan {
+    Fan {
+        node,
+        joint,
+        places: std::array::from_fn(|m| {
+            along(before, node, after, (m as f64 + 0.5) / SPREAD as f64)
+        }),
+        width: (node - before).norm() + (after - node).norm(),
+    }
+}
+
+/// The fans of every element's two nodes, `[at p0, at p1]`; `own` lists each surface's
+/// elements in span order.
+pub(crate) fn fans(geo: &[ElementGeometry], own: &[Vec<usize>]) -> Vec<[Fan; 2]> {
+    let mut out = vec![None; geo.len()];
+    for list in own {
+        for (pos, &j) in list.iter().enumerate() {
+            let g = &geo[j];
+            let c = g.chain;
+            let (prev, next) = neighbours(geo, list, pos);
+            out[j] = Some([
+                fan(prev, c.p0, g.control_point, c.j0),
+                fan(g.control_point, c.p1, next, c.j1),
+            ]);
+        }
+    }
+    out.into_iter()
+        .map(|f| f.expect("every element is in its surface's list"))
+        .collect()
+}
+
+/// Distance from `p` to the half-line from a fan's joint along the unit freestream direction
+/// `u` (to the joint itself when `p` is upstream of it) [ft].
+fn distance_to_legs(p: V3, f: &Fan, u: V3) -> f64 {
+    let r = p - f.joint;
+    let a = r.dot(&u);
+    if a <= 0.0 {
+        r.norm()
+    } else {
+        (r - a * u).norm()
+    }
+}
+
+/// Whether `p` may see the fan within `NEAR_OUTER` widths for legs within `CANDIDATE_SLOPE` of
+/// body -x (a superset, found once per geometry).
+pub(crate) fn near_candidate(p: V3, f: &Fan) -> bool {
+    let d = p - f.joint;
+    let aft = (-d.x).max(0.0);
+    d.yz().norm() - CANDIDATE_SLOPE * aft < NEAR_OUTER * f.width
+}
+
+/// The weight of a fan seen from `p` for legs along the unit freestream direction `u`: 1
+/// within `NEAR_INNER` widths of the legs, 0 beyond `NEAR_OUTER`, `3 t^2 - 2 t^3` between
+/// (`t = (NEAR_OUTER - d / width) / (NEAR_OUTER - NEAR_INNER)`). It follows the freestream,
+/// not the rotation: the rate perturbations of one freestream share it.
+pub(crate) fn near_weight(p: V3, f: &Fan, u: V3) -> f64 {
+    let d = distance_to_legs(p, f, u) / f.width.max(f64::MIN_POSITIVE);
+    let t = ((NEAR_OUTER - d) / (NEAR_OUTER - NEAR_INNER)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}

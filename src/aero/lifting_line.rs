@@ -1532,3 +1532,46 @@ pub fn straight_wing_ground_table(
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::near_wake::fan;
+    use super::*;
+
+    /// A fan's sub-legs seen far downstream are the uniform vortex strip they stand for: unit
+    /// circulation spread over `y` in `[a, b]` (the two control points), legs along `-x`, at
+    /// `(y, z)` the 2D strip `v_y = (atan((y - a) / z) - atan((y - b) / z)) / (2 pi w)`,
+    /// `v_z = -ln(((y - a)^2 + z^2) / ((y - b)^2 + z^2)) / (4 pi w)`, `w = b - a`. The midpoint
+    /// rule of 8 sub-legs errs by about `(w / 8)^2 / (24 d^2)`, 4e-4 at 1 ft: 1e-3 allowed. The
+    /// single leg at the node is off by several percent there (checked, so the test bites).
+    #[test]
+    fn a_fan_far_downstream_is_a_uniform_strip() {
+        let (a, b) = (-0.3, 0.5);
+        let f = fan(
+            V3::new(0.0, a, 0.0),
+            V3::zeros(),
+            V3::new(0.0, b, 0.0),
+            V3::zeros(),
+        );
+        let u = -V3::x();
+        let w = b - a;
+        for (y, z) in [(1.5, 0.2), (-1.2, 0.4), (0.1, 1.0)] {
+            let p = V3::new(-1e5, y, z);
+            let single = leg_velocity(p - f.joint, u, 0.0);
+            let spread = fan_leg_excess(p, &f, u, 0.0) + single;
+            let vy = (((y - a) / z).atan() - ((y - b) / z).atan()) / (2.0 * PI * w);
+            let vz = -(((y - a).powi(2) + z * z) / ((y - b).powi(2) + z * z)).ln() / (4.0 * PI * w);
+            let exact = V3::new(0.0, vy, vz);
+            let err = |v: V3| (v - exact).norm() / exact.norm();
+            assert!(
+                err(spread) < 1e-3,
+                "({y}, {z}): {spread:?} against {exact:?}"
+            );
+            assert!(
+                err(single) > 1e-2,
+                "({y}, {z}): the single leg {}",
+                err(single)
+            );
+        }
+    }
+}

@@ -85,7 +85,8 @@ fn neighbours(geo: &[ElementGeometry], list: &[usize], pos: usize) -> (V3, V3) {
     (prev, next)
 }
 
-fn fan(before: V3, node: V3, after: V3, joint: V3) -> Fan {
+/// The fan of `node` between the control points `before` and `after`, its joint at `joint`.
+pub(crate) fn fan(before: V3, node: V3, after: V3, joint: V3) -> Fan {
     Fan {
         node,
         joint,

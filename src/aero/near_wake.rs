@@ -7,26 +7,32 @@
 //! legs one by one, and the answer then changes with the grid (the error of a row of vortices
 //! against its sheet falls off like `exp(-2 pi d / h)` at distance `d`, spacing `h`).
 //!
-//! Where that happens, each element is seen as `k` sub-horseshoes of strength `1/k`
-//! ([`spread_chains`]): its legs spread evenly along the lifting line between the control points
-//! on either side of each node, which is the trailing vorticity of a circulation that varies
-//! linearly between control points. The converged answer is unchanged (the spread is one
-//! element wide and vanishes with refinement); the coarse grid gets the sheet's answer.
+//! Where that happens, each node's joint segment and leg are seen as a [`Fan`] of `SPREAD`
+//! sub-legs of strength `1/SPREAD`, spread evenly along the lifting line between the control
+//! points on either side of the node (the trailing vorticity of a circulation that varies
+//! linearly between control points), each joined to the node along the lifting line so that
+//! the fan is a closed vortex system. The two elements of a node see the same fan, so equal
+//! circulations still cancel there exactly. The converged answer is unchanged (a fan is one
+//! node wide and vanishes with refinement); the coarse grid gets the sheet's answer.
 //!
-//! The spread costs `k` times the chain's kernels, so it is used only near the legs: the weight
-//! [`near_weight`] is 1 within `NEAR_INNER` element widths of an element's joints (measured
-//! across body x, widened by the legs' possible angle to body x), 0 beyond `NEAR_OUTER`, a
-//! smooth step between; the influence is `(1 - s) v_chain + s v_spread`. The weight is geometry
-//! only, so the influence stays linear in the legs' kernels and the rate derivatives of the
-//! legs' directions carry over unchanged.
+//! A fan costs `SPREAD` kernels, so it is used only near the legs: the weight [`near_weight`]
+//! is 1 within `NEAR_INNER` node widths of the node's legs (the half-line from its joint along
+//! the freestream), 0 beyond `NEAR_OUTER`, a smooth step between, per node and control point;
+//! the influence is `(1 - s) v_leg + s v_fan`. Per node, not per element: an element whose two
+//! nodes had different weights from the element beside it would leave a node's fan carrying
+//! that element's whole circulation instead of the difference of the two. The weight follows
+//! the freestream, not the rotation, so the rate perturbations of one state share it and the
+//! first-order rate matrices stay exact to first order. Candidate pairs are found once per
+//! geometry for legs within `CANDIDATE_SLOPE` of body x; a steeper freestream (beyond 26.6 deg)
+//! can miss a near pair, which then sees the discrete legs.
 
 use super::discretize::ElementGeometry;
 use nalgebra::Vector3;
 
 type V3 = Vector3<f64>;
 
-/// Sub-legs per node in the near wake (README: 4 / 8 / 16 give the same grid study within
-/// 0.02% on every term but the alpha_hat pair, 0.6% at 4).
+/// Sub-legs per node in the near wake (README: 8 and 16 give the same grid study within
+/// 0.02%; 4 leaves the high-aspect wing's alpha_hat pair at 4.1%).
 pub(crate) const SPREAD: usize = 8;
 
 /// Inside this many node widths of a joint the spread is used in full...

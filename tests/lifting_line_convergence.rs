@@ -308,22 +308,22 @@ fn solve_near_matches_cold_solves() {
 /// The near wake changes the coarse grid, not the answer it converges to: at 8 times the
 /// default count, with and without the spread, every term agrees within 0.1% (floors as in
 /// `check`; trim alpha within 0.005 deg) on the geometries where the tail or the fin sits in
-/// another surface's legs. At 20 elements the two differ by up to 12% (the alpha_hat pair of the
-/// high-aspect wing), so this bites.
+/// another surface's legs. And at the default count it is what brings the tail's terms to
+/// that answer: the high-aspect wing's alpha_hat pair at 20 elements is within a quarter of the
+/// discrete legs' distance from the 160-element value (measured 0.15% against 12%).
 #[test]
 fn near_wake_spread_vanishes_with_refinement() {
+    let at = |case: &str, n: usize, spread: bool| {
+        let o = LiftingLineOptions {
+            elements_per_semispan: n,
+            near_wake_spread: spread,
+            ..Default::default()
+        };
+        derive_with(&design(case), o).unwrap()
+    };
     let n = 8 * DEFAULT_ELEMENTS;
     for case in ["high-aspect", "two-section-swept", "baseline"] {
-        let d = design(case);
-        let at = |spread: bool| {
-            let o = LiftingLineOptions {
-                elements_per_semispan: n,
-                near_wake_spread: spread,
-                ..Default::default()
-            };
-            derive_with(&d, o).unwrap()
-        };
-        let (a, b) = (at(true), at(false));
+        let (a, b) = (at(case, n, true), at(case, n, false));
         for (name, f, floor) in TERMS {
             let (x, y) = (f(&a.derivatives), f(&b.derivatives));
             let floor = if floor < 0.0 { 0.002 } else { floor };
@@ -336,4 +336,15 @@ fn near_wake_spread_vanishes_with_refinement() {
         let trim = (a.trim_alpha_deg.unwrap() - b.trim_alpha_deg.unwrap()).abs();
         assert!(trim < 0.005, "{case}: trim alpha {trim} deg");
     }
+    let reference = at("high-aspect", n, true).derivatives.cl_alpha_hat;
+    let spread = at("high-aspect", DEFAULT_ELEMENTS, true)
+        .derivatives
+        .cl_alpha_hat;
+    let discrete = at("high-aspect", DEFAULT_ELEMENTS, false)
+        .derivatives
+        .cl_alpha_hat;
+    assert!(
+        (spread - reference).abs() < 0.25 * (discrete - reference).abs(),
+        "CL_alpha_hat at 20: {spread} (near wake), {discrete} (discrete legs), at 160: {reference}"
+    );
 }

@@ -378,9 +378,10 @@ pub struct LiftingLine {
     /// Core radius squared per surface [ft^2].
     core2: Vec<f64>,
     /// The near wake ([`super::near_wake`]): the fans of each element's two nodes, and per
-    /// element j the control points of other surfaces that may see a fan of it.
+    /// element j the control points of other surfaces that may see a fan of it, with which of
+    /// its two fans they may see.
     fans: Vec<[Fan; 2]>,
-    near: Vec<Vec<usize>>,
+    near: Vec<Vec<(usize, [bool; 2])>>,
     /// Influence of the bound and joint segments (free air, geometry only), x, y, z.
     bound: [DMatrix<f64>; 3],
     options: LiftingLineOptions,
@@ -442,6 +443,11 @@ fn segment_velocity(r1: V3, r2: V3, delta2: f64) -> V3 {
     let d = r1.dot(&r2);
     let pm = if d <= 0.0 { p - d } else { c2 / (p + d) };
     let l2 = (r1 - r2).norm_squared();
+    if l2 == 0.0 {
+        // A segment of zero length (a joint of `joint_length` 0) induces nothing; with a core
+        // the formula would be 0/0.
+        return V3::zeros();
+    }
     c * ((n1 + n2) * pm / (4.0 * PI * p * (c2 + delta2 * l2)))
 }
 
@@ -568,17 +574,18 @@ fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
 }
 
 /// The near wake: the fans of every element and, per element, the control points of other
-/// surfaces that may see either fan ([`super::near_wake`]).
-fn near_wake(geo: &[ElementGeometry], own: &[Vec<usize>]) -> (Vec<[Fan; 2]>, Vec<Vec<usize>>) {
+/// surfaces that may see either fan, with which ([`super::near_wake`]).
+type NearWake = (Vec<[Fan; 2]>, Vec<Vec<(usize, [bool; 2])>>);
+
+fn near_wake(geo: &[ElementGeometry], own: &[Vec<usize>]) -> NearWake {
     let fans = fans(geo, own);
     let near = (0..geo.len())
         .map(|j| {
             (0..geo.len())
                 .filter(|&i| geo[i].surface != geo[j].surface)
-                .filter(|&i| {
-                    fans[j]
-                        .iter()
-                        .any(|f| near_candidate(geo[i].control_point, f))
+                .filter_map(|i| {
+                    let seen = fans[j].map(|f| near_candidate(geo[i].control_point, &f));
+                    (seen[0] || seen[1]).then_some((i, seen))
                 })
                 .collect()
         })
@@ -770,18 +777,43 @@ impl LiftingLine {
         }
     }
 
-    /// The near-wake correction of element j (leg directions `u0`, `u1`; freestream direction
-    /// `u`) at each control point that sees it ([`super::near_wake`]): its fans' fixed segments
-    /// and legs against the chain's, weighted per fan.
-    fn near_excess(&self, j: usize, u: V3, (u0, u1): LegDirs, f: &mut impl FnMut(usize, V3)) {
+    /// The legs' directions at zero rate (the near wake's weights follow them), none when the
+    /// near wake is off.
+    fn zero_rate_directions(&self, u_air: V3) -> Vec<LegDirs> {
+        if self.fans.is_empty() {
+            return Vec::new();
+        }
+        self.leg_directions(u_air, V3::zeros(), V3::zeros())
+    }
+
+    /// The weights of element j's two fans seen from control point i (`seen`: which fans are
+    /// candidates), for the legs' directions at zero rate `w0` ([`super::near_wake`]).
+    fn fan_weights(&self, j: usize, i: usize, seen: [bool; 2], w0: LegDirs) -> (f64, f64) {
+        let p = self.elements[i].control_point;
+        let [f0, f1] = &self.fans[j];
+        let w = |on: bool, f: &Fan, u: V3| if on { near_weight(p, f, u) } else { 0.0 };
+        (w(seen[0], f0, w0.0), w(seen[1], f1, w0.1))
+    }
+
+    /// The near-wake correction of element j (leg directions `u0`, `u1`; every chain's at zero
+    /// rate `dirs0`) at each control point that sees it ([`super::near_wake`]): its fans' fixed
+    /// segments and legs against the chain's, weighted per fan.
+    fn near_excess(
+        &self,
+        j: usize,
+        dirs0: &[LegDirs],
+        (u0, u1): LegDirs,
+        f: &mut impl FnMut(usize, V3),
+    ) {
         if self.near[j].is_empty() {
             return;
         }
+        let w0 = dirs0[j];
         let d2 = self.core2[self.geometry[j].surface];
         let [f0, f1] = &self.fans[j];
-        for &i in &self.near[j] {
+        for &(i, seen) in &self.near[j] {
             let p = self.elements[i].control_point;
-            let (s0, s1) = (near_weight(p, f0, u), near_weight(p, f1, u));
+            let (s0, s1) = self.fan_weights(j, i, seen, w0);
             let mut v = V3::zeros();
             // The chain runs j0 -> p0 -> p1 -> j1: out of the lifting line at p1, into it at p0.
             if s1 > 0.0 {
@@ -832,6 +864,7 @@ impl LiftingLine {
     ) -> [DMatrix<f64>; 3] {
         let ne = self.elements.len();
         let mut v = self.bound.clone();
+        let dirs0 = self.zero_rate_directions(u_air);
         // Column by column: the matrices are column-major.
         for j in 0..ne {
             let (u0, u1) = dirs[j];
@@ -847,7 +880,7 @@ impl LiftingLine {
                     v[c][(i, j)] += vij[c];
                 }
             }
-            self.near_excess(j, u_air, dirs[j], &mut |i, dv| {
+            self.near_excess(j, &dirs0, dirs[j], &mut |i, dv| {
                 for c in 0..3 {
                     v[c][(i, j)] += dv[c];
                 }
@@ -1086,6 +1119,7 @@ impl LiftingLine {
         out: &mut Vec<[DMatrix<f64>; 3]>,
     ) {
         let ne = self.elements.len();
+        let dirs0 = self.zero_rate_directions(u_air);
         if out.len() != 3 || out.first().is_some_and(|m| m[0].nrows() != ne) {
             let zero = || DMatrix::zeros(ne, ne);
             *out = (0..3).map(|_| [zero(), zero(), zero()]).collect();
@@ -1111,9 +1145,9 @@ impl LiftingLine {
             }
             let d2 = self.core2[self.geometry[j].surface];
             let [f0, f1] = &self.fans[j];
-            for &i in &self.near[j] {
+            for &(i, seen) in &self.near[j] {
                 let p = self.elements[i].control_point;
-                let (s0, s1) = (near_weight(p, f0, u_air), near_weight(p, f1, u_air));
+                let (s0, s1) = self.fan_weights(j, i, seen, dirs0[j]);
                 if s0 == 0.0 && s1 == 0.0 {
                     continue;
                 }
@@ -1542,8 +1576,9 @@ mod tests {
     /// circulation spread over `y` in `[a, b]` (the two control points), legs along `-x`, at
     /// `(y, z)` the 2D strip `v_y = (atan((y - a) / z) - atan((y - b) / z)) / (2 pi w)`,
     /// `v_z = -ln(((y - a)^2 + z^2) / ((y - b)^2 + z^2)) / (4 pi w)`, `w = b - a`. The midpoint
-    /// rule of 8 sub-legs errs by about `(w / 8)^2 / (24 d^2)`, 4e-4 at 1 ft: 1e-3 allowed. The
-    /// single leg at the node is off by several percent there (checked, so the test bites).
+    /// rule of 8 sub-legs errs by about `(w / 8)^2 / (24 d^2)` at distance `d`, more close to
+    /// the strip (measured 4.7e-4 to 6.5e-4 at these points): 1e-3 allowed. The single leg at
+    /// the node is off by 5-11% there (checked, so the test bites).
     #[test]
     fn a_fan_far_downstream_is_a_uniform_strip() {
         let (a, b) = (-0.3, 0.5);
@@ -1573,5 +1608,122 @@ mod tests {
                 err(single)
             );
         }
+    }
+
+    /// A surface of the given sections (radians), root quarter chord at `root`.
+    fn surface(name: &str, side: Side, root: [f64; 3], sections: &[(f64, f64, f64)]) -> Surface {
+        Surface {
+            name: name.into(),
+            side,
+            root_quarter_chord: root,
+            mounting_angle: 0.02,
+            sections: sections
+                .iter()
+                .map(|&(span, sweep, dihedral)| super::super::geometry::Section {
+                    span,
+                    root_chord: 0.5,
+                    tip_chord: 0.4,
+                    sweep,
+                    dihedral,
+                    root_twist: 0.0,
+                    tip_twist: -0.02,
+                    airfoil: super::super::geometry::Airfoil::Naca2412,
+                })
+                .collect(),
+            is_main: name == "wing",
+        }
+    }
+
+    /// The two elements of a node see the same fan, bit for bit (so that equal circulations
+    /// cancel there): at every interior node, every section break (sweep and dihedral change),
+    /// the root of a two-sided surface; the tips and a one-sided root reflect the element's own
+    /// control point through the node. On a two-section wing with dihedral, a tail and a fin.
+    #[test]
+    fn both_elements_of_a_node_see_the_same_fan() {
+        let wing = surface(
+            "wing",
+            Side::Both,
+            [0.0; 3],
+            &[(2.0, 0.1, 0.05), (1.5, 0.4, 0.2)],
+        );
+        let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(0.8, 0.0, 0.0)]);
+        let fin = surface(
+            "fin",
+            Side::Right,
+            [-2.2, 0.0, 0.0],
+            &[(0.7, 0.0, PI / 2.0)],
+        );
+        let ll = LiftingLine::new(&[wing, tail, fin], LiftingLineOptions::default()).unwrap();
+        let (mut shared, mut ends) = (0, 0);
+        for (j, g) in ll.geometry.iter().enumerate() {
+            for (end, node) in [(0, g.chain.p0), (1, g.chain.p1)] {
+                let twin = ll.geometry.iter().enumerate().find(|(k, h)| {
+                    *k != j && h.surface == g.surface && [h.chain.p0, h.chain.p1].contains(&node)
+                });
+                let f = &ll.fans[j][end];
+                match twin {
+                    Some((k, h)) => {
+                        let e = if h.chain.p0 == node { 0 } else { 1 };
+                        let t = &ll.fans[k][e];
+                        assert_eq!(
+                            (f.node, f.joint, f.places, f.width),
+                            (t.node, t.joint, t.places, t.width)
+                        );
+                        shared += 1;
+                    }
+                    None => {
+                        // Reflected: the fan is symmetric about the node along the line.
+                        let mid = 0.5 * (f.places[0] + f.places[SPREAD - 1]);
+                        assert!((mid - node).norm() < 1e-12, "end fan of {j} not centred");
+                        ends += 1;
+                    }
+                }
+            }
+        }
+        // Wing: 40 elements, 39 shared nodes (root and break included), 2 tips; tail 40, 39, 2;
+        // fin 20, 19, root and tip.
+        assert_eq!((shared, ends), (2 * (39 + 39 + 19), 6));
+    }
+
+    /// Under [`WakeModel::BodyX`] one influence matrix serves every condition (its cache key has
+    /// no direction), so the near wake's weights must not depend on the freestream there: a
+    /// solve after another at a different angle equals a fresh one.
+    #[test]
+    fn body_x_legs_give_the_same_answer_in_any_order() {
+        let wing = surface(
+            "wing",
+            Side::Both,
+            [0.0; 3],
+            &[(2.0, 0.1, 0.05), (1.5, 0.4, 0.2)],
+        );
+        let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.05], &[(0.8, 0.0, 0.0)]);
+        let options = LiftingLineOptions {
+            wake: WakeModel::BodyX,
+            ..Default::default()
+        };
+        let surfaces = [wing, tail];
+        let cond = |alpha: f64| FlightCondition {
+            airspeed: 20.0,
+            alpha,
+            beta: 0.0,
+            rates: [0.0; 3],
+            density: 0.002,
+            reference_point: [0.0; 3],
+            reference: Reference::from_main_wing(&surfaces).unwrap(),
+            ground: None,
+        };
+        let mut after = LiftingLine::new(&surfaces, options.clone()).unwrap();
+        after.solve(&cond(-0.2)).unwrap();
+        let a = after.solve(&cond(0.2)).unwrap().coefficients;
+        let mut fresh = LiftingLine::new(&surfaces, options).unwrap();
+        let b = fresh.solve(&cond(0.2)).unwrap().coefficients;
+        assert!(
+            (a.lift - b.lift).abs() < 1e-12 * b.lift.abs(),
+            "{a:?} against {b:?}"
+        );
+        assert!(
+            (a.pitch - b.pitch).abs() < 1e-12 * b.pitch.abs().max(1e-3),
+            "{a:?} against {b:?}"
+        );
     }
 }

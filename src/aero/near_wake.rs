@@ -20,11 +20,13 @@
 //! the freestream), 0 beyond `NEAR_OUTER`, a smooth step between, per node and control point;
 //! the influence is `(1 - s) v_leg + s v_fan`. Per node, not per element: an element whose two
 //! nodes had different weights from the element beside it would leave a node's fan carrying
-//! that element's whole circulation instead of the difference of the two. The weight follows
-//! the freestream, not the rotation, so the rate perturbations of one state share it and the
-//! first-order rate matrices stay exact to first order. Candidate pairs are found once per
-//! geometry for legs within `CANDIDATE_SLOPE` of body x; a steeper freestream (beyond 26.6 deg)
-//! can miss a near pair, which then sees the discrete legs.
+//! that element's whole circulation instead of the difference of the two. The weight is
+//! measured along the node's leg direction at zero rate (the freestream under the wake model,
+//! not the rotation), so the rate perturbations of one state share it and the first-order rate
+//! matrices stay exact to first order. Candidate fans are found once per geometry, per fan (a
+//! fan's candidacy, like its weight, is the same for both elements of its node), for legs
+//! within `CANDIDATE_SLOPE` of body x; legs steeper than that (26.6 deg) can miss a near pair,
+//! which then sees the discrete legs. The ground image of a surface stays discrete.
 
 use super::discretize::ElementGeometry;
 use nalgebra::Vector3;
@@ -123,8 +125,8 @@ pub(crate) fn fans(geo: &[ElementGeometry], own: &[Vec<usize>]) -> Vec<[Fan; 2]>
         .collect()
 }
 
-/// Distance from `p` to the half-line from a fan's joint along the unit freestream direction
-/// `u` (to the joint itself when `p` is upstream of it) [ft].
+/// Distance from `p` to the half-line from a fan's joint along the unit leg direction `u` (to
+/// the joint itself when `p` is upstream of it) [ft].
 fn distance_to_legs(p: V3, f: &Fan, u: V3) -> f64 {
     let r = p - f.joint;
     let a = r.dot(&u);
@@ -136,17 +138,20 @@ fn distance_to_legs(p: V3, f: &Fan, u: V3) -> f64 {
 }
 
 /// Whether `p` may see the fan within `NEAR_OUTER` widths for legs within `CANDIDATE_SLOPE` of
-/// body -x (a superset, found once per geometry).
+/// body -x, found once per geometry. A superset: a point within `D` of a leg of slope at most
+/// `sigma` lies within `D sqrt(1 + sigma^2) + sigma aft` of the joint's body-x line across
+/// body x (1% added for rounding).
 pub(crate) fn near_candidate(p: V3, f: &Fan) -> bool {
     let d = p - f.joint;
     let aft = (-d.x).max(0.0);
-    d.yz().norm() - CANDIDATE_SLOPE * aft < NEAR_OUTER * f.width
+    let reach = 1.01 * NEAR_OUTER * f.width * (1.0 + CANDIDATE_SLOPE * CANDIDATE_SLOPE).sqrt();
+    d.yz().norm() - CANDIDATE_SLOPE * aft < reach
 }
 
-/// The weight of a fan seen from `p` for legs along the unit freestream direction `u`: 1
-/// within `NEAR_INNER` widths of the legs, 0 beyond `NEAR_OUTER`, `3 t^2 - 2 t^3` between
-/// (`t = (NEAR_OUTER - d / width) / (NEAR_OUTER - NEAR_INNER)`). It follows the freestream,
-/// not the rotation: the rate perturbations of one freestream share it.
+/// The weight of a fan seen from `p` for legs along the unit direction `u` (the node's leg
+/// direction at zero rate: it follows the freestream and the wake model, not the rotation):
+/// 1 within `NEAR_INNER` widths of the legs, 0 beyond `NEAR_OUTER`, `3 t^2 - 2 t^3` between
+/// (`t = (NEAR_OUTER - d / width) / (NEAR_OUTER - NEAR_INNER)`).
 pub(crate) fn near_weight(p: V3, f: &Fan, u: V3) -> f64 {
     let d = distance_to_legs(p, f, u) / f.width.max(f64::MIN_POSITIVE);
     let t = ((NEAR_OUTER - d) / (NEAR_OUTER - NEAR_INNER)).clamp(0.0, 1.0);

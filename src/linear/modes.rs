@@ -234,34 +234,57 @@ impl Unit {
     }
 }
 
-/// Split the eigenpairs into the two (smallest) zero roots and units of the rest.
+/// Split the eigenpairs into the two zero roots and units of the rest. Every complex root is
+/// first paired with its nearest conjugate (a root left without one, which a real problem does
+/// not have, stays a unit of its own); the zero roots are then the smallest unit if it is a
+/// pair, else the two smallest real units. So a slow conjugate pair smaller than the second
+/// zero root stays a mode instead of being split across the two sets (an optimizer candidate
+/// did that, and its other half found no partner).
 fn split(pairs: &[Eigenpair]) -> (Vec<Eigenpair>, Vec<Unit>) {
-    let mut sorted = pairs.to_vec();
-    sorted.sort_by(|a, b| a.value.norm().total_cmp(&b.value.norm()));
-    let zeros = sorted[..2].to_vec();
-    let mut rest: Vec<Eigenpair> = sorted[2..].to_vec();
+    let mut rest = pairs.to_vec();
+    rest.sort_by(|a, b| a.value.norm().total_cmp(&b.value.norm()));
     let mut units = Vec::new();
     while let Some(p) = rest.pop() {
-        if p.value.im.abs() > REAL_TOL * p.value.norm() {
-            // Find its conjugate.
-            let (k, _) = rest
-                .iter()
-                .enumerate()
-                .map(|(k, q)| (k, (q.value - p.value.conj()).norm()))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .expect("complex roots of a real problem come in conjugate pairs");
-            let q = rest.remove(k);
-            let (up, down) = if p.value.im > 0.0 { (p, q) } else { (q, p) };
-            units.push(Unit {
-                pairs: vec![up, down],
-            });
-        } else {
-            let mut p = p;
-            p.value.im = 0.0;
-            units.push(Unit { pairs: vec![p] });
+        let partner = (p.value.im.abs() > REAL_TOL * p.value.norm())
+            .then(|| {
+                rest.iter()
+                    .enumerate()
+                    .map(|(k, q)| (k, (q.value - p.value.conj()).norm()))
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .map(|(k, _)| k)
+            })
+            .flatten();
+        match partner {
+            Some(k) => {
+                let q = rest.remove(k);
+                let (up, down) = if p.value.im > 0.0 { (p, q) } else { (q, p) };
+                units.push(Unit {
+                    pairs: vec![up, down],
+                });
+            }
+            None => {
+                let mut p = p;
+                if p.value.im.abs() <= REAL_TOL * p.value.norm() {
+                    p.value.im = 0.0;
+                }
+                units.push(Unit { pairs: vec![p] });
+            }
         }
     }
     units.sort_by(|a, b| a.magnitude().total_cmp(&b.magnitude()));
+    if units.is_empty() {
+        return (Vec::new(), units);
+    }
+    let first = units.remove(0);
+    let zeros = if first.is_pair() {
+        first.pairs
+    } else {
+        let mut zeros = first.pairs;
+        if let Some(k) = units.iter().position(|u| !u.is_pair()) {
+            zeros.extend(units.remove(k).pairs);
+        }
+        zeros
+    };
     (zeros, units)
 }
 
@@ -576,4 +599,63 @@ pub fn lateral(model: &LinearModel) -> Result<GroupModes> {
         modes,
         max_residual,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root(re: f64, im: f64) -> Eigenpair {
+        Eigenpair {
+            value: Complex64::new(re, im),
+            vector: [Complex64::new(1.0, 0.0); 6],
+        }
+    }
+
+    /// A slow conjugate pair smaller than the second zero root (the case an optimizer candidate
+    /// met, where the pair was split between the zeros and the rest and the search panicked):
+    /// the zeros are the two real roots, every complex root is paired with its own conjugate.
+    #[test]
+    fn a_slow_pair_below_the_second_zero_root_stays_a_pair() {
+        let roots = [
+            root(1e-16, 0.0),
+            root(-2e-4, 3e-4),
+            root(-2e-4, -3e-4),
+            root(1e-3, 0.0),
+            root(-5.0, 2.0),
+            root(-5.0, -2.0),
+            root(-10.0, 0.0),
+        ];
+        let (zeros, units) = split(&roots);
+        let mut z: Vec<f64> = zeros.iter().map(|p| p.value.re).collect();
+        z.sort_by(f64::total_cmp);
+        assert_eq!(z, [1e-16, 1e-3]);
+        assert!(zeros.iter().all(|p| p.value.im == 0.0));
+        assert_eq!(units.len(), 3);
+        for u in &units {
+            if u.is_pair() {
+                assert_eq!(u.pairs[0].value, u.pairs[1].value.conj());
+                assert!(u.pairs[0].value.im > 0.0);
+            } else {
+                assert_eq!(u.pairs[0].value, Complex64::new(-10.0, 0.0));
+            }
+        }
+    }
+
+    /// Zero roots that come out of the eigensolver as a tiny complex pair are the zeros.
+    #[test]
+    fn zero_roots_as_a_tiny_pair_are_the_zeros() {
+        let roots = [
+            root(1e-17, 2e-17),
+            root(1e-17, -2e-17),
+            root(-0.1, 0.5),
+            root(-0.1, -0.5),
+            root(-3.0, 0.0),
+            root(-7.0, 0.0),
+        ];
+        let (zeros, units) = split(&roots);
+        assert!(zeros.iter().all(|p| p.value.norm() < 1e-15));
+        assert_eq!(zeros.len(), 2);
+        assert_eq!(units.len(), 3);
+    }
 }

@@ -28,7 +28,13 @@ pub struct EnergyChoice {
 /// energy that flies and bisecting on "stalled or not" above it (to `tol`), then a golden-section
 /// search for the longest range on [top/2, top], top = (highest energy that flies) - backoff.
 /// The best non-stalling flight flown at or below top is returned (all flights stalled: the
-/// best of them). About 15 flights instead of a 60-flight sweep.
+/// best of them).
+///
+/// "Stalled or not" on the cliff is asked of a launch probe (the flight's first
+/// [`PROBE_HORIZON_S`] s, as [`highest_clean_energy`] does), the ranges of whole flights; if no
+/// whole flight at or below top flies clean after all (a stall after the probe's horizon), the
+/// search is repeated with whole flights for the cliff too, so the result never rests on a probe
+/// that a whole flight contradicts.
 pub fn energy_search(
     glider: &Glider,
     backoff: f64,
@@ -36,38 +42,79 @@ pub fn energy_search(
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
     check_backoff(backoff)?;
+    let (flying, hi, probes) = probed_cliff(glider, tol, opts)?;
+    let mut seen = Seen::new();
+    if flying.is_finite() {
+        if let Some(mut c) = best_below(glider, flying, hi, backoff, &mut seen, opts)? {
+            c.flights += probes;
+            return Ok(c);
+        }
+    }
+    let whole = probes + seen.len();
     let mut seen = Seen::new();
     let mut fly = flights_of(glider, opts);
     let (flying, hi) = cliff(&mut |e| Ok(fly(e, &mut seen)?.1), tol)?;
     if flying.is_finite() {
-        let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
-        if !seen.iter().any(|p| p.0 == top) {
-            fly(top, &mut seen)?;
-        }
-        let a = (0.5 * top).max(MIN_SEARCH_ENERGY);
-        if top - a > 0.25 {
-            crate::numeric::golden_section_max(
-                |e| fly(e, &mut seen).map(|(r, s)| if s { 0.0 } else { r }),
-                a,
-                top,
-                0.25,
-            )?;
-        }
-        let best = seen
-            .iter()
-            .filter(|p| !p.2 && p.0 <= top + 1e-12)
-            .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.total_cmp(&a.0)));
-        if let Some(&(e, r, s)) = best {
-            return Ok(EnergyChoice {
-                energy_ft_lbf: e,
-                range_ft: r,
-                stalled: s,
-                cliff_ft_lbf: hi,
-                flights: seen.len(),
-            });
+        if let Some(mut c) = best_below(glider, flying, hi, backoff, &mut seen, opts)? {
+            c.flights += whole;
+            return Ok(c);
         }
     }
-    Ok(longest_stalled(&seen))
+    let mut c = longest_stalled(&seen);
+    c.flights += whole;
+    Ok(c)
+}
+
+/// [`cliff`] asked of launch probes ([`PROBE_HORIZON_S`]): the highest energy that flies, the
+/// lowest that stalls above it, and the probes flown.
+fn probed_cliff(glider: &Glider, tol: f64, opts: &FlightOptions) -> Result<(f64, f64, usize)> {
+    let mut probes = 0;
+    let (flying, hi) = cliff(
+        &mut |e| {
+            probes += 1;
+            Ok(launch_probe(glider, e, PROBE_HORIZON_S, opts)?.stalled)
+        },
+        tol,
+    )?;
+    Ok((flying, hi, probes))
+}
+
+/// The golden-section part of [`energy_search`] below the highest energy that flies,
+/// `flying`, with whole flights recorded in `seen` (which may hold the cliff's own): the best
+/// clean flight at or below top, `None` when none is clean.
+fn best_below(
+    glider: &Glider,
+    flying: f64,
+    hi: f64,
+    backoff: f64,
+    seen: &mut Seen,
+    opts: &FlightOptions,
+) -> Result<Option<EnergyChoice>> {
+    let mut fly = flights_of(glider, opts);
+    let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
+    if !seen.iter().any(|p| p.0 == top) {
+        fly(top, seen)?;
+    }
+    let a = (0.5 * top).max(MIN_SEARCH_ENERGY);
+    if top - a > 0.25 {
+        crate::numeric::golden_section_max(
+            |e| fly(e, seen).map(|(r, s)| if s { 0.0 } else { r }),
+            a,
+            top,
+            0.25,
+        )?;
+    }
+    let best = seen
+        .iter()
+        .filter(|p| !p.2 && p.0 <= top + 1e-12)
+        .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.total_cmp(&a.0)));
+    Ok(best.map(|&(e, r, s)| EnergyChoice {
+        energy_ft_lbf: e,
+        range_ft: r,
+        stalled: s,
+        cliff_ft_lbf: hi,
+        flights: seen.len(),
+    }))
 }
 
 /// The flights of a search: (energy [ft-lbf], range [ft], stalled).
@@ -164,14 +211,7 @@ pub fn highest_clean_energy(
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
-    let mut probes = 0;
-    let (flying, hi) = cliff(
-        &mut |e| {
-            probes += 1;
-            Ok(launch_probe(glider, e, PROBE_HORIZON_S, opts)?.stalled)
-        },
-        tol,
-    )?;
+    let (flying, hi, mut probes) = probed_cliff(glider, tol, opts)?;
     if flying.is_finite() {
         let (_, s) = competition_flight(glider, flying, opts)?;
         if !s.stalled {

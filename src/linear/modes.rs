@@ -235,9 +235,10 @@ impl Unit {
 }
 
 /// Split the eigenpairs into the two zero roots and units of the rest. Every complex root is
-/// first paired with its nearest conjugate (a root left without one, which a real problem does
-/// not have, stays a unit of its own); the zero roots are then the smallest unit if it is a
-/// pair, else the two smallest real units. So a slow conjugate pair smaller than the second
+/// first paired with the remaining root nearest its conjugate (a real problem's roots come in
+/// exact conjugates; only a complex root popped last, with nothing left, stays a unit of its
+/// own); the zero roots are then the smallest unit if it is a pair, else the two smallest real
+/// units. So a slow conjugate pair smaller than the second
 /// zero root stays a mode instead of being split across the two sets (an optimizer candidate
 /// did that, and its other half found no partner).
 fn split(pairs: &[Eigenpair]) -> (Vec<Eigenpair>, Vec<Unit>) {
@@ -642,7 +643,8 @@ mod tests {
         }
     }
 
-    /// Zero roots that come out of the eigensolver as a tiny complex pair are the zeros.
+    /// Zero roots that come out of the eigensolver as a tiny complex pair are the zeros (the old
+    /// code did this too: it guards the new choice of zeros, it is not a regression test).
     #[test]
     fn zero_roots_as_a_tiny_pair_are_the_zeros() {
         let roots = [

@@ -31,10 +31,10 @@ pub struct EnergyChoice {
 /// best of them).
 ///
 /// "Stalled or not" on the cliff is asked of a launch probe (the flight's first
-/// [`PROBE_HORIZON_S`] s, as [`highest_clean_energy`] does), the ranges of whole flights; if no
-/// whole flight at or below top flies clean after all (a stall after the probe's horizon), the
-/// search is repeated with whole flights for the cliff too, so the result never rests on a probe
-/// that a whole flight contradicts.
+/// [`PROBE_HORIZON_S`] s, as [`highest_clean_energy`] does), the ranges of whole flights; if the
+/// whole flight at top stalls after all (a stall after the probe's horizon), or none at or below
+/// it flies clean, the search is repeated with whole flights for the cliff too, so the result
+/// never rests on a probe that a whole flight contradicts.
 pub fn energy_search(
     glider: &Glider,
     backoff: f64,
@@ -45,7 +45,7 @@ pub fn energy_search(
     let (flying, hi, probes) = probed_cliff(glider, tol, opts)?;
     let mut seen = Seen::new();
     if flying.is_finite() {
-        if let Some(mut c) = best_below(glider, flying, hi, backoff, &mut seen, opts)? {
+        if let Some(mut c) = best_below(glider, flying, hi, backoff, true, &mut seen, opts)? {
             c.flights += probes;
             return Ok(c);
         }
@@ -55,7 +55,7 @@ pub fn energy_search(
     let mut fly = flights_of(glider, opts);
     let (flying, hi) = cliff(&mut |e| Ok(fly(e, &mut seen)?.1), tol)?;
     if flying.is_finite() {
-        if let Some(mut c) = best_below(glider, flying, hi, backoff, &mut seen, opts)? {
+        if let Some(mut c) = best_below(glider, flying, hi, backoff, false, &mut seen, opts)? {
             c.flights += whole;
             return Ok(c);
         }
@@ -81,19 +81,26 @@ fn probed_cliff(glider: &Glider, tol: f64, opts: &FlightOptions) -> Result<(f64,
 
 /// The golden-section part of [`energy_search`] below the highest energy that flies,
 /// `flying`, with whole flights recorded in `seen` (which may hold the cliff's own): the best
-/// clean flight at or below top, `None` when none is clean.
+/// clean flight at or below top, `None` when none is clean, or when `clean_top` asks the
+/// flight at top to be clean (a cliff found by probes) and it stalled.
+#[allow(clippy::too_many_arguments)]
 fn best_below(
     glider: &Glider,
     flying: f64,
     hi: f64,
     backoff: f64,
+    clean_top: bool,
     seen: &mut Seen,
     opts: &FlightOptions,
 ) -> Result<Option<EnergyChoice>> {
     let mut fly = flights_of(glider, opts);
     let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
-    if !seen.iter().any(|p| p.0 == top) {
-        fly(top, seen)?;
+    let top_stalled = match seen.iter().find(|p| p.0 == top) {
+        Some(p) => p.2,
+        None => fly(top, seen)?.1,
+    };
+    if clean_top && top_stalled {
+        return Ok(None);
     }
     let a = (0.5 * top).max(MIN_SEARCH_ENERGY);
     if top - a > 0.25 {

@@ -322,8 +322,12 @@ fn near_wake_spread_vanishes_with_refinement() {
         derive_with(&design(case), o).unwrap()
     };
     let n = 8 * DEFAULT_ELEMENTS;
+    let mut reference = f64::NAN;
     for case in ["high-aspect", "two-section-swept", "baseline"] {
         let (a, b) = (at(case, n, true), at(case, n, false));
+        if case == "high-aspect" {
+            reference = a.derivatives.cl_alpha_hat;
+        }
         for (name, f, floor) in TERMS {
             let (x, y) = (f(&a.derivatives), f(&b.derivatives));
             let floor = if floor < 0.0 { 0.002 } else { floor };
@@ -336,7 +340,6 @@ fn near_wake_spread_vanishes_with_refinement() {
         let trim = (a.trim_alpha_deg.unwrap() - b.trim_alpha_deg.unwrap()).abs();
         assert!(trim < 0.005, "{case}: trim alpha {trim} deg");
     }
-    let reference = at("high-aspect", n, true).derivatives.cl_alpha_hat;
     let spread = at("high-aspect", DEFAULT_ELEMENTS, true)
         .derivatives
         .cl_alpha_hat;

@@ -33,7 +33,7 @@ use super::discretize::{
     discretize_surface, effective_chains, span_order, swept_axial, Chain, ElementGeometry,
 };
 use super::geometry::{AirfoilData, Side, Surface};
-use super::near_wake::{fans, near_candidate, near_weight, Fan, SPREAD};
+use super::near_wake::{near_wake, near_weight, Fan, SPREAD};
 use nalgebra::{DMatrix, DVector, Vector3};
 use std::borrow::Cow;
 use std::f64::consts::PI;
@@ -573,26 +573,6 @@ fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
     x - 2.0 * (x - plane.0).dot(&plane.1) * plane.1
 }
 
-/// The near wake: the fans of every element and, per element, the control points of other
-/// surfaces that may see either fan, with which ([`super::near_wake`]).
-type NearWake = (Vec<[Fan; 2]>, Vec<Vec<(usize, [bool; 2])>>);
-
-fn near_wake(geo: &[ElementGeometry], own: &[Vec<usize>]) -> NearWake {
-    let fans = fans(geo, own);
-    let near = (0..geo.len())
-        .map(|j| {
-            (0..geo.len())
-                .filter(|&i| geo[i].surface != geo[j].surface)
-                .filter_map(|i| {
-                    let seen = fans[j].map(|f| near_candidate(geo[i].control_point, &f));
-                    (seen[0] || seen[1]).then_some((i, seen))
-                })
-                .collect()
-        })
-        .collect();
-    (fans, near)
-}
-
 /// Unit-strength fixed segments of a fan against its node's single joint segment, at `p`:
 /// `1/k sum_m (n -> X_m + X_m -> X_m + (J - n)) - (n -> J)`.
 fn fan_fixed_excess(p: V3, f: &Fan, d2: f64) -> V3 {
@@ -786,13 +766,21 @@ impl LiftingLine {
         self.leg_directions(u_air, V3::zeros(), V3::zeros())
     }
 
-    /// The weights of element j's two fans seen from control point i (`seen`: which fans are
-    /// candidates), for the legs' directions at zero rate `w0` ([`super::near_wake`]).
-    fn fan_weights(&self, j: usize, i: usize, seen: [bool; 2], w0: LegDirs) -> (f64, f64) {
-        let p = self.elements[i].control_point;
-        let [f0, f1] = &self.fans[j];
-        let w = |on: bool, f: &Fan, u: V3| if on { near_weight(p, f, u) } else { 0.0 };
-        (w(seen[0], f0, w0.0), w(seen[1], f1, w0.1))
+    /// The control points that see a fan of element j with a non-zero weight, for the legs'
+    /// directions at zero rate `dirs0` (every chain's): `(i, control point, s0, s1)`, the weights
+    /// of its fans at p0 and p1 ([`super::near_wake`]).
+    fn near_pairs<'a>(
+        &'a self,
+        j: usize,
+        dirs0: &'a [LegDirs],
+    ) -> impl Iterator<Item = (usize, V3, f64, f64)> + 'a {
+        self.near[j].iter().filter_map(move |&(i, seen)| {
+            let p = self.elements[i].control_point;
+            let (w0, [f0, f1]) = (dirs0[j], &self.fans[j]);
+            let w = |on: bool, f: &Fan, u: V3| if on { near_weight(p, f, u) } else { 0.0 };
+            let (s0, s1) = (w(seen[0], f0, w0.0), w(seen[1], f1, w0.1));
+            (s0 > 0.0 || s1 > 0.0).then_some((i, p, s0, s1))
+        })
     }
 
     /// The near-wake correction of element j (leg directions `u0`, `u1`; every chain's at zero
@@ -805,15 +793,9 @@ impl LiftingLine {
         (u0, u1): LegDirs,
         f: &mut impl FnMut(usize, V3),
     ) {
-        if self.near[j].is_empty() {
-            return;
-        }
-        let w0 = dirs0[j];
         let d2 = self.core2[self.geometry[j].surface];
-        let [f0, f1] = &self.fans[j];
-        for &(i, seen) in &self.near[j] {
-            let p = self.elements[i].control_point;
-            let (s0, s1) = self.fan_weights(j, i, seen, w0);
+        for (i, p, s0, s1) in self.near_pairs(j, dirs0) {
+            let [f0, f1] = &self.fans[j];
             let mut v = V3::zeros();
             // The chain runs j0 -> p0 -> p1 -> j1: out of the lifting line at p1, into it at p0.
             if s1 > 0.0 {
@@ -1140,17 +1122,9 @@ impl LiftingLine {
                     }
                 }
             }
-            if self.near[j].is_empty() {
-                continue;
-            }
             let d2 = self.core2[self.geometry[j].surface];
-            let [f0, f1] = &self.fans[j];
-            for &(i, seen) in &self.near[j] {
-                let p = self.elements[i].control_point;
-                let (s0, s1) = self.fan_weights(j, i, seen, dirs0[j]);
-                if s0 == 0.0 && s1 == 0.0 {
-                    continue;
-                }
+            for (i, p, s0, s1) in self.near_pairs(j, &dirs0) {
+                let [f0, f1] = &self.fans[j];
                 let a = fan_leg_excess_derivative(p, f1, u1, d2, &du1);
                 let b = fan_leg_excess_derivative(p, f0, u0, d2, &du0);
                 for k in 0..3 {
@@ -1634,18 +1608,23 @@ mod tests {
         }
     }
 
+    /// A two-section wing with sweep and dihedral changing at the break.
+    fn two_section_wing() -> Surface {
+        surface(
+            "wing",
+            Side::Both,
+            [0.0; 3],
+            &[(2.0, 0.1, 0.05), (1.5, 0.4, 0.2)],
+        )
+    }
+
     /// The two elements of a node see the same fan, bit for bit (so that equal circulations
     /// cancel there): at every interior node, every section break (sweep and dihedral change),
     /// the root of a two-sided surface; the tips and a one-sided root reflect the element's own
     /// control point through the node. On a two-section wing with dihedral, a tail and a fin.
     #[test]
     fn both_elements_of_a_node_see_the_same_fan() {
-        let wing = surface(
-            "wing",
-            Side::Both,
-            [0.0; 3],
-            &[(2.0, 0.1, 0.05), (1.5, 0.4, 0.2)],
-        );
+        let wing = two_section_wing();
         let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(0.8, 0.0, 0.0)]);
         let fin = surface(
             "fin",
@@ -1690,12 +1669,7 @@ mod tests {
     /// solve after another at a different angle equals a fresh one.
     #[test]
     fn body_x_legs_give_the_same_answer_in_any_order() {
-        let wing = surface(
-            "wing",
-            Side::Both,
-            [0.0; 3],
-            &[(2.0, 0.1, 0.05), (1.5, 0.4, 0.2)],
-        );
+        let wing = two_section_wing();
         let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.05], &[(0.8, 0.0, 0.0)]);
         let options = LiftingLineOptions {
             wake: WakeModel::BodyX,

@@ -107,7 +107,7 @@ pub(crate) fn fan(before: V3, node: V3, after: V3, joint: V3) -> Fan {
 
 /// The fans of every element's two nodes, `[at p0, at p1]`; `own` lists each surface's
 /// elements in span order.
-pub(crate) fn fans(geo: &[ElementGeometry], own: &[Vec<usize>]) -> Vec<[Fan; 2]> {
+fn fans(geo: &[ElementGeometry], own: &[Vec<usize>]) -> Vec<[Fan; 2]> {
     let mut out = vec![None; geo.len()];
     for list in own {
         for (pos, &j) in list.iter().enumerate() {
@@ -141,7 +141,7 @@ fn distance_to_legs(p: V3, f: &Fan, u: V3) -> f64 {
 /// body -x, found once per geometry. A superset: a point within `D` of a leg of slope at most
 /// `sigma` lies within `D sqrt(1 + sigma^2) + sigma aft` of the joint's body-x line across
 /// body x (1% added for rounding).
-pub(crate) fn near_candidate(p: V3, f: &Fan) -> bool {
+fn near_candidate(p: V3, f: &Fan) -> bool {
     let d = p - f.joint;
     let aft = (-d.x).max(0.0);
     let reach = 1.01 * NEAR_OUTER * f.width * (1.0 + CANDIDATE_SLOPE * CANDIDATE_SLOPE).sqrt();
@@ -156,4 +156,25 @@ pub(crate) fn near_weight(p: V3, f: &Fan, u: V3) -> f64 {
     let d = distance_to_legs(p, f, u) / f.width.max(f64::MIN_POSITIVE);
     let t = ((NEAR_OUTER - d) / (NEAR_OUTER - NEAR_INNER)).clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
+}
+
+/// The near wake of a discretization: the fans of every element and, per element, the
+/// control points of other surfaces that may see either fan, with which ([`near_candidate`]).
+pub(crate) type NearWake = (Vec<[Fan; 2]>, Vec<Vec<(usize, [bool; 2])>>);
+
+/// [`NearWake`] of the elements `geo`, `own` listing each surface's elements in span order.
+pub(crate) fn near_wake(geo: &[ElementGeometry], own: &[Vec<usize>]) -> NearWake {
+    let fans = fans(geo, own);
+    let near = (0..geo.len())
+        .map(|j| {
+            (0..geo.len())
+                .filter(|&i| geo[i].surface != geo[j].surface)
+                .filter_map(|i| {
+                    let seen = fans[j].map(|f| near_candidate(geo[i].control_point, &f));
+                    (seen[0] || seen[1]).then_some((i, seen))
+                })
+                .collect()
+        })
+        .collect();
+    (fans, near)
 }

@@ -238,23 +238,24 @@ impl Unit {
 /// first paired with the remaining root nearest its conjugate (a real problem's roots come in
 /// exact conjugates; only a complex root popped last, with nothing left, stays a unit of its
 /// own); the zero roots are then the smallest unit if it is a pair, else the two smallest real
-/// units. So a slow conjugate pair smaller than the second
-/// zero root stays a mode instead of being split across the two sets (an optimizer candidate
-/// did that, and its other half found no partner).
+/// units. So a slow conjugate pair smaller than the second zero root stays a mode instead of
+/// being split across the two sets (an optimizer candidate did that, and its other half found
+/// no partner).
 fn split(pairs: &[Eigenpair]) -> (Vec<Eigenpair>, Vec<Unit>) {
     let mut rest = pairs.to_vec();
     rest.sort_by(|a, b| a.value.norm().total_cmp(&b.value.norm()));
     let mut units = Vec::new();
-    while let Some(p) = rest.pop() {
-        let partner = (p.value.im.abs() > REAL_TOL * p.value.norm())
-            .then(|| {
-                rest.iter()
-                    .enumerate()
-                    .map(|(k, q)| (k, (q.value - p.value.conj()).norm()))
-                    .min_by(|a, b| a.1.total_cmp(&b.1))
-                    .map(|(k, _)| k)
-            })
-            .flatten();
+    while let Some(mut p) = rest.pop() {
+        let complex = p.value.im.abs() > REAL_TOL * p.value.norm();
+        let partner = if complex {
+            rest.iter()
+                .enumerate()
+                .map(|(k, q)| (k, (q.value - p.value.conj()).norm()))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(k, _)| k)
+        } else {
+            None
+        };
         match partner {
             Some(k) => {
                 let q = rest.remove(k);
@@ -264,8 +265,7 @@ fn split(pairs: &[Eigenpair]) -> (Vec<Eigenpair>, Vec<Unit>) {
                 });
             }
             None => {
-                let mut p = p;
-                if p.value.im.abs() <= REAL_TOL * p.value.norm() {
+                if !complex {
                     p.value.im = 0.0;
                 }
                 units.push(Unit { pairs: vec![p] });

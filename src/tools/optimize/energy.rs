@@ -42,12 +42,19 @@ pub fn energy_search(
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
     check_backoff(backoff)?;
+    let top = |flying: f64| (flying - backoff).max(MIN_SEARCH_ENERGY);
+    let choice = |(e, r): (f64, f64), hi: f64, flights: usize| EnergyChoice {
+        energy_ft_lbf: e,
+        range_ft: r,
+        stalled: false,
+        cliff_ft_lbf: hi,
+        flights,
+    };
     let (flying, hi, probes) = probed_cliff(glider, tol, opts)?;
     let mut seen = Seen::new();
     if flying.is_finite() {
-        if let Some(mut c) = best_below(glider, flying, hi, backoff, true, &mut seen, opts)? {
-            c.flights += probes;
-            return Ok(c);
+        if let Some(best) = best_below(glider, top(flying), true, &mut seen, opts)? {
+            return Ok(choice(best, hi, probes + seen.len()));
         }
     }
     let whole = probes + seen.len();
@@ -55,9 +62,8 @@ pub fn energy_search(
     let mut fly = flights_of(glider, opts);
     let (flying, hi) = cliff(&mut |e| Ok(fly(e, &mut seen)?.1), tol)?;
     if flying.is_finite() {
-        if let Some(mut c) = best_below(glider, flying, hi, backoff, false, &mut seen, opts)? {
-            c.flights += whole;
-            return Ok(c);
+        if let Some(best) = best_below(glider, top(flying), false, &mut seen, opts)? {
+            return Ok(choice(best, hi, whole + seen.len()));
         }
     }
     let mut c = longest_stalled(&seen);
@@ -79,22 +85,18 @@ fn probed_cliff(glider: &Glider, tol: f64, opts: &FlightOptions) -> Result<(f64,
     Ok((flying, hi, probes))
 }
 
-/// The golden-section part of [`energy_search`] below the highest energy that flies,
-/// `flying`, with whole flights recorded in `seen` (which may hold the cliff's own): the best
-/// clean flight at or below top, `None` when none is clean, or when `clean_top` asks the
-/// flight at top to be clean (a cliff found by probes) and it stalled.
-#[allow(clippy::too_many_arguments)]
+/// The golden-section part of [`energy_search`] on [top/2, top], with whole flights recorded
+/// in `seen` (which may hold the cliff's own): the best clean flight at or below top as
+/// (energy, range), `None` when none is clean, or when `clean_top` asks the flight at top to be
+/// clean (a cliff found by probes) and it stalled.
 fn best_below(
     glider: &Glider,
-    flying: f64,
-    hi: f64,
-    backoff: f64,
+    top: f64,
     clean_top: bool,
     seen: &mut Seen,
     opts: &FlightOptions,
-) -> Result<Option<EnergyChoice>> {
+) -> Result<Option<(f64, f64)>> {
     let mut fly = flights_of(glider, opts);
-    let top = (flying - backoff).max(MIN_SEARCH_ENERGY);
     let top_stalled = match seen.iter().find(|p| p.0 == top) {
         Some(p) => p.2,
         None => fly(top, seen)?.1,
@@ -111,17 +113,11 @@ fn best_below(
             0.25,
         )?;
     }
-    let best = seen
+    Ok(seen
         .iter()
         .filter(|p| !p.2 && p.0 <= top + 1e-12)
-        .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.total_cmp(&a.0)));
-    Ok(best.map(|&(e, r, s)| EnergyChoice {
-        energy_ft_lbf: e,
-        range_ft: r,
-        stalled: s,
-        cliff_ft_lbf: hi,
-        flights: seen.len(),
-    }))
+        .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.total_cmp(&a.0)))
+        .map(|&(e, r, _)| (e, r)))
 }
 
 /// The flights of a search: (energy [ft-lbf], range [ft], stalled).

@@ -382,6 +382,12 @@ pub struct LiftingLine {
     /// its two fans they may see.
     fans: Vec<[Fan; 2]>,
     near: Vec<Vec<(usize, [bool; 2])>>,
+    /// The element each element becomes under the mirror `y -> -y` (left and right halves of a
+    /// two-sided surface swap; an element in the symmetry plane is its own), when the whole
+    /// set of surfaces is mirror-symmetric; `None` otherwise. Under a symmetric condition the
+    /// influence columns of the left halves are then the right halves' mirrored
+    /// ([`Self::mirror_columns`]), and only the others are computed.
+    mirror: Option<Vec<usize>>,
     /// Influence of the bound and joint segments (free air, geometry only), x, y, z.
     bound: [DMatrix<f64>; 3],
     options: LiftingLineOptions,
@@ -513,6 +519,64 @@ fn leg_velocity_derivative(r: V3, u: V3, delta2: f64, du: &[V3; 3]) -> [V3; 3] {
 
 fn finite3(v: &[f64; 3]) -> bool {
     v.iter().all(|x| x.is_finite())
+}
+
+/// The mirror map of [`LiftingLine`]'s `mirror`: two-sided surfaces swap their halves (the
+/// right half's k-th element is the left half's k-th, as [`discretize_surface`] orders them);
+/// a one-sided surface must lie in the symmetry plane (every point within 1e-12 of its size),
+/// and then each element is its own mirror; any other one-sided surface leaves `None`.
+fn mirror_map(geometry: &[ElementGeometry], surfaces: &[Surface]) -> Option<Vec<usize>> {
+    let mut map: Vec<usize> = (0..geometry.len()).collect();
+    let mut first = 0;
+    for (si, surface) in surfaces.iter().enumerate() {
+        let count = geometry[first..]
+            .iter()
+            .take_while(|g| g.surface == si)
+            .count();
+        let own = &geometry[first..first + count];
+        if surface.side == Side::Both {
+            let half = count / 2;
+            for k in 0..half {
+                map[first + k] = first + half + k;
+                map[first + half + k] = first + k;
+            }
+        } else {
+            let size = own.iter().map(|g| g.length).sum::<f64>().max(1e-9);
+            let in_plane = own.iter().all(|g| {
+                let c = &g.chain;
+                [g.control_point, c.p0, c.p1, c.j0, c.j1]
+                    .iter()
+                    .all(|p| p.y.abs() <= 1e-12 * size)
+            });
+            if !in_plane {
+                return None;
+            }
+        }
+        first += count;
+    }
+    Some(map)
+}
+
+/// Whether column `j` is filled from its mirror (the left half of a two-sided surface) rather
+/// than computed.
+fn is_mirrored(mirror: Option<&[usize]>, j: usize) -> bool {
+    mirror.is_some_and(|m| m[j] < j)
+}
+
+/// Fills the mirrored columns (`m[j] < j`) of the x, y, z matrices of a mirror-symmetric field
+/// from the computed ones: `v_c(i, j) = sign s_c v_c(m(i), m(j))`, `s = (1, -1, 1)` (a mirrored
+/// horseshoe runs the other way along the mirrored line, which undoes the reflection's sign
+/// on the induced velocity, a pseudovector field: `v(R p) = R v(p)` with `R = diag(1, -1, 1)`);
+/// `sign` is the parameter's own parity for a derivative matrix.
+fn mirror_columns(v: &mut [DMatrix<f64>; 3], m: &[usize], sign: f64) {
+    for (c, s) in [1.0, -1.0, 1.0].into_iter().enumerate() {
+        let vc = &mut v[c];
+        for j in (0..m.len()).filter(|&j| m[j] < j) {
+            for i in 0..m.len() {
+                vc[(i, j)] = sign * s * vc[(m[i], m[j])];
+            }
+        }
+    }
 }
 
 /// The public element of one discretized element: section vectors (swept or streamwise), the
@@ -687,8 +751,10 @@ impl LiftingLine {
         } else {
             (Vec::new(), vec![Vec::new(); ne])
         };
+        let mirror = mirror_map(&geometry, surfaces);
         let mut ll = LiftingLine {
             names: surfaces.iter().map(|s| s.name.clone()).collect(),
+            mirror,
             bound: [
                 DMatrix::zeros(ne, ne),
                 DMatrix::zeros(ne, ne),
@@ -718,7 +784,9 @@ impl LiftingLine {
             jac: DMatrix::zeros(ne, ne),
             step: DVector::zeros(ne),
         };
-        for j in 0..ne {
+        // The geometry is mirror-symmetric whenever the map exists.
+        let mirror = ll.mirror.clone();
+        for j in (0..ne).filter(|&j| !is_mirrored(mirror.as_deref(), j)) {
             for i in 0..ne {
                 let (chain, d2) = ll.chain_seen(i, j);
                 let p = ll.elements[i].control_point;
@@ -727,6 +795,9 @@ impl LiftingLine {
                     ll.bound[c][(i, j)] = v[c];
                 }
             }
+        }
+        if let Some(m) = mirror.as_deref() {
+            mirror_columns(&mut ll.bound, m, 1.0);
         }
         Ok(ll)
     }
@@ -837,18 +908,27 @@ impl LiftingLine {
             .collect()
     }
 
-    /// Full influence (fixed segments + legs + images) for the given leg directions and ground.
+    /// Full influence (fixed segments + legs + images) for the given leg directions and ground,
+    /// into `v` (matrices of the right size, overwritten).
     fn build_influence(
         &self,
         u_air: V3,
         dirs: &[LegDirs],
         image: Option<(V3, V3)>,
-    ) -> [DMatrix<f64>; 3] {
+        symmetric: bool,
+        v: &mut [DMatrix<f64>; 3],
+    ) {
         let ne = self.elements.len();
-        let mut v = self.bound.clone();
+        for (dst, src) in v.iter_mut().zip(&self.bound) {
+            dst.copy_from(src);
+        }
         let dirs0 = self.zero_rate_directions(u_air);
+        let mirror = self
+            .mirror
+            .as_deref()
+            .filter(|_| symmetric && image.is_none());
         // Column by column: the matrices are column-major.
-        for j in 0..ne {
+        for j in (0..ne).filter(|&j| !is_mirrored(mirror, j)) {
             let (u0, u1) = dirs[j];
             for i in 0..ne {
                 let p = self.elements[i].control_point;
@@ -868,7 +948,9 @@ impl LiftingLine {
                 }
             });
         }
-        v
+        if let Some(m) = mirror {
+            mirror_columns(v, m, 1.0);
+        }
     }
 
     /// Velocity at p of the ground image (mirror `plane = (origin, normal)`) of a chain, with
@@ -921,10 +1003,17 @@ impl LiftingLine {
             return k;
         }
         let dirs = self.leg_directions(u, omega / v_air.norm(), ref_point);
-        let v = self.build_influence(u, &dirs, image);
-        if self.cache.len() >= self.options.cache_size.max(1) {
-            self.cache.remove(0);
-        }
+        // The oldest entry's matrices are reused when the cache is full: no new allocation
+        // (and no fresh pages to fault in) once it has filled.
+        let mut v = if self.cache.len() >= self.options.cache_size.max(1) {
+            self.cache.remove(0).v
+        } else {
+            self.bound.clone()
+        };
+        // Mirror-symmetric legs: no sideslip, no roll or yaw rate (a pitch rate keeps the legs
+        // symmetric about any reference point, since (omega x r).y = 0 for omega along y).
+        let symmetric = v_air.y == 0.0 && omega.x == 0.0 && omega.z == 0.0;
+        self.build_influence(u, &dirs, image, symmetric, &mut v);
         self.cache.push(InfluenceEntry { key, v });
         self.cache.len() - 1
     }
@@ -1065,7 +1154,8 @@ impl LiftingLine {
         let ddirs = self.direction_derivatives(|k, eps| {
             self.leg_directions(u_air, omega_n + eps * V3::ith(k, 1.0), ref_point)
         });
-        self.influence_derivative(u_air, &dirs, &ddirs, out);
+        let symmetric = u_air.y == 0.0 && omega_n.x == 0.0 && omega_n.z == 0.0;
+        self.influence_derivative(u_air, &dirs, &ddirs, symmetric, out);
     }
 
     /// The derivatives of every leg direction with respect to three parameters, from `dirs(k, eps)`
@@ -1098,6 +1188,7 @@ impl LiftingLine {
         u_air: V3,
         dirs: &[LegDirs],
         ddirs: &[[LegDirs; 3]],
+        symmetric: bool,
         out: &mut Vec<[DMatrix<f64>; 3]>,
     ) {
         let ne = self.elements.len();
@@ -1106,7 +1197,8 @@ impl LiftingLine {
             let zero = || DMatrix::zeros(ne, ne);
             *out = (0..3).map(|_| [zero(), zero(), zero()]).collect();
         }
-        for j in 0..ne {
+        let mirror = self.mirror.as_deref().filter(|_| symmetric);
+        for j in (0..ne).filter(|&j| !is_mirrored(mirror, j)) {
             let (u0, u1) = dirs[j];
             let du0 = ddirs[j].map(|d| d.0);
             let du1 = ddirs[j].map(|d| d.1);
@@ -1133,6 +1225,13 @@ impl LiftingLine {
                         out[k][c][(i, j)] += dv[c];
                     }
                 }
+            }
+        }
+        if let Some(m) = mirror {
+            // The mirror turns (p, q, r) into (-p, q, -r) (a pseudovector): the roll and yaw
+            // derivatives change sign with it.
+            for (k, sign) in [-1.0, 1.0, -1.0].into_iter().enumerate() {
+                mirror_columns(&mut out[k], m, sign);
             }
         }
     }
@@ -1662,6 +1761,74 @@ mod tests {
         // Wing: 40 elements, 39 shared nodes (root and break included), 2 tips; tail 40, 39, 2;
         // fin 20, 19, root and tip.
         assert_eq!((shared, ends), (2 * (39 + 39 + 19), 6));
+    }
+
+    /// The mirrored columns equal the computed ones ([`mirror_columns`]): on a two-section wing
+    /// with dihedral, a tail and a fin in the symmetry plane (near wake on), the bound matrices,
+    /// the influence at 5 deg with a pitch rate and its three rate derivatives, each filled
+    /// from the mirror, agree with every column computed directly within 1e-12 of the matrix's
+    /// largest entry (rounding: the mirrored geometry is the right half's with y negated, the
+    /// fin's y is cos(90 deg) = 6e-17 of its span). A sign error would be off by twice the
+    /// entry, and a wrong map by the entries' spread.
+    #[test]
+    fn mirrored_columns_are_the_computed_ones() {
+        let wing = two_section_wing();
+        let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(0.8, 0.0, 0.0)]);
+        let mut fin = surface(
+            "fin",
+            Side::Right,
+            [-2.2, 0.0, 0.0],
+            &[(0.7, 0.0, PI / 2.0)],
+        );
+        // A twisted or mounted fin leans out of the plane: no mirror then.
+        let surfaces = [wing, tail, fin.clone()];
+        let twisted = LiftingLine::new(&surfaces, LiftingLineOptions::default()).unwrap();
+        assert!(twisted.mirror.is_none());
+        fin.mounting_angle = 0.0;
+        fin.sections[0].tip_twist = 0.0;
+        let surfaces = [surfaces[0].clone(), surfaces[1].clone(), fin];
+        let ll = LiftingLine::new(&surfaces, LiftingLineOptions::default()).unwrap();
+        assert!(ll.mirror.is_some());
+        let mut full = ll.clone();
+        full.mirror = None;
+        let ne = ll.len();
+        let close = |a: &[DMatrix<f64>; 3], b: &[DMatrix<f64>; 3], what: &str| {
+            for c in 0..3 {
+                let scale = b[c].amax();
+                let err = (&a[c] - &b[c]).amax();
+                assert!(err <= 1e-12 * scale, "{what}[{c}]: {err:e} of {scale:e}");
+            }
+        };
+        // The bound matrices against a direct evaluation of every pair.
+        let mut direct = ll.bound.clone();
+        for j in 0..ne {
+            for i in 0..ne {
+                let (chain, d2) = ll.chain_seen(i, j);
+                let v = chain_fixed_velocity(ll.elements[i].control_point, &chain, i == j, d2);
+                for c in 0..3 {
+                    direct[c][(i, j)] = v[c];
+                }
+            }
+        }
+        close(&ll.bound, &direct, "bound");
+        let alpha: f64 = 0.087;
+        let u = -V3::new(alpha.cos(), 0.0, alpha.sin());
+        let omega = V3::new(0.0, 0.02, 0.0);
+        let dirs = ll.leg_directions(u, omega, V3::new(-0.3, 0.0, 0.05));
+        let mut sym = ll.bound.clone();
+        let mut all = ll.bound.clone();
+        ll.build_influence(u, &dirs, None, true, &mut sym);
+        full.build_influence(u, &dirs, None, true, &mut all);
+        close(&sym, &all, "influence");
+        let (mut dsym, mut dall) = (Vec::new(), Vec::new());
+        let ddirs = ll.direction_derivatives(|k, eps| {
+            ll.leg_directions(u, omega + eps * V3::ith(k, 1.0), V3::new(-0.3, 0.0, 0.05))
+        });
+        ll.influence_derivative(u, &dirs, &ddirs, true, &mut dsym);
+        full.influence_derivative(u, &dirs, &ddirs, true, &mut dall);
+        for k in 0..3 {
+            close(&dsym[k], &dall[k], &format!("rate derivative {k}"));
+        }
     }
 
     /// Under [`WakeModel::BodyX`] one influence matrix serves every condition (its cache key has

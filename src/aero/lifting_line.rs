@@ -579,6 +579,21 @@ fn mirror_columns(v: &mut [DMatrix<f64>; 3], m: &[usize], sign: f64) {
     }
 }
 
+/// The influence of the mirrored condition from `src` (every column):
+/// `dst_c(i, j) = t_j s_c src_c(m(i), m(j))`, `s = (1, -1, 1)` (see [`mirror_columns`]), and
+/// `t_j = -1` for an element that is its own mirror (it keeps its sense along its line, so the
+/// reflection's sign stays), 1 otherwise.
+fn mirror_all(src: &[DMatrix<f64>; 3], m: &[usize], dst: &mut [DMatrix<f64>; 3]) {
+    for (c, s) in [1.0, -1.0, 1.0].into_iter().enumerate() {
+        for j in 0..m.len() {
+            let t = if m[j] == j { -s } else { s };
+            for i in 0..m.len() {
+                dst[c][(i, j)] = t * src[c][(m[i], m[j])];
+            }
+        }
+    }
+}
+
 /// The public element of one discretized element: section vectors (swept or streamwise), the
 /// zero-lift angle of the section lift, the airfoil.
 fn make_element(
@@ -979,10 +994,63 @@ impl LiftingLine {
         ground: &Option<Ground>,
         ref_point: V3,
     ) -> usize {
-        let mut key: Vec<u64> = Vec::with_capacity(14);
-        let u = v_air / v_air.norm();
+        let image = ground.map(|g| {
+            let n = V3::from(g.normal).normalize();
+            // The ground plane passes through ref_point + h n.
+            (ref_point + g.height * n, n)
+        });
+        let key = self.influence_key(v_air, omega, ref_point, image);
+        if let Some(k) = self.cache.iter().position(|e| e.key == key) {
+            return k;
+        }
+        // The mirror image of a cached condition (the other sideslip, roll or yaw rate of a
+        // pair) is that entry's matrices mirrored: no kernel evaluated.
+        let r = |x: V3| V3::new(x.x, -x.y, x.z);
+        let mirrored = (self.mirror.is_some() && image.is_none())
+            .then(|| self.influence_key(r(v_air), -r(omega), r(ref_point), None))
+            .and_then(|mk| self.cache.iter().position(|e| e.key == mk));
+        // The oldest entry's matrices are reused when the cache is full (no new allocation,
+        // no fresh pages to fault in), unless they are the mirror's source.
+        let full = self.cache.len() >= self.options.cache_size.max(1);
+        let evict = full && mirrored != Some(0);
+        let mut v = if evict {
+            self.cache.remove(0).v
+        } else {
+            self.bound.clone()
+        };
+        match (mirrored, self.mirror.as_deref()) {
+            (Some(k), Some(m)) => {
+                let k = if evict { k - 1 } else { k };
+                mirror_all(&self.cache[k].v, m, &mut v);
+                if full && !evict {
+                    self.cache.remove(0);
+                }
+            }
+            _ => {
+                let u = v_air / v_air.norm();
+                let dirs = self.leg_directions(u, omega / v_air.norm(), ref_point);
+                // Mirror-symmetric legs: no sideslip, no roll or yaw rate (a pitch rate keeps
+                // the legs symmetric about any point, since (omega x r).y = 0 for omega along y).
+                let symmetric = v_air.y == 0.0 && omega.x == 0.0 && omega.z == 0.0;
+                self.build_influence(u, &dirs, image, symmetric, &mut v);
+            }
+        }
+        self.cache.push(InfluenceEntry { key, v });
+        self.cache.len() - 1
+    }
+
+    /// The cache key of an influence: the bits of what it depends on under the options.
+    fn influence_key(
+        &self,
+        v_air: V3,
+        omega: V3,
+        ref_point: V3,
+        image: Option<(V3, V3)>,
+    ) -> Vec<u64> {
+        let mut key: Vec<u64> = Vec::with_capacity(15);
         let uses_dir = self.options.wake != WakeModel::BodyX;
         if uses_dir {
+            let u = v_air / v_air.norm();
             key.extend(u.iter().map(|x| x.to_bits()));
         }
         // The reference point enters the legs only through omega x (r - r_ref): a zero-rate
@@ -991,31 +1059,10 @@ impl LiftingLine {
             let w = omega / v_air.norm();
             key.extend(w.iter().chain(ref_point.iter()).map(|x| x.to_bits()));
         }
-        let image = ground.map(|g| {
-            let n = V3::from(g.normal).normalize();
-            // The ground plane passes through ref_point + h n.
-            (ref_point + g.height * n, n)
-        });
         if let Some((o, n)) = image {
             key.extend(o.iter().chain(n.iter()).map(|x| x.to_bits()));
         }
-        if let Some(k) = self.cache.iter().position(|e| e.key == key) {
-            return k;
-        }
-        let dirs = self.leg_directions(u, omega / v_air.norm(), ref_point);
-        // The oldest entry's matrices are reused when the cache is full: no new allocation
-        // (and no fresh pages to fault in) once it has filled.
-        let mut v = if self.cache.len() >= self.options.cache_size.max(1) {
-            self.cache.remove(0).v
-        } else {
-            self.bound.clone()
-        };
-        // Mirror-symmetric legs: no sideslip, no roll or yaw rate (a pitch rate keeps the legs
-        // symmetric about any reference point, since (omega x r).y = 0 for omega along y).
-        let symmetric = v_air.y == 0.0 && omega.x == 0.0 && omega.z == 0.0;
-        self.build_influence(u, &dirs, image, symmetric, &mut v);
-        self.cache.push(InfluenceEntry { key, v });
-        self.cache.len() - 1
+        key
     }
     /// Solves the lifting line at a flight condition.
     ///
@@ -1829,6 +1876,20 @@ mod tests {
         for k in 0..3 {
             close(&dsym[k], &dall[k], &format!("rate derivative {k}"));
         }
+        // A condition with sideslip and all three rates, then its mirror image, which the
+        // cache fills from the first; against the mirror built directly.
+        let (mut ll, v_air, omega, r_ref) = (
+            ll.clone(),
+            -V3::new(0.99, 0.05, 0.087),
+            V3::new(0.1, 0.02, -0.05),
+            V3::new(-0.3, 0.01, 0.05),
+        );
+        let r = |x: V3| V3::new(x.x, -x.y, x.z);
+        ll.influence_index(v_air, omega, &None, r_ref);
+        let k = ll.influence_index(r(v_air), -r(omega), &None, r(r_ref));
+        let d = full.influence_index(r(v_air), -r(omega), &None, r(r_ref));
+        assert_eq!(ll.cache.len(), 2);
+        close(&ll.cache[k].v, &full.cache[d].v, "mirrored condition");
     }
 
     /// Under [`WakeModel::BodyX`] one influence matrix serves every condition (its cache key has

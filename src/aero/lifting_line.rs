@@ -386,7 +386,7 @@ pub struct LiftingLine {
     /// two-sided surface swap; an element in the symmetry plane is its own), when the whole
     /// set of surfaces is mirror-symmetric; `None` otherwise. Under a symmetric condition the
     /// influence columns of the left halves are then the right halves' mirrored
-    /// ([`Self::mirror_columns`]), and only the others are computed.
+    /// ([`mirror_columns`]), and only the others are computed.
     mirror: Option<Vec<usize>>,
     /// Influence of the bound and joint segments (free air, geometry only), x, y, z.
     bound: [DMatrix<f64>; 3],
@@ -1201,7 +1201,10 @@ impl LiftingLine {
         let ddirs = self.direction_derivatives(|k, eps| {
             self.leg_directions(u_air, omega_n + eps * V3::ith(k, 1.0), ref_point)
         });
-        let symmetric = u_air.y == 0.0 && omega_n.x == 0.0 && omega_n.z == 0.0;
+        // The derivatives along the roll and yaw rates turn the legs about the reference point:
+        // mirror-symmetric only with it in the plane y = 0 (to 1e-12 ft: a CG's y is rounding).
+        let symmetric =
+            u_air.y == 0.0 && omega_n.x == 0.0 && omega_n.z == 0.0 && ref_point.y.abs() <= 1e-12;
         self.influence_derivative(u_air, &dirs, &ddirs, symmetric, out);
     }
 
@@ -1875,6 +1878,18 @@ mod tests {
         full.influence_derivative(u, &dirs, &ddirs, true, &mut dall);
         for k in 0..3 {
             close(&dsym[k], &dall[k], &format!("rate derivative {k}"));
+        }
+        // A reference point off the plane: the roll and yaw derivatives are not symmetric, and
+        // the mirror must not be used.
+        let off = V3::new(-0.3, 0.4, 0.05);
+        ll.rate_influence_derivative(u, omega, off, &mut dsym);
+        full.rate_influence_derivative(u, omega, off, &mut dall);
+        for k in 0..3 {
+            close(
+                &dsym[k],
+                &dall[k],
+                &format!("rate derivative {k}, reference off the plane"),
+            );
         }
         // A condition with sideslip and all three rates, then its mirror image, which the
         // cache fills from the first; against the mirror built directly.

@@ -42,6 +42,39 @@ pub fn energy_search(
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
     check_backoff(backoff)?;
+    search_below_cliff(&mut GliderLaunches { glider, opts }, backoff, tol)
+}
+
+/// What the energy searches ask of a glider: does a launch probe at an energy [ft-lbf] stall,
+/// and the whole competition flight's (range [ft], stalled).
+trait Launches {
+    fn probe_stalls(&mut self, energy: f64) -> Result<bool>;
+    fn flight(&mut self, energy: f64) -> Result<(f64, bool)>;
+}
+
+/// [`Launches`] of a glider: [`launch_probe`]s of [`PROBE_HORIZON_S`] and
+/// [`competition_flight`]s.
+struct GliderLaunches<'a> {
+    glider: &'a Glider,
+    opts: &'a FlightOptions,
+}
+
+impl Launches for GliderLaunches<'_> {
+    fn probe_stalls(&mut self, energy: f64) -> Result<bool> {
+        Ok(launch_probe(self.glider, energy, PROBE_HORIZON_S, self.opts)?.stalled)
+    }
+    fn flight(&mut self, energy: f64) -> Result<(f64, bool)> {
+        let (_, s) = competition_flight(self.glider, energy, self.opts)?;
+        Ok((s.range_ft, s.stalled))
+    }
+}
+
+/// [`energy_search`] on any [`Launches`] (the backoff checked).
+fn search_below_cliff(
+    launches: &mut impl Launches,
+    backoff: f64,
+    tol: f64,
+) -> Result<EnergyChoice> {
     let top = |flying: f64| (flying - backoff).max(MIN_SEARCH_ENERGY);
     let choice = |(e, r): (f64, f64), hi: f64, flights: usize| EnergyChoice {
         energy_ft_lbf: e,
@@ -50,19 +83,18 @@ pub fn energy_search(
         cliff_ft_lbf: hi,
         flights,
     };
-    let (flying, hi, probes) = probed_cliff(glider, tol, opts)?;
+    let (flying, hi, probes) = probed_cliff(launches, tol)?;
     let mut seen = Seen::new();
     if flying.is_finite() {
-        if let Some(best) = best_below(glider, top(flying), true, &mut seen, opts)? {
+        if let Some(best) = best_below(launches, top(flying), true, &mut seen)? {
             return Ok(choice(best, hi, probes + seen.len()));
         }
     }
     let whole = probes + seen.len();
     let mut seen = Seen::new();
-    let mut fly = flights_of(glider, opts);
-    let (flying, hi) = cliff(&mut |e| Ok(fly(e, &mut seen)?.1), tol)?;
+    let (flying, hi) = cliff(&mut |e| Ok(fly(launches, e, &mut seen)?.1), tol)?;
     if flying.is_finite() {
-        if let Some(best) = best_below(glider, top(flying), false, &mut seen, opts)? {
+        if let Some(best) = best_below(launches, top(flying), false, &mut seen)? {
             return Ok(choice(best, hi, whole + seen.len()));
         }
     }
@@ -73,12 +105,12 @@ pub fn energy_search(
 
 /// [`cliff`] asked of launch probes ([`PROBE_HORIZON_S`]): the highest energy that flies, the
 /// lowest that stalls above it, and the probes flown.
-fn probed_cliff(glider: &Glider, tol: f64, opts: &FlightOptions) -> Result<(f64, f64, usize)> {
+fn probed_cliff(launches: &mut impl Launches, tol: f64) -> Result<(f64, f64, usize)> {
     let mut probes = 0;
     let (flying, hi) = cliff(
         &mut |e| {
             probes += 1;
-            Ok(launch_probe(glider, e, PROBE_HORIZON_S, opts)?.stalled)
+            launches.probe_stalls(e)
         },
         tol,
     )?;
@@ -90,16 +122,14 @@ fn probed_cliff(glider: &Glider, tol: f64, opts: &FlightOptions) -> Result<(f64,
 /// (energy, range), `None` when none is clean, or when `clean_top` asks the flight at top to be
 /// clean (a cliff found by probes) and it stalled.
 fn best_below(
-    glider: &Glider,
+    launches: &mut impl Launches,
     top: f64,
     clean_top: bool,
     seen: &mut Seen,
-    opts: &FlightOptions,
 ) -> Result<Option<(f64, f64)>> {
-    let mut fly = flights_of(glider, opts);
     let top_stalled = match seen.iter().find(|p| p.0 == top) {
         Some(p) => p.2,
-        None => fly(top, seen)?.1,
+        None => fly(launches, top, seen)?.1,
     };
     if clean_top && top_stalled {
         return Ok(None);
@@ -107,7 +137,7 @@ fn best_below(
     let a = (0.5 * top).max(MIN_SEARCH_ENERGY);
     if top - a > 0.25 {
         crate::numeric::golden_section_max(
-            |e| fly(e, seen).map(|(r, s)| if s { 0.0 } else { r }),
+            |e| fly(launches, e, seen).map(|(r, s)| if s { 0.0 } else { r }),
             a,
             top,
             0.25,
@@ -125,16 +155,11 @@ type Seen = Vec<(f64, f64, bool)>;
 /// Does the launch at an energy stall.
 type Stalls<'a> = dyn FnMut(f64) -> Result<bool> + 'a;
 
-/// The competition flight at an energy, recorded in a search's [`Seen`].
-fn flights_of<'a>(
-    glider: &'a Glider,
-    opts: &'a FlightOptions,
-) -> impl FnMut(f64, &mut Seen) -> Result<(f64, bool)> + 'a {
-    move |e, seen| {
-        let (_, s) = competition_flight(glider, e, opts)?;
-        seen.push((e, s.range_ft, s.stalled));
-        Ok((s.range_ft, s.stalled))
-    }
+/// The whole flight at an energy, recorded in a search's [`Seen`].
+fn fly(launches: &mut impl Launches, e: f64, seen: &mut Seen) -> Result<(f64, bool)> {
+    let (range, stalled) = launches.flight(e)?;
+    seen.push((e, range, stalled));
+    Ok((range, stalled))
 }
 
 /// The longest of flights that all stalled (no clean energy was found).
@@ -214,13 +239,18 @@ pub fn highest_clean_energy(
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
-    let (flying, hi, mut probes) = probed_cliff(glider, tol, opts)?;
+    highest_clean_on(&mut GliderLaunches { glider, opts }, tol)
+}
+
+/// [`highest_clean_energy`] on any [`Launches`].
+fn highest_clean_on(launches: &mut impl Launches, tol: f64) -> Result<EnergyChoice> {
+    let (flying, hi, mut probes) = probed_cliff(launches, tol)?;
     if flying.is_finite() {
-        let (_, s) = competition_flight(glider, flying, opts)?;
-        if !s.stalled {
+        let (range, stalled) = launches.flight(flying)?;
+        if !stalled {
             return Ok(EnergyChoice {
                 energy_ft_lbf: flying,
-                range_ft: s.range_ft,
+                range_ft: range,
                 stalled: false,
                 cliff_ft_lbf: hi,
                 flights: probes + 1,
@@ -228,20 +258,15 @@ pub fn highest_clean_energy(
         }
         probes += 1;
     }
-    let mut c = clean_energy_by_whole_flights(glider, tol, opts)?;
+    let mut c = clean_energy_by_whole_flights(launches, tol)?;
     c.flights += probes;
     Ok(c)
 }
 
 /// [`highest_clean_energy`] with every question asked of a whole flight.
-fn clean_energy_by_whole_flights(
-    glider: &Glider,
-    tol: f64,
-    opts: &FlightOptions,
-) -> Result<EnergyChoice> {
+fn clean_energy_by_whole_flights(launches: &mut impl Launches, tol: f64) -> Result<EnergyChoice> {
     let mut seen = Seen::new();
-    let mut fly = flights_of(glider, opts);
-    let (flying, hi) = cliff(&mut |e| Ok(fly(e, &mut seen)?.1), tol)?;
+    let (flying, hi) = cliff(&mut |e| Ok(fly(launches, e, &mut seen)?.1), tol)?;
     if !flying.is_finite() {
         return Ok(longest_stalled(&seen));
     }
@@ -256,4 +281,103 @@ fn clean_energy_by_whole_flights(
         cliff_ft_lbf: hi,
         flights: seen.len(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A synthetic glider: its launch probe stalls above `probe_cliff`, its whole flight above
+    /// `flight_cliff` [ft-lbf] (below `probe_cliff`: a stall after the probe's horizon), range
+    /// `1000 + 50 e - 2 e^2` ft (largest at 12.5 ft-lbf); the questions asked are counted.
+    struct Synthetic {
+        probe_cliff: f64,
+        flight_cliff: f64,
+        asked: usize,
+    }
+
+    fn range(e: f64) -> f64 {
+        1000.0 + 50.0 * e - 2.0 * e * e
+    }
+
+    impl Launches for Synthetic {
+        fn probe_stalls(&mut self, e: f64) -> Result<bool> {
+            self.asked += 1;
+            Ok(e > self.probe_cliff)
+        }
+        fn flight(&mut self, e: f64) -> Result<(f64, bool)> {
+            self.asked += 1;
+            Ok((range(e), e > self.flight_cliff))
+        }
+    }
+
+    fn glider(probe_cliff: f64, flight_cliff: f64) -> Synthetic {
+        Synthetic {
+            probe_cliff,
+            flight_cliff,
+            asked: 0,
+        }
+    }
+
+    /// The whole flight stalls from 8 ft-lbf, the probe only from 12: the probes' cliff is
+    /// contradicted at its top, and both searches must end on the whole flights' cliff. Range
+    /// grows below 8, so the best clean energy is the cliff's clean edge (within the tolerance
+    /// 0.01) less the backoff, flown clean, with its own range; every question is counted.
+    #[test]
+    fn a_stall_after_the_probe_horizon_sends_the_search_to_whole_flights() {
+        for backoff in [0.0, 1.0] {
+            let mut g = glider(12.0, 8.0);
+            let c = search_below_cliff(&mut g, backoff, 0.01).unwrap();
+            let edge = 8.0 - backoff;
+            assert!(!c.stalled, "{c:?}");
+            assert!(
+                c.energy_ft_lbf <= edge && c.energy_ft_lbf >= edge - 0.01,
+                "{c:?}"
+            );
+            assert_eq!(c.range_ft, range(c.energy_ft_lbf));
+            assert!(c.cliff_ft_lbf > 8.0 && c.cliff_ft_lbf <= 8.01, "{c:?}");
+            assert_eq!(c.flights, g.asked);
+        }
+        let mut g = glider(12.0, 8.0);
+        let c = highest_clean_on(&mut g, 0.01).unwrap();
+        assert!(
+            !c.stalled && c.energy_ft_lbf <= 8.0 && c.energy_ft_lbf >= 7.99,
+            "{c:?}"
+        );
+        assert!(c.cliff_ft_lbf > 8.0 && c.cliff_ft_lbf <= 8.01, "{c:?}");
+        assert_eq!((c.range_ft, c.flights), (range(c.energy_ft_lbf), g.asked));
+    }
+
+    /// Probes and flights agree (cliff 16): the golden section on [8, 16] finds the range's
+    /// maximum at 12.5 ft-lbf within its tolerance 0.25; `highest_clean_energy` takes the
+    /// cliff's edge.
+    #[test]
+    fn with_agreeing_probes_the_golden_section_finds_the_best_energy() {
+        let mut g = glider(16.0, 16.0);
+        let c = search_below_cliff(&mut g, 0.0, 0.01).unwrap();
+        assert!(
+            !c.stalled && (c.energy_ft_lbf - 12.5).abs() <= 0.25,
+            "{c:?}"
+        );
+        assert_eq!((c.range_ft, c.flights), (range(c.energy_ft_lbf), g.asked));
+        let mut g = glider(16.0, 16.0);
+        let c = highest_clean_on(&mut g, 0.01).unwrap();
+        assert!(c.energy_ft_lbf <= 16.0 && c.energy_ft_lbf >= 15.99, "{c:?}");
+        assert_eq!(c.flights, g.asked);
+    }
+
+    /// Nothing flies clean down to the lowest energy: the longest stalled flight, marked
+    /// stalled, its cliff the lowest searched energy.
+    #[test]
+    fn when_every_launch_stalls_the_longest_stalled_flight_is_returned() {
+        for probe_cliff in [0.5, 12.0] {
+            let mut g = glider(probe_cliff, 0.5);
+            let c = search_below_cliff(&mut g, 0.0, 0.01).unwrap();
+            assert!(c.stalled, "{c:?}");
+            assert_eq!(c.range_ft, range(c.energy_ft_lbf));
+            assert_eq!(c.cliff_ft_lbf, MIN_SEARCH_ENERGY);
+            assert!((MIN_SEARCH_ENERGY..=MAX_LAUNCH_ENERGY).contains(&c.energy_ft_lbf));
+            assert_eq!(c.flights, g.asked);
+        }
+    }
 }

@@ -50,6 +50,18 @@ fn derivative_set_discrete_legs(b: divan::Bencher) {
     b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
 }
 
+/// The derivative set with every influence column computed (no mirror symmetry): the baseline
+/// of the mirror's saving, in the same run.
+#[divan::bench]
+fn derivative_set_without_mirror(b: divan::Bencher) {
+    let d = baseline();
+    let options = LiftingLineOptions {
+        mirror_symmetry: false,
+        ..Default::default()
+    };
+    b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
+}
+
 /// One solve of the baseline at the design state, influence matrices already built.
 #[divan::bench]
 fn one_lifting_line_solve(b: divan::Bencher) {

@@ -305,6 +305,51 @@ fn solve_near_matches_cold_solves() {
     println!("worst relative difference: {worst:e}");
 }
 
+/// The mirror symmetry of the influence builds ([`LiftingLineOptions`]'s `mirror_symmetry`)
+/// changes no derivative beyond rounding: on every geometry of the MachUpX set at the default
+/// grid, every term of the course file with and without it agrees within 1e-9 relative (floors
+/// as in `check`; measured 1.6e-11) and trim alpha within 1e-9 deg. The matrices agree to
+/// rounding (the unit test `mirrored_columns_are_the_computed_ones`); the rate terms divide
+/// solutions that meet the Newton tolerance 1e-12 by the rate step 2e-4, hence a bound above
+/// rounding.
+#[test]
+fn mirror_symmetry_changes_no_derivative() {
+    let mut worst: f64 = 0.0;
+    for case in [
+        "baseline",
+        "baseline-tail-lowered",
+        "swept",
+        "cranked",
+        "tapered-twisted",
+        "two-section-swept",
+        "flat-tall-fin",
+        "high-aspect",
+        "optimized",
+    ] {
+        let at = |mirror: bool| {
+            let o = LiftingLineOptions {
+                mirror_symmetry: mirror,
+                ..Default::default()
+            };
+            derive_with(&design(case), o).unwrap()
+        };
+        let (a, b) = (at(true), at(false));
+        for (name, f, floor) in TERMS {
+            let (x, y) = (f(&a.derivatives), f(&b.derivatives));
+            let floor = if floor < 0.0 { 0.002 } else { floor };
+            let rel = (x - y).abs() / y.abs().max(floor);
+            worst = worst.max(rel);
+            assert!(
+                rel < 1e-9,
+                "{case} {name}: {x} with, {y} without the mirror"
+            );
+        }
+        let trim = (a.trim_alpha_deg.unwrap() - b.trim_alpha_deg.unwrap()).abs();
+        assert!(trim < 1e-9, "{case}: trim alpha {trim} deg");
+    }
+    println!("worst relative difference with and without the mirror: {worst:e}");
+}
+
 /// The near wake changes the coarse grid, not the answer it converges to: at 8 times the
 /// default count, with and without the spread, every term agrees within 0.1% (floors as in
 /// `check`; trim alpha within 0.005 deg) on the geometries where the tail or the fin sits in

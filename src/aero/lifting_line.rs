@@ -179,6 +179,11 @@ pub struct LiftingLineOptions {
     /// trailing legs see them spread into a sheet ([`super::near_wake`]; default true). False
     /// is the discrete legs of MachUpX.
     pub near_wake_spread: bool,
+    /// Whether the influence builds use the surfaces' mirror symmetry about y = 0 where they
+    /// have it (default true: the left halves' columns mirrored from the right halves', the
+    /// other condition of a sideslip pair from the cached one; the same matrices to rounding).
+    /// False computes every column (checks and benchmarks).
+    pub mirror_symmetry: bool,
     /// If set, every section uses these airfoil data instead of the handout table (idealized
     /// studies and tests, e.g. a 2 pi lift slope).
     pub airfoil_override: Option<AirfoilData>,
@@ -205,6 +210,7 @@ impl Default for LiftingLineOptions {
             blending_distance: 1.0,
             core_fraction: 0.05,
             near_wake_spread: true,
+            mirror_symmetry: true,
             airfoil_override: None,
             tolerance: 1e-12,
             max_iterations: 30,
@@ -766,7 +772,11 @@ impl LiftingLine {
         } else {
             (Vec::new(), vec![Vec::new(); ne])
         };
-        let mirror = mirror_map(&geometry, surfaces);
+        let mirror = if options.mirror_symmetry {
+            mirror_map(&geometry, surfaces)
+        } else {
+            None
+        };
         let mut ll = LiftingLine {
             names: surfaces.iter().map(|s| s.name.clone()).collect(),
             mirror,

@@ -26,40 +26,49 @@ fn derivative_set(b: divan::Bencher) {
     b.bench(|| derive(divan::black_box(&d)).unwrap());
 }
 
+/// The baseline's derivative set under `options`.
+fn derivative_set_with(b: divan::Bencher, options: LiftingLineOptions) {
+    let d = baseline();
+    b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
+}
+
 /// The same at other element counts per semispan (the default-count question of the grid
 /// convergence study; 30 and 40 elements: 150 and 200 in all).
 #[divan::bench(args = [10, 30, 40])]
 fn derivative_set_elements(b: divan::Bencher, n: usize) {
-    let d = baseline();
-    let options = LiftingLineOptions {
-        elements_per_semispan: n,
-        ..Default::default()
-    };
-    b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
+    derivative_set_with(
+        b,
+        LiftingLineOptions {
+            elements_per_semispan: n,
+            ..Default::default()
+        },
+    );
 }
 
 /// The derivative set with the near wake off (discrete legs seen from every surface, as in
 /// MachUpX): the baseline of the near wake's cost, in the same run.
 #[divan::bench]
 fn derivative_set_discrete_legs(b: divan::Bencher) {
-    let d = baseline();
-    let options = LiftingLineOptions {
-        near_wake_spread: false,
-        ..Default::default()
-    };
-    b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
+    derivative_set_with(
+        b,
+        LiftingLineOptions {
+            near_wake_spread: false,
+            ..Default::default()
+        },
+    );
 }
 
 /// The derivative set with every influence column computed (no mirror symmetry): the baseline
 /// of the mirror's saving, in the same run.
 #[divan::bench]
 fn derivative_set_without_mirror(b: divan::Bencher) {
-    let d = baseline();
-    let options = LiftingLineOptions {
-        mirror_symmetry: false,
-        ..Default::default()
-    };
-    b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
+    derivative_set_with(
+        b,
+        LiftingLineOptions {
+            mirror_symmetry: false,
+            ..Default::default()
+        },
+    );
 }
 
 /// One solve of the baseline at the design state, influence matrices already built.

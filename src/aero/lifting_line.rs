@@ -1902,7 +1902,9 @@ mod tests {
             );
         }
         // A condition with sideslip and all three rates, then its mirror image, which the
-        // cache fills from the first; against the mirror built directly.
+        // cache fills from the first; against the mirror built directly. The first entry is
+        // doubled before the mirror is asked for, so that a direct build (the mirror's lookup
+        // missed) fails the comparison with twice the direct mirror.
         let (mut ll, v_air, omega, r_ref) = (
             ll.clone(),
             -V3::new(0.99, 0.05, 0.087),
@@ -1910,11 +1912,15 @@ mod tests {
             V3::new(-0.3, 0.01, 0.05),
         );
         let r = |x: V3| V3::new(x.x, -x.y, x.z);
-        ll.influence_index(v_air, omega, &None, r_ref);
+        let first = ll.influence_index(v_air, omega, &None, r_ref);
+        for m in ll.cache[first].v.iter_mut() {
+            *m *= 2.0;
+        }
         let k = ll.influence_index(r(v_air), -r(omega), &None, r(r_ref));
         let d = full.influence_index(r(v_air), -r(omega), &None, r(r_ref));
         assert_eq!(ll.cache.len(), 2);
-        close(&ll.cache[k].v, &full.cache[d].v, "mirrored condition");
+        let twice = full.cache[d].v.clone().map(|m| m * 2.0);
+        close(&ll.cache[k].v, &twice, "mirrored condition");
     }
 
     /// Under [`WakeModel::BodyX`] one influence matrix serves every condition (its cache key has

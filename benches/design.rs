@@ -26,9 +26,11 @@ fn derivative_set(b: divan::Bencher) {
     b.bench(|| derive(divan::black_box(&d)).unwrap());
 }
 
-/// The baseline's derivative set under `options`.
-fn derivative_set_with(b: divan::Bencher, options: LiftingLineOptions) {
+/// The baseline's derivative set under the default options changed by `change`.
+fn derivative_set_with(b: divan::Bencher, change: impl Fn(&mut LiftingLineOptions)) {
     let d = baseline();
+    let mut options = LiftingLineOptions::default();
+    change(&mut options);
     b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
 }
 
@@ -36,39 +38,21 @@ fn derivative_set_with(b: divan::Bencher, options: LiftingLineOptions) {
 /// convergence study; 30 and 40 elements: 150 and 200 in all).
 #[divan::bench(args = [10, 30, 40])]
 fn derivative_set_elements(b: divan::Bencher, n: usize) {
-    derivative_set_with(
-        b,
-        LiftingLineOptions {
-            elements_per_semispan: n,
-            ..Default::default()
-        },
-    );
+    derivative_set_with(b, |o| o.elements_per_semispan = n);
 }
 
 /// The derivative set with the near wake off (discrete legs seen from every surface, as in
 /// MachUpX): the baseline of the near wake's cost, in the same run.
 #[divan::bench]
 fn derivative_set_discrete_legs(b: divan::Bencher) {
-    derivative_set_with(
-        b,
-        LiftingLineOptions {
-            near_wake_spread: false,
-            ..Default::default()
-        },
-    );
+    derivative_set_with(b, |o| o.near_wake_spread = false);
 }
 
 /// The derivative set with every influence column computed (no mirror symmetry): the baseline
 /// of the mirror's saving, in the same run.
 #[divan::bench]
 fn derivative_set_without_mirror(b: divan::Bencher) {
-    derivative_set_with(
-        b,
-        LiftingLineOptions {
-            mirror_symmetry: false,
-            ..Default::default()
-        },
-    );
+    derivative_set_with(b, |o| o.mirror_symmetry = false);
 }
 
 /// One solve of the baseline at the design state, influence matrices already built.

@@ -69,7 +69,7 @@ impl Launches for GliderLaunches<'_> {
     }
 }
 
-/// [`energy_search`] on any [`Launches`] (the backoff checked).
+/// [`energy_search`] on any [`Launches`] (`backoff` already checked by the caller).
 fn search_below_cliff(
     launches: &mut impl Launches,
     backoff: f64,

@@ -257,7 +257,8 @@ fn derivatives_converge_with_the_element_count() {
             x.cm_qbar,
         ]
     };
-    let runs: Vec<[f64; 6]> = [10, 20, 40, 80].iter().map(|&n| at(n)).collect();
+    let n = glidersim::aero::lifting_line::DEFAULT_ELEMENTS;
+    let runs: Vec<[f64; 6]> = [n / 2, n, 2 * n, 4 * n].iter().map(|&n| at(n)).collect();
     for k in 0..6 {
         let d1 = (runs[1][k] - runs[0][k]).abs();
         let d2 = (runs[2][k] - runs[1][k]).abs();
@@ -270,7 +271,11 @@ fn derivatives_converge_with_the_element_count() {
             "derivative {k}: differences {d1:e} {d2:e} {d3:e}"
         );
         let rel = ((runs[1][k] - runs[3][k]) / runs[3][k]).abs();
-        assert!(rel < 3e-3, "derivative {k}: 20 vs 80 elements {rel:e}");
+        assert!(
+            rel < 3e-3,
+            "derivative {k}: {n} vs {} elements {rel:e}",
+            4 * n
+        );
     }
 }
 

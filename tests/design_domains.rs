@@ -291,17 +291,23 @@ fn element_counts_are_bounded_with_a_typed_error() {
         ..Default::default()
     };
     elements_error(check_elements(&d.surfaces, &o).unwrap_err(), "0");
-    // 200 per semispan on the baseline's five halves is 1,000 in all: allowed.
+    // 200 per semispan on the baseline (wing halves and fin 200 each, the tail's halves 100)
+    // is 800 in all, and with every surface at 200 it is 1,000: allowed.
     check_elements(&d.surfaces, &opts(200)).unwrap();
-    // Six two-sided surfaces at 100 per semispan are 1,500 with the fin: refused by the total.
+    let every = LiftingLineOptions {
+        surface_elements: vec![Some(200); 3],
+        ..opts(200)
+    };
+    check_elements(&d.surfaces, &every).unwrap();
+    // Five more tails at 100 per half make 1,800: refused by the total.
     let mut many = d.surfaces.clone();
     for k in 0..5 {
         let mut t = d.surfaces[1].clone();
         t.name = format!("extra {k}");
         many.push(t);
     }
-    let e = check_elements(&many, &opts(100)).unwrap_err();
-    assert!(e.to_string().contains("1500 lifting-line elements"), "{e}");
+    let e = check_elements(&many, &opts(200)).unwrap_err();
+    assert!(e.to_string().contains("1800 lifting-line elements"), "{e}");
     // The optimizer refuses them up front.
     for n in [0usize, 100_000] {
         for (elements, final_elements) in [(n, 20), (10, n)] {

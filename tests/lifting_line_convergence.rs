@@ -11,8 +11,7 @@
 //! The alpha_hat pair (downwash lag) is asserted like every other term: it changed by up to 12%
 //! (high aspect ratio) from 20 elements while the tail in the wing's wake plane saw the wing's
 //! legs one by one; with the near wake spread into a sheet ([`LiftingLineOptions`]'s
-//! `near_wake_spread`) it changes by 0.30% at most. Terms above 0.5% but asserted at their
-//! measured bound are listed in `EXCEPTIONS`. CD_L2qbar
+//! `near_wake_spread`) it changes by 0.30% at most. CD_L2qbar
 //! (-0.06 on the swept wing) changes by up to 0.0037 (6%; asserted 0.005 absolute): it enters
 //! the drag as CD_L2qbar CL^2 qbar, under 2e-5 of CD in flight (qbar < 0.01).
 
@@ -82,16 +81,6 @@ fn report(case: &str, n: usize) -> DesignReport {
     .unwrap()
 }
 
-/// Terms measured above 0.5% at the default grid, asserted at a bound above the measurement
-/// instead (README, grid-convergence table).
-const EXCEPTIONS: [(&str, &str, f64); 5] = [
-    ("cranked", "CD_L2", 0.01),
-    ("two-section-swept", "CD_L2", 0.015),
-    ("tapered-twisted", "CS_Lpbar", 0.02),
-    ("flat-tall-fin", "CS_Lpbar", 0.35),
-    ("flat-tall-fin", "CS_pbar", 0.08),
-];
-
 /// Checks every term N0 -> 8 N0 (N0 the default count, or the environment's `N0`; trim alpha
 /// < 0.05 deg); returns the failures.
 fn check(case: &str) -> Vec<String> {
@@ -111,20 +100,16 @@ fn check(case: &str) -> Vec<String> {
             }
             continue;
         }
-        let bound = EXCEPTIONS
-            .iter()
-            .find(|e| e.0 == case && e.1 == name)
-            .map_or(0.005, |e| e.2);
-        if rel >= bound {
+        if rel >= 0.005 {
             failures.push(format!("{case} {name}: {:.3}%", 100.0 * rel));
         }
-        if rel > worst.0 && bound == 0.005 {
+        if rel > worst.0 {
             worst = (rel, name);
         }
     }
     let trim = (a.trim_alpha_deg.unwrap() - b.trim_alpha_deg.unwrap()).abs();
     println!(
-        "{case}: worst (outside EXCEPTIONS) {} {:.3}%, trim alpha {trim:.4} deg",
+        "{case}: worst {} {:.3}%, trim alpha {trim:.4} deg",
         worst.1,
         100.0 * worst.0
     );
@@ -152,16 +137,11 @@ fn swept_and_cranked_wings_are_grid_converged() {
     assert_converged(&["swept", "cranked", "baseline", "baseline-tail-lowered"]);
 }
 
-/// The other geometries (run with `--ignored`; the README's table is its output). FAILS at
-/// the default of 20 elements, on terms of the wing itself and of a fin root in the tail's
-/// legs: the two-section swept wing (CD_L 0.65%, CD_L2 1.2%), the high-aspect-ratio wing
-/// (CS_Lpbar 1.0%, Cl_beta 0.77%, which the wing alone shows too: 0.80%), the flat wing with a
-/// tall fin (Cl_beta 0.51%) and the shipped optimum (CS_Lpbar 3.0%, CD_Lqbar 1.1%, CD_L2 1.0%,
-/// CL_qbar 0.73%, Cn_Lpbar 0.53%). `N0=30` or `N0=40` runs it at another default count;
-/// `CASES=a,b` restricts the geometries. The default stays 20 for the cost budget (README,
-/// Cost).
+/// The other geometries: two-section and high-aspect-ratio wings, a flat wing with a tall fin
+/// and a former optimum. At the former default of 20 per semispan (every surface alike, sections
+/// by span share) nine terms failed here, up to 3.0% (the optimum's CS_Lpbar); `N0=20` runs it
+/// at another count, `CASES=a,b` restricts the geometries.
 #[test]
-#[ignore]
 fn all_geometries_are_grid_converged() {
     assert_converged(&[
         "two-section-swept",

@@ -205,17 +205,17 @@ fn the_backoff_objective_on_a_long_glide_is_the_best_range_a_dense_grid_finds_be
         "{choice:?} against {top}"
     );
     // The longest clean flight on a 0.01 ft-lbf grid over the objective's interval [top/2,
-    // top], lowest searched energy 1 ft-lbf; the golden section stops at 0.25 ft-lbf, so the
+    // top] and at top, lowest searched energy 1 ft-lbf; the golden section stops at 0.25 ft-lbf, so the
     // objective may fall short by the range's slope over that (about 10 ft per ft-lbf here).
     // It may also lie between the grid's energies, above the grid's best by the range's
     // curvature over half a step (measured 1.8e-6 relative): 1e-5 allows for that.
     let lo = (0.5 * top).max(glidersim::tools::MIN_SEARCH_ENERGY);
+    // The interval's top is a grid point too: where the range still rises there (about 70 ft
+    // per ft-lbf on this glider), the grid's last step short of it would miss up to 0.7 ft.
     let best = (0..=((top - lo) / 0.01) as usize)
-        .map(|k| {
-            glidersim::competition_flight(g, lo + 0.01 * k as f64, &opts)
-                .unwrap()
-                .1
-        })
+        .map(|k| lo + 0.01 * k as f64)
+        .chain([top])
+        .map(|e| glidersim::competition_flight(g, e, &opts).unwrap().1)
         .filter(|f| !f.stalled)
         .map(|f| f.range_ft)
         .fold(f64::NEG_INFINITY, f64::max);

@@ -250,13 +250,11 @@ fn print_grid_study() {
 /// Terms outside the tolerance today (README, MachUpX table): the 0.05-chord core between
 /// surfaces is not negligible where the tail sits in the wing's wake plane (the two-section
 /// wing), and the fin root sees the tail's root legs spread into a sheet at glidersim's default
-/// grid, MachUpX's discrete (baseline CS_beta 1.07%, 0.98% with discrete legs; high-aspect
-/// CS_pbar 1.10%).
-const KNOWN_DISAGREEMENTS: [&str; 6] = [
-    "baseline CS_beta",
+/// grid, MachUpX's discrete (high-aspect CS_pbar). The baseline's CS_beta and the two-section
+/// wing's CD_L2 were outside at the former default of 20 per semispan.
+const KNOWN_DISAGREEMENTS: [&str; 4] = [
     "two-section-swept Cm_alpha",
     "two-section-swept Cn_rbar",
-    "two-section-swept CD_L2",
     "two-section-swept trim_alpha_deg",
     "high-aspect CS_pbar",
 ];

@@ -309,7 +309,7 @@ def montecarlo(
 def design(
     design: GliderLike,
     *,
-    elements: int = 20,
+    elements: int = 40,
     steps: bool = False,
     target_margin: float = 0.2,
     target_cn_beta: float = 0.1,
@@ -331,7 +331,7 @@ def optimize(
     spiral_doubling: float = 10.0,
     cn_beta_min: float = 0.0,
     allow_divergent: bool = False,
-    elements: int = 20,
+    elements: int = 40,
     time_limit: Optional[float] = None,
     robust_constraints: bool = False,
     progress: Optional[Progress] = None,

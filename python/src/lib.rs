@@ -191,7 +191,7 @@ fn load_glider(py: Python<'_>, source: &Bound<'_, PyAny>) -> PyResult<Glider> {
 }
 
 /// Read a glider: a course file (derivatives) or a design file (geometry; derived with the
-/// lifting line at 20 elements per semispan, as the CLI does), from a path or from a dict in
+/// lifting line at its default grid, as the CLI does), from a path or from a dict in
 /// either layout.
 ///
 /// Raises InputError (with .file, .field, .reason) for a file that cannot be read or a field
@@ -1194,14 +1194,15 @@ fn glider_from_json(py: Python<'_>, doc: &Value, label: &str) -> PyResult<Py<Gli
 ///
 /// Args:
 ///     design: a design-file Glider, or a path or dict of a design file.
-///     elements: lifting-line elements per semispan of every surface, default 20.
+///     elements: lifting-line elements per semispan of the main wing and the fin (a
+///         horizontal tail gets half), default 40.
 ///     steps: place and trim the surfaces by the handout's design steps A4-A13 first.
 ///     target_margin: static margin target of step A8, default 0.20.
 ///     target_cn_beta: Cn_beta target of step A9 [1/rad], default 0.10.
 ///     target_cl_beta: Cl_beta target of step A10 [1/rad], default -0.15.
 #[pyfunction]
 #[pyo3(signature = (
-    design, *, elements = 20, steps = false, target_margin = 0.20, target_cn_beta = 0.10,
+    design, *, elements = 40, steps = false, target_margin = 0.20, target_cn_beta = 0.10,
     target_cl_beta = -0.15
 ))]
 fn design(
@@ -1279,7 +1280,7 @@ fn design(
 ///     spiral_doubling: shortest spiral doubling time allowed [s], default 10.
 ///     cn_beta_min: smallest Cn_beta allowed [1/rad], default 0.
 ///     allow_divergent: allow divergent short period, phugoid, Dutch roll or roll modes.
-///     elements: lifting-line elements per semispan during the search, default 20 (the
+///     elements: lifting-line elements per semispan during the search, default 40 (the
 ///         grid `design` derives with, which the result uses).
 ///     time_limit: wall-time budget [s]: the search stops there and returns its best design
 ///         so far (``stopped_early`` is "time_limit"); default None.
@@ -1292,7 +1293,7 @@ fn design(
     design, *, objective = "range", backoff = 1.0, gust_runs = 16, percentile = 10.0,
     population = 60, generations = 70, seed = 1, threads = None, margin_min = 0.05,
     margin_max = 0.40, spiral_doubling = 10.0, cn_beta_min = 0.0, allow_divergent = false,
-    elements = 20, time_limit = None, robust_constraints = false, progress = None
+    elements = 40, time_limit = None, robust_constraints = false, progress = None
 ))]
 #[allow(clippy::too_many_arguments)]
 fn optimize(

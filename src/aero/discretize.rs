@@ -135,8 +135,11 @@ fn section_directions(surface: &Surface) -> Result<Vec<V3>, LiftingLineError> {
     Ok(dirs)
 }
 
-/// Elements per section: `max(2, round(N L_k / L))` (at least one element for a lone section).
-fn section_counts(surface: &Surface, n: usize) -> Vec<usize> {
+/// Elements per section: `N` for a lone section, else `max(2, ceil(N / 2), round(N L_k / L))`
+/// (a short outer panel resolves its break and tip like a long one: with counts by span share
+/// alone the shipped optimum's 0.3-semispan outer panel kept CS_Lpbar and CD_L2 0.7% from
+/// their converged values at 40 per semispan).
+pub(crate) fn section_counts(surface: &Surface, n: usize) -> Vec<usize> {
     let total: f64 = surface.sections.iter().map(|s| s.span).sum();
     let single = surface.sections.len() == 1;
     surface
@@ -147,7 +150,7 @@ fn section_counts(surface: &Surface, n: usize) -> Vec<usize> {
             if single {
                 n
             } else {
-                k.max(2)
+                k.max(n.div_ceil(2)).max(2)
             }
         })
         .collect()

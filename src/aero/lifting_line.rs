@@ -30,7 +30,8 @@
 //!   the analytic Jacobian, starting from the linearized solution.
 
 use super::discretize::{
-    discretize_surface, effective_chains, span_order, swept_axial, Chain, ElementGeometry,
+    discretize_surface, effective_chains, section_counts, span_order, swept_axial, Chain,
+    ElementGeometry,
 };
 use super::geometry::{AirfoilData, Side, Surface};
 use super::near_wake::{near_wake, near_weight, Fan, SPREAD};
@@ -147,11 +148,16 @@ impl Reference {
 /// Options of [`LiftingLine::new`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiftingLineOptions {
-    /// Horseshoe vortices per surface half, shared among its sections in proportion to their
-    /// span (at least 2 per section; see the README's grid-convergence table for the default).
+    /// Horseshoe vortices per half of the main wing and of a one-sided surface (a fin), shared
+    /// among its sections in proportion to their span, each section of a multi-section surface
+    /// getting at least half of them (see [`LiftingLineOptions::semispan_elements`] and the
+    /// README's grid-convergence table for the default).
     pub elements_per_semispan: usize,
-    /// Per-surface override of `elements_per_semispan`, indexed like the surface slice
-    /// (missing or `None` entries use the default).
+    /// Share of `elements_per_semispan` per half of a two-sided surface other than the main
+    /// wing (a horizontal tail): rounded, at least 2. Default 0.5.
+    pub tail_share: f64,
+    /// Per-surface override of the count of [`LiftingLineOptions::semispan_elements`], indexed
+    /// like the surface slice (missing or `None` entries use the rule).
     pub surface_elements: Vec<Option<usize>>,
     /// Trailing-leg direction.
     pub wake: WakeModel,
@@ -195,13 +201,51 @@ pub struct LiftingLineOptions {
     pub cache_size: usize,
 }
 
-/// Default elements per semispan (see the README's grid-convergence table).
-pub const DEFAULT_ELEMENTS: usize = 20;
+/// Default elements per semispan of the main wing and the fin (see the README's
+/// grid-convergence table: every course-file term within 0.5% of its value at 8x the count on
+/// nine geometries).
+pub const DEFAULT_ELEMENTS: usize = 40;
+
+/// Default [`LiftingLineOptions::tail_share`]: a horizontal tail's terms at half the count
+/// moved no term by more than the grid study's tolerance (README, grid convergence).
+pub const DEFAULT_TAIL_SHARE: f64 = 0.5;
+
+impl LiftingLineOptions {
+    /// Elements per half of surface `index`: its `surface_elements` entry if set, else
+    /// `elements_per_semispan` on the main wing and on one-sided surfaces (a fin, whose root
+    /// sits in the other surfaces' root legs and needs the wing's resolution), else (a
+    /// horizontal tail) `round(tail_share * elements_per_semispan)`, at least 2. The sections
+    /// then share them ([`section_counts`]).
+    pub fn semispan_elements(&self, index: usize, surface: &Surface) -> usize {
+        if let Some(n) = self.surface_elements.get(index).copied().flatten() {
+            return n;
+        }
+        let n = self.elements_per_semispan;
+        if surface.is_main || surface.side != Side::Both {
+            n
+        } else {
+            ((self.tail_share * n as f64).round() as usize).max(2)
+        }
+    }
+
+    /// Elements of surface `index` in all (both halves, every section).
+    pub fn surface_element_total(&self, index: usize, surface: &Surface) -> usize {
+        let per_half: usize = section_counts(surface, self.semispan_elements(index, surface))
+            .iter()
+            .sum();
+        if surface.side == Side::Both {
+            2 * per_half
+        } else {
+            per_half
+        }
+    }
+}
 
 impl Default for LiftingLineOptions {
     fn default() -> Self {
         LiftingLineOptions {
             elements_per_semispan: DEFAULT_ELEMENTS,
+            tail_share: DEFAULT_TAIL_SHARE,
             surface_elements: Vec::new(),
             wake: WakeModel::Freestream,
             wake_rotation: true,
@@ -292,8 +336,47 @@ impl Element {
     }
 }
 
-/// A factored Newton (or linearized-start) matrix.
-type Lu = nalgebra::linalg::LU<f64, nalgebra::Dyn, nalgebra::Dyn>;
+/// A factored Newton (or linearized-start) matrix: faer's blocked LU with partial pivoting
+/// (at the 100-200 unknowns of a glider it factors several times faster than nalgebra's
+/// unblocked LU, which was a tenth of a derivative set).
+#[derive(Debug, Clone)]
+pub(crate) struct Lu(faer::linalg::solvers::PartialPivLu<f64>);
+
+/// `out = m x` by faer's SIMD kernels (nalgebra's dynamic gemv took 3.5 instructions per
+/// multiply-add; the residual's three products were a quarter of a derivative set).
+fn matvec(out: &mut DVector<f64>, m: &DMatrix<f64>, x: &DVector<f64>) {
+    let (r, c) = m.shape();
+    faer::linalg::matmul::matmul(
+        faer::MatMut::from_column_major_slice_mut(out.as_mut_slice(), r, 1),
+        faer::Accum::Replace,
+        faer::MatRef::from_column_major_slice(m.as_slice(), r, c),
+        faer::MatRef::from_column_major_slice(x.as_slice(), c, 1),
+        1.0,
+        faer::Par::Seq,
+    );
+}
+
+impl Lu {
+    /// Factors the square matrix `m`.
+    fn new(m: &DMatrix<f64>) -> Self {
+        let n = m.nrows();
+        Lu(faer::MatRef::from_column_major_slice(m.as_slice(), n, n).partial_piv_lu())
+    }
+
+    /// Overwrites `b` with the solution of `M x = b`; false if it is not finite (a singular
+    /// matrix gives infinite or NaN entries: faer does not stop at a zero pivot).
+    fn solve_mut(&self, b: &mut DVector<f64>) -> bool {
+        use faer::prelude::Solve;
+        let n = b.len();
+        self.0
+            .solve_in_place(faer::MatMut::from_column_major_slice_mut(
+                b.as_mut_slice(),
+                n,
+                1,
+            ));
+        b.iter().all(|x| x.is_finite())
+    }
+}
 
 /// Which influence matrices a solve uses: a cache entry or the scratch set of
 /// [`LiftingLine::solve_rate_pairs`].
@@ -710,6 +793,12 @@ impl LiftingLine {
                 "core_fraction, joint_length and blending_distance must be >= 0".into(),
             ));
         }
+        if !(options.tail_share > 0.0 && options.tail_share <= 1.0) {
+            return Err(LiftingLineError::Input(format!(
+                "tail_share {} must be in (0, 1]",
+                options.tail_share
+            )));
+        }
         if options.tolerance.is_nan() || options.tolerance <= 0.0 || options.max_iterations == 0 {
             return Err(LiftingLineError::Input(
                 "tolerance must be > 0 and max_iterations >= 1".into(),
@@ -718,12 +807,7 @@ impl LiftingLine {
         let mut geometry = Vec::new();
         let mut core2 = Vec::new();
         for (si, surface) in surfaces.iter().enumerate() {
-            let n_el = options
-                .surface_elements
-                .get(si)
-                .copied()
-                .flatten()
-                .unwrap_or(options.elements_per_semispan);
+            let n_el = options.semispan_elements(si, surface);
             if n_el == 0 {
                 return Err(LiftingLineError::Input(format!(
                     "{}: zero elements",
@@ -1404,7 +1488,7 @@ impl LiftingLine {
                 Influence::Scratch => &self.scratch,
             };
             assemble(&mut self.jac, v, &kvec, &diag);
-            lu = Cow::Owned(self.jac.clone().lu());
+            lu = Cow::Owned(Lu::new(&self.jac));
             // rhs holds R; the step solves J d = -R.
             self.rhs.neg_mut();
             if !lu.solve_mut(&mut self.rhs) || self.rhs.iter().any(|g| !g.is_finite()) {
@@ -1457,7 +1541,7 @@ impl LiftingLine {
             Influence::Scratch => &self.scratch,
         };
         assemble(&mut self.jac, v, kvec, diag);
-        let lu = self.jac.clone().lu();
+        let lu = Lu::new(&self.jac);
         self.gamma.copy_from(&self.rhs);
         if !lu.solve_mut(&mut self.gamma) || self.gamma.iter().any(|g| !g.is_finite()) {
             return Err(LiftingLineError::Singular("linearized system".into()));
@@ -1474,7 +1558,7 @@ impl LiftingLine {
         let ne = self.elements.len();
         // W = V_inf + sum_c e_c (V_c Gamma): three matrix-vector products (contiguous columns).
         for c in 0..3 {
-            self.wc[c].gemv(1.0, &v[c], &self.gamma, 0.0);
+            matvec(&mut self.wc[c], &v[c], &self.gamma);
         }
         for i in 0..ne {
             self.w[i] = self.v_inf[i] + V3::new(self.wc[0][i], self.wc[1][i], self.wc[2][i]);
@@ -1791,7 +1875,13 @@ mod tests {
             [-2.2, 0.0, 0.0],
             &[(0.7, 0.0, PI / 2.0)],
         );
-        let ll = LiftingLine::new(&[wing, tail, fin], LiftingLineOptions::default()).unwrap();
+        let surfaces = [wing, tail, fin];
+        let options = LiftingLineOptions::default();
+        let totals: Vec<usize> = (0..3)
+            .map(|s| options.surface_element_total(s, &surfaces[s]))
+            .collect();
+        let ll = LiftingLine::new(&surfaces, options).unwrap();
+        assert_eq!(totals.iter().sum::<usize>(), ll.len());
         let (mut shared, mut ends) = (0, 0);
         for (j, g) in ll.geometry.iter().enumerate() {
             for (end, node) in [(0, g.chain.p0), (1, g.chain.p1)] {
@@ -1818,9 +1908,11 @@ mod tests {
                 }
             }
         }
-        // Wing: 40 elements, 39 shared nodes (root and break included), 2 tips; tail 40, 39, 2;
-        // fin 20, 19, root and tip.
-        assert_eq!((shared, ends), (2 * (39 + 39 + 19), 6));
+        // Each surface of N elements: N - 1 shared nodes (the root of a two-sided one and the
+        // break included), each seen from both its elements, and two ends (the tips; a fin's
+        // root and tip).
+        let expected: usize = totals.iter().map(|n| 2 * (n - 1)).sum();
+        assert_eq!((shared, ends), (expected, 6));
     }
 
     /// The mirrored columns equal the computed ones ([`mirror_columns`]): on a two-section wing

@@ -12,7 +12,8 @@ use crate::error::{OutputRole, Result};
 pub struct DesignRequest {
     /// The design file.
     pub file: PathBuf,
-    /// Lifting-line elements per semispan of every surface.
+    /// Lifting-line elements per semispan of the main wing and the fin (a horizontal tail gets
+    /// half: `LiftingLineOptions::semispan_elements`).
     pub elements: usize,
     /// Place and trim the surfaces by the handout's design steps A4-A13 first.
     pub steps: Option<StepTargets>,

@@ -10,8 +10,8 @@
 
 use std::path::Path;
 
-use crate::aero::lifting_line::LiftingLineOptions;
-use crate::design::geometry::{Side, Surface};
+use crate::aero::lifting_line::{LiftingLineOptions, DEFAULT_ELEMENTS};
+use crate::design::geometry::Surface;
 use crate::design::rules::{FOAM_SHEET_AREA, MAX_TUBE_LENGTH};
 use crate::error::{Error, Parameter, Result};
 
@@ -199,7 +199,7 @@ pub fn check_elements(surfaces: &[Surface], options: &LiftingLineOptions) -> Res
                 Parameter::Elements,
                 n,
                 format!(
-                    "must be 1..={MAX_ELEMENTS_PER_SEMISPAN} lifting-line elements per semispan (the default 20 is converged to 0.1%; the dense solve grows as the cube of the count)"
+                    "must be 1..={MAX_ELEMENTS_PER_SEMISPAN} lifting-line elements per semispan (the default {DEFAULT_ELEMENTS} is grid-converged to 0.5%; the dense solve grows as the cube of the count)"
                 ),
             ));
         }
@@ -208,15 +208,8 @@ pub fn check_elements(surfaces: &[Surface], options: &LiftingLineOptions) -> Res
     per(options.elements_per_semispan)?;
     let mut total = 0usize;
     for (i, s) in surfaces.iter().enumerate() {
-        let n = options
-            .surface_elements
-            .get(i)
-            .copied()
-            .flatten()
-            .unwrap_or(options.elements_per_semispan);
-        per(n)?;
-        let halves = if s.side == Side::Both { 2 } else { 1 };
-        total = total.saturating_add(halves * n);
+        per(options.semispan_elements(i, s))?;
+        total = total.saturating_add(options.surface_element_total(i, s));
     }
     if total > MAX_TOTAL_ELEMENTS {
         return Err(Error::out_of_range(

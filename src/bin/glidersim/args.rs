@@ -282,7 +282,8 @@ pub enum Command {
         /// Write the course JSON here.
         #[arg(short = 'o', long)]
         output: Option<PathBuf>,
-        /// Elements per semispan of every surface in the lifting line.
+        /// Lifting-line elements per semispan of the main wing and the fin (a horizontal tail
+        /// gets half; a short section of a multi-section surface at least half).
         #[arg(long, default_value_t = DesignRequest::default().elements)]
         elements: usize,
         /// Print JSON (the report, with the course JSON inside).

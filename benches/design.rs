@@ -19,7 +19,8 @@ fn baseline() -> glidersim::design::Design {
 }
 
 /// Everything `glidersim design` computes: mass properties, rules, about 30 lifting-line
-/// solves (20 elements per semispan, the default: 100 in all), fits, and the course JSON.
+/// solves (the default grid: 40 elements per half of the wing and on the fin, 20 per half of the
+/// tail, 160 in all), fits, and the course JSON.
 #[divan::bench]
 fn derivative_set(b: divan::Bencher) {
     let d = baseline();
@@ -34,11 +35,21 @@ fn derivative_set_with(b: divan::Bencher, change: impl Fn(&mut LiftingLineOption
     b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
 }
 
-/// The same at other element counts per semispan (the default-count question of the grid
-/// convergence study; 30 and 40 elements: 150 and 200 in all).
-#[divan::bench(args = [10, 30, 40])]
+/// The same at other element counts per semispan of the wing and fin (the tail at half; 20
+/// and 80: 80 and 320 in all).
+#[divan::bench(args = [20, 80])]
 fn derivative_set_elements(b: divan::Bencher, n: usize) {
     derivative_set_with(b, |o| o.elements_per_semispan = n);
+}
+
+/// The former default grid, 20 per half of every surface (100 in all), which measured 10 ms
+/// here: the reference of the 20 ms budget, in the same run.
+#[divan::bench]
+fn derivative_set_former_grid(b: divan::Bencher) {
+    derivative_set_with(b, |o| {
+        o.elements_per_semispan = 20;
+        o.tail_share = 1.0;
+    });
 }
 
 /// The derivative set with the near wake off (discrete legs seen from every surface, as in

@@ -494,6 +494,43 @@ pub struct LiftingLine {
     rhs: DVector<f64>,
     jac: DMatrix<f64>,
     step: DVector<f64>,
+    /// The last solutions' conditions ([`solution_key`]) and circulations: a start that is
+    /// checked against the residual before it is taken ([`LiftingLine::remembered_start`]).
+    recent: Vec<(Vec<u64>, DVector<f64>)>,
+}
+
+/// Solutions [`LiftingLine`] remembers as starts.
+const RECENT_SOLUTIONS: usize = 8;
+
+/// A flight condition's bits for [`LiftingLine`]'s remembered solutions: freestream, rates,
+/// the reference point with a rounding-level y (a CG's) taken as 0, and the ground (signed
+/// zeros alike). Only a
+/// guess at a start: a remembered start is taken only where it meets the Newton tolerance.
+fn solution_key(v_air: V3, omega: V3, ref_point: V3, ground: &Option<Ground>) -> Vec<u64> {
+    let r = V3::new(
+        ref_point.x,
+        if ref_point.y.abs() <= 1e-12 {
+            0.0
+        } else {
+            ref_point.y
+        },
+        ref_point.z,
+    );
+    let mut key: Vec<u64> = v_air
+        .iter()
+        .chain(omega.iter())
+        .chain(r.iter())
+        // x + 0 turns -0 into +0: a mirrored zero is the same key.
+        .map(|x| (x + 0.0).to_bits())
+        .collect();
+    if let Some(g) = ground {
+        key.extend(
+            std::iter::once(g.height)
+                .chain(g.normal)
+                .map(|x| x.to_bits()),
+        );
+    }
+    key
 }
 
 /// Semi-infinite vortex filament of unit strength starting at X, running along the unit vector
@@ -737,6 +774,67 @@ fn chain_fixed_velocity(p: V3, c: &Chain, skip_bound: bool, delta2: f64) -> V3 {
 /// Leg directions of a chain: `(u0, u1)` at its two joints.
 type LegDirs = (V3, V3);
 
+/// The legs of the previous column of an influence build, seen from every row, for the next
+/// column's joints that it shares: adjacent horseshoes meet at one joint with one leg
+/// direction, so a control point of another surface sees the same leg from both (bit for bit:
+/// the same inputs). A surface's own rows see blended joints, which differ per element.
+struct LegCarry<T> {
+    prev: Option<usize>,
+    at: [Vec<T>; 2],
+    now: [Vec<T>; 2],
+}
+
+impl<T: Copy + Default> LegCarry<T> {
+    fn new(rows: usize) -> Self {
+        let v = || vec![T::default(); rows];
+        LegCarry {
+            prev: None,
+            at: [v(), v()],
+            now: [v(), v()],
+        }
+    }
+
+    /// For each joint of column `j` (0: j0, 1: j1), the previous column's end with the same
+    /// `key(column, end)` (the joint, its leg direction and whatever else the kernel reads),
+    /// if that column is of the same surface.
+    fn shared<K: PartialEq>(
+        &self,
+        ll: &LiftingLine,
+        j: usize,
+        key: impl Fn(usize, usize) -> K,
+    ) -> [Option<usize>; 2] {
+        match self.prev {
+            Some(q) if ll.geometry[q].surface == ll.geometry[j].surface => {
+                std::array::from_fn(|e| (0..2).find(|&f| key(j, e) == key(q, f)))
+            }
+            _ => [None, None],
+        }
+    }
+
+    /// Both legs of row `i`: carried where `shared` says so, else `eval(end)`; kept for the
+    /// next column.
+    fn legs(
+        &mut self,
+        i: usize,
+        shared: [Option<usize>; 2],
+        mut eval: impl FnMut(usize) -> T,
+    ) -> [T; 2] {
+        let out: [T; 2] = std::array::from_fn(|e| match shared[e] {
+            Some(f) => self.at[f][i],
+            None => eval(e),
+        });
+        self.now[0][i] = out[0];
+        self.now[1][i] = out[1];
+        out
+    }
+
+    /// Column `j` is done: its legs are the carried ones now.
+    fn next(&mut self, j: usize) {
+        std::mem::swap(&mut self.at, &mut self.now);
+        self.prev = Some(j);
+    }
+}
+
 fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
     x - 2.0 * (x - plane.0).dot(&plane.1) * plane.1
 }
@@ -889,6 +987,7 @@ impl LiftingLine {
             wc: [DVector::zeros(ne), DVector::zeros(ne), DVector::zeros(ne)],
             drate: Vec::new(),
             gamma: DVector::zeros(ne),
+            recent: Vec::new(),
             rhs: DVector::zeros(ne),
             jac: DMatrix::zeros(ne, ne),
             step: DVector::zeros(ne),
@@ -1036,14 +1135,34 @@ impl LiftingLine {
             .mirror
             .as_deref()
             .filter(|_| symmetric && image.is_none());
-        // Column by column: the matrices are column-major.
+        // Column by column: the matrices are column-major. Other surfaces' rows see a joint
+        // that the previous column shares with this one (same place, same direction) through
+        // the same leg: its velocities are carried over instead of evaluated twice.
+        let mut carry = LegCarry::new(ne);
         for j in (0..ne).filter(|&j| !is_mirrored(mirror, j)) {
             let (u0, u1) = dirs[j];
+            let joint = |k: usize, e: usize| {
+                let (c, d) = (&self.geometry[k].chain, dirs[k]);
+                if e == 0 {
+                    (c.j0, d.0)
+                } else {
+                    (c.j1, d.1)
+                }
+            };
+            let shared = carry.shared(self, j, joint);
+            let (c, sj) = (self.geometry[j].chain, self.geometry[j].surface);
             for i in 0..ne {
                 let p = self.elements[i].control_point;
                 let (chain, d2) = self.chain_seen(i, j);
-                let mut vij =
-                    leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2);
+                let mut vij = if self.geometry[i].surface == sj {
+                    leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2)
+                } else {
+                    let [l0, l1] = carry.legs(i, shared, |end| {
+                        let (joint, u) = if end == 0 { (c.j0, u0) } else { (c.j1, u1) };
+                        leg_velocity(p - joint, u, d2)
+                    });
+                    l1 - l0
+                };
                 if let Some(plane) = image {
                     vij -= self.image_velocity(p, &self.geometry[j].chain, dirs[j], plane, d2);
                 }
@@ -1056,6 +1175,7 @@ impl LiftingLine {
                     v[c][(i, j)] += dv[c];
                 }
             });
+            carry.next(j);
         }
         if let Some(m) = mirror {
             mirror_columns(v, m, 1.0);
@@ -1193,7 +1313,7 @@ impl LiftingLine {
         let idx = self.influence_index(v_air, omega, &base.ground, ref_point);
         let (sol, lu) = self.solve_at(base, Influence::Cached(idx), None)?;
         // A cold solve's factorization is owned: no copy.
-        let lu = lu.into_owned();
+        let lu = self.owned_lu(lu, Influence::Cached(idx))?;
         let gamma0 = self.gamma.clone();
         let mut out = Vec::with_capacity(near.len());
         for c in near {
@@ -1253,7 +1373,7 @@ impl LiftingLine {
         let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
         let (base, lu) = self.solve_at(cond, Influence::Cached(idx), None)?;
         // A cold solve's factorization is owned: no copy.
-        let lu = lu.into_owned();
+        let lu = self.owned_lu(lu, Influence::Cached(idx))?;
         let gamma0 = self.gamma.clone();
         let speed = v_air.norm();
         let mut drate = std::mem::take(&mut self.drate);
@@ -1342,15 +1462,41 @@ impl LiftingLine {
             *out = (0..3).map(|_| [zero(), zero(), zero()]).collect();
         }
         let mirror = self.mirror.as_deref().filter(|_| symmetric);
+        // Other surfaces' rows carry a shared joint's derivatives over (see build_influence).
+        let mut carry = LegCarry::new(ne);
         for j in (0..ne).filter(|&j| !is_mirrored(mirror, j)) {
             let (u0, u1) = dirs[j];
             let du0 = ddirs[j].map(|d| d.0);
             let du1 = ddirs[j].map(|d| d.1);
+            let joint = |k: usize, e: usize| {
+                let (c, d) = (&self.geometry[k].chain, dirs[k]);
+                if e == 0 {
+                    (c.j0, d.0, ddirs[k].map(|d| d.0))
+                } else {
+                    (c.j1, d.1, ddirs[k].map(|d| d.1))
+                }
+            };
+            let shared = carry.shared(self, j, joint);
+            let (c, sj) = (self.geometry[j].chain, self.geometry[j].surface);
             for i in 0..ne {
                 let p = self.elements[i].control_point;
-                let (chain, d2) = self.chain_seen(i, j);
-                let a = leg_velocity_derivative(p - chain.j1, u1, d2, &du1);
-                let b = leg_velocity_derivative(p - chain.j0, u0, d2, &du0);
+                let [b, a] = if self.geometry[i].surface == sj {
+                    let (chain, d2) = self.chain_seen(i, j);
+                    [
+                        leg_velocity_derivative(p - chain.j0, u0, d2, &du0),
+                        leg_velocity_derivative(p - chain.j1, u1, d2, &du1),
+                    ]
+                } else {
+                    let d2 = self.core2[sj];
+                    carry.legs(i, shared, |end| {
+                        let (joint, u, du) = if end == 0 {
+                            (c.j0, u0, &du0)
+                        } else {
+                            (c.j1, u1, &du1)
+                        };
+                        leg_velocity_derivative(p - joint, u, d2, du)
+                    })
+                };
                 for k in 0..3 {
                     let dv = a[k] - b[k];
                     for c in 0..3 {
@@ -1370,6 +1516,7 @@ impl LiftingLine {
                     }
                 }
             }
+            carry.next(j);
         }
         if let Some(m) = mirror {
             // The mirror turns (p, q, r) into (-p, q, -r) (a pseudovector): the roll and yaw
@@ -1395,13 +1542,16 @@ impl LiftingLine {
 
     /// Solves at `c` (checked) with the influence `which`; `warm`: a start for Gamma and a
     /// factored matrix to iterate with instead of the linearized start (borrowed: a warm solve
-    /// that keeps it copies no matrix). Returns the solution and the last factorization used.
+    /// that keeps it copies no matrix). A remembered solution ([`Self::remembered_start`]) that
+    /// already meets the tolerance is taken first. Returns the solution and the last
+    /// factorization used (none when the remembered start was taken: [`Self::newton_lu`]
+    /// factors one where a caller needs it).
     fn solve_at<'a>(
         &mut self,
         c: &FlightCondition,
         which: Influence,
         warm: Option<(&DVector<f64>, &'a Lu)>,
-    ) -> Result<(Solution, Cow<'a, Lu>), LiftingLineError> {
+    ) -> Result<(Solution, Option<Cow<'a, Lu>>), LiftingLineError> {
         let (sa, ca) = c.alpha.sin_cos();
         let (sb, cb) = c.beta.sin_cos();
         let v_air = -c.airspeed * V3::new(ca * cb, sb, sa * cb);
@@ -1416,6 +1566,14 @@ impl LiftingLine {
             .fold(0.0, f64::max);
         if scale.is_nan() || scale <= 0.0 {
             return Err(LiftingLineError::Input("zero local freestream".into()));
+        }
+        let key = solution_key(v_air, omega, ref_point, &c.ground);
+        if self.remembered_start(&key, c.ground.is_some()) {
+            self.residual(which);
+            let rel = self.rhs.amax() / scale;
+            if rel <= self.options.tolerance {
+                return Ok((self.loads(c, v_air, 0, rel), None));
+            }
         }
         let mut kvec = vec![V3::zeros(); ne];
         let mut diag = vec![0.0; ne];
@@ -1461,34 +1619,7 @@ impl LiftingLine {
                 });
             }
             iterations += 1;
-            for i in 0..ne {
-                let e = &self.elements[i];
-                let w = self.w[i];
-                let cr = w.cross(&e.dl);
-                let g = cr.norm();
-                let wa = w.dot(&e.a);
-                let wn = w.dot(&e.n);
-                let alpha = wn.atan2(wa);
-                let cl = e.cl(alpha);
-                let wp = e.lift_velocity(w);
-                let den = wa * wa + wn * wn;
-                if !(g > 0.0 && den > 0.0) {
-                    return Err(LiftingLineError::Singular(
-                        "local velocity along the span or zero".into(),
-                    ));
-                }
-                diag[i] = g;
-                kvec[i] = self.gamma[i] * e.dl.cross(&cr) / g
-                    - e.area * cl * wp
-                    - 0.5 * wp.norm_squared() * e.area * e.airfoil.cl_alpha * (wa * e.n - wn * e.a)
-                        / den;
-            }
-            let v = match which {
-                Influence::Cached(idx) => &self.cache[idx].v,
-                Influence::Scratch => &self.scratch,
-            };
-            assemble(&mut self.jac, v, &kvec, &diag);
-            lu = Cow::Owned(Lu::new(&self.jac));
+            lu = Cow::Owned(self.newton_lu(which, &mut kvec, &mut diag)?);
             // rhs holds R; the step solves J d = -R.
             self.rhs.neg_mut();
             if !lu.solve_mut(&mut self.rhs) || self.rhs.iter().any(|g| !g.is_finite()) {
@@ -1509,7 +1640,94 @@ impl LiftingLine {
                 lambda *= 0.5;
             }
         }
-        Ok((self.loads(c, v_air, iterations, rel), lu))
+        if self.recent.len() >= RECENT_SOLUTIONS {
+            self.recent.remove(0);
+        }
+        self.recent.push((key, self.gamma.clone()));
+        Ok((self.loads(c, v_air, iterations, rel), Some(lu)))
+    }
+
+    /// Sets Gamma to a remembered solution of this condition, or to the mirror image of one of
+    /// its mirror condition (y -> -y: freestream and reference point reflected, the rates a
+    /// pseudovector, `(p, q, r) -> (-p, q, -r)`; an element's circulation is its mirror
+    /// element's, negated on an element that is its own mirror, a fin in the plane). True if
+    /// one was found: the caller checks its residual (a cambered fin, say, is not mirror-
+    /// symmetric however its geometry is).
+    fn remembered_start(&mut self, key: &[u64], ground: bool) -> bool {
+        if let Some((_, g)) = self.recent.iter().rev().find(|(k, _)| k[..] == key[..]) {
+            self.gamma.copy_from(g);
+            return true;
+        }
+        let Some(map) = self.mirror.as_deref().filter(|_| !ground) else {
+            return false;
+        };
+        let f = |k: usize| f64::from_bits(key[k]);
+        let mirrored = solution_key(
+            V3::new(f(0), -f(1), f(2)),
+            V3::new(-f(3), f(4), -f(5)),
+            V3::new(f(6), -f(7), f(8)),
+            &None,
+        );
+        let Some((_, g)) = self.recent.iter().rev().find(|(k, _)| *k == mirrored) else {
+            return false;
+        };
+        for (j, &m) in map.iter().enumerate() {
+            self.gamma[j] = if m == j { -g[m] } else { g[m] };
+        }
+        true
+    }
+
+    /// The Newton Jacobian at the current Gamma (whose residual `self.w` holds), factored.
+    fn newton_lu(
+        &mut self,
+        which: Influence,
+        kvec: &mut [V3],
+        diag: &mut [f64],
+    ) -> Result<Lu, LiftingLineError> {
+        for i in 0..self.elements.len() {
+            let e = &self.elements[i];
+            let w = self.w[i];
+            let cr = w.cross(&e.dl);
+            let g = cr.norm();
+            let wa = w.dot(&e.a);
+            let wn = w.dot(&e.n);
+            let alpha = wn.atan2(wa);
+            let cl = e.cl(alpha);
+            let wp = e.lift_velocity(w);
+            let den = wa * wa + wn * wn;
+            if !(g > 0.0 && den > 0.0) {
+                return Err(LiftingLineError::Singular(
+                    "local velocity along the span or zero".into(),
+                ));
+            }
+            diag[i] = g;
+            kvec[i] = self.gamma[i] * e.dl.cross(&cr) / g
+                - e.area * cl * wp
+                - 0.5 * wp.norm_squared() * e.area * e.airfoil.cl_alpha * (wa * e.n - wn * e.a)
+                    / den;
+        }
+        let v = match which {
+            Influence::Cached(idx) => &self.cache[idx].v,
+            Influence::Scratch => &self.scratch,
+        };
+        assemble(&mut self.jac, v, kvec, diag);
+        Ok(Lu::new(&self.jac))
+    }
+
+    /// The factorization a warm start needs: the one a solve used, else the Newton Jacobian at
+    /// the remembered solution it took.
+    fn owned_lu(
+        &mut self,
+        lu: Option<Cow<'_, Lu>>,
+        which: Influence,
+    ) -> Result<Lu, LiftingLineError> {
+        match lu {
+            Some(lu) => Ok(lu.into_owned()),
+            None => {
+                let ne = self.elements.len();
+                self.newton_lu(which, &mut vec![V3::zeros(); ne], &mut vec![0.0; ne])
+            }
+        }
     }
 
     /// The linearized start (see [`Self::solve`]): sets Gamma, returns the factored matrix.

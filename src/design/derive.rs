@@ -500,42 +500,114 @@ fn linear_fit(x: &[f64], y: &[f64]) -> (f64, f64) {
     (slope, my - slope * mx)
 }
 
+/// The maximum of the blended lift curve of [`blend_angle_for_peak`] at blend angle `ab` [rad]:
+/// over the grid a_k = k (ab + 0.35) / 2000, k = 0..=2000, every 10th point, then every point
+/// within 10 of the best of those (the curve is smooth on that scale: the blend's e-folding is
+/// 1/M = 0.025 rad, ten grid steps are under 0.006 rad).
+fn blended_peak(cl0: f64, cl_alpha: f64, ab: f64) -> f64 {
+    let stall = crate::model::Stall::new(ab, BLENDING_FACTOR);
+    let value = |k: usize| {
+        let a = k as f64 * (ab + 0.35) / 2000.0;
+        let w = stall.attached_weight(a);
+        w * (cl0 + cl_alpha * a) + (1.0 - w) * crate::model::flat_plate(a).0
+    };
+    let best = (0..=200)
+        .map(|m| 10 * m)
+        .max_by(|&a, &b| value(a).total_cmp(&value(b)))
+        .unwrap_or(0);
+    (best.saturating_sub(10)..=(best + 10).min(2000))
+        .map(value)
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
 /// The blend angle alpha_b at which the blended lift curve of the course model,
 /// CL(alpha) = w(alpha) (CL0 + CL_alpha alpha) + (1 - w(alpha)) CL_plate(alpha) with the
 /// attached-flow weight w of [`crate::model::Stall`], has its maximum equal to
-/// CL_stall = CL0 + CL_alpha alpha_s. The peak grows with alpha_b, so bisection finds it.
+/// CL_stall = CL0 + CL_alpha alpha_s. The peak grows with alpha_b, so a bracketing root finder
+/// finds it.
 fn blend_angle_for_peak(cl0: f64, cl_alpha: f64, alpha_s: f64) -> f64 {
     let target = cl0 + cl_alpha * alpha_s;
-    // The maximum over the grid a_k = k (ab + 0.35) / 2000, k = 0..=2000: every 10th point,
-    // then every point within 10 of the best of those (the curve is smooth on that scale:
-    // the blend's e-folding is 1/M = 0.025 rad, ten grid steps are under 0.006 rad).
-    let peak = |ab: f64| {
-        let stall = crate::model::Stall::new(ab, BLENDING_FACTOR);
-        let value = |k: usize| {
-            let a = k as f64 * (ab + 0.35) / 2000.0;
-            let w = stall.attached_weight(a);
-            w * (cl0 + cl_alpha * a) + (1.0 - w) * crate::model::flat_plate(a).0
-        };
-        let best = (0..=200)
-            .map(|m| 10 * m)
-            .max_by(|&a, &b| value(a).total_cmp(&value(b)))
-            .unwrap_or(0);
-        (best.saturating_sub(10)..=(best + 10).min(2000))
-            .map(value)
-            .fold(f64::NEG_INFINITY, f64::max)
-    };
+    let peak = |ab: f64| blended_peak(cl0, cl_alpha, ab);
     let (mut lo, mut hi) = (alpha_s, alpha_s + 0.5);
-    if peak(lo) >= target {
+    let (mut f_lo, mut f_hi) = (peak(lo) - target, peak(hi) - target);
+    if f_lo >= 0.0 {
         return lo;
     }
-    // To 1e-12 rad (about 40 halvings): alpha_blend is printed to 1e-6 deg.
-    while hi - lo > 1e-12 {
-        let mid = 0.5 * (lo + hi);
-        if peak(mid) < target {
-            lo = mid;
+    if f_hi < 0.0 {
+        return hi;
+    }
+    // To 1e-12 rad: alpha_blend is printed to 1e-6 deg. Illinois false position (about ten
+    // peaks instead of bisection's forty: a peak is 221 blends), with a bisection step
+    // whenever two steps have not halved the bracket, so never slower than twice bisection.
+    let (mut side, mut width_before) = (0i8, f64::INFINITY);
+    for step in 0.. {
+        let width = hi - lo;
+        if width <= 1e-12 || step >= 200 {
+            break;
+        }
+        let bisect = step % 2 == 0 && width > 0.5 * width_before;
+        if step % 2 == 0 {
+            width_before = width;
+        }
+        let mut x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        if bisect || !(x > lo && x < hi) {
+            x = 0.5 * (lo + hi);
+        }
+        let f = peak(x) - target;
+        if f < 0.0 {
+            (lo, f_lo) = (x, f);
+            if side == -1 {
+                f_hi *= 0.5;
+            }
+            side = -1;
         } else {
-            hi = mid;
+            (hi, f_hi) = (x, f);
+            if side == 1 {
+                f_lo *= 0.5;
+            }
+            side = 1;
         }
     }
     0.5 * (lo + hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The false-position root of the blended peak against plain bisection to 1e-12 rad (the
+    /// former method), over lift curves from a tail-like to a high-aspect wing's and stall
+    /// angles of 6 to 14 deg: the same angle within 1e-11 rad.
+    #[test]
+    fn blend_angle_matches_bisection() {
+        let bisect = |cl0: f64, cl_alpha: f64, alpha_s: f64| {
+            let target = cl0 + cl_alpha * alpha_s;
+            let (mut lo, mut hi) = (alpha_s, alpha_s + 0.5);
+            if blended_peak(cl0, cl_alpha, lo) >= target {
+                return lo;
+            }
+            while hi - lo > 1e-12 {
+                let mid = 0.5 * (lo + hi);
+                if blended_peak(cl0, cl_alpha, mid) < target {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        for (cl0, cl_alpha) in [(0.0, 3.5), (0.2, 4.4), (0.45, 5.6), (0.7, 6.0)] {
+            for deg in [6.0_f64, 10.0, 14.0] {
+                let a = deg.to_radians();
+                let (ours, reference) = (
+                    blend_angle_for_peak(cl0, cl_alpha, a),
+                    bisect(cl0, cl_alpha, a),
+                );
+                assert!(
+                    (ours - reference).abs() < 1e-11,
+                    "CL0 {cl0} CL_alpha {cl_alpha} stall {deg} deg: {ours} against {reference}"
+                );
+            }
+        }
+    }
 }

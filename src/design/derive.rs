@@ -347,8 +347,14 @@ pub(crate) fn derive_on(
             (f[0] * alpha.sin() - f[2] * alpha.cos()) / q_s
         };
         let slope_in = (lift(&ap, t, ANGLE_STEP) - lift(&am, t, -ANGLE_STEP)) / (2.0 * ANGLE_STEP);
+        // The tail alone at its own count in the aircraft (a per-surface override is indexed
+        // by the aircraft's surfaces).
+        let alone_options = LiftingLineOptions {
+            surface_elements: vec![options.surface_elements.get(t).copied().flatten()],
+            ..options.clone()
+        };
         let mut alone =
-            LiftingLine::new(std::slice::from_ref(tail), options.clone()).map_err(ll_err)?;
+            LiftingLine::new(std::slice::from_ref(tail), alone_options).map_err(ll_err)?;
         let tail_lift = |ll: &mut LiftingLine, alpha: f64| -> Result<f64> {
             let s = ll.solve(&condition(alpha, 0.0, [0.0; 3])).map_err(ll_err)?;
             Ok(lift(&s, 0, alpha))

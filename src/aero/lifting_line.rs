@@ -2133,6 +2133,66 @@ mod tests {
         assert_eq!((shared, ends), (expected, 6));
     }
 
+    /// A solve of the mirror condition of a remembered one (the other sideslip, the roll and
+    /// yaw rates reversed) starts from the mirrored solution and takes it without an iteration
+    /// when it meets the tolerance; with a cambered fin (in the plane, so the geometry has a
+    /// mirror, but not its aerodynamics) the mirrored start misses the tolerance and Newton runs.
+    /// Either way the solution is a cold solve's on a fresh lifting line, within 1e-10.
+    #[test]
+    fn a_mirror_condition_starts_from_the_mirrored_solution() {
+        use super::super::geometry::Airfoil;
+        for (airfoil, taken) in [(Airfoil::Naca0012, true), (Airfoil::Naca2412, false)] {
+            let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(0.8, 0.0, 0.0)]);
+            let mut fin = surface(
+                "fin",
+                Side::Right,
+                [-2.2, 0.0, 0.0],
+                &[(0.7, 0.0, PI / 2.0)],
+            );
+            fin.mounting_angle = 0.0;
+            fin.sections[0].tip_twist = 0.0;
+            fin.sections[0].airfoil = airfoil;
+            let surfaces = [two_section_wing(), tail, fin];
+            let options = LiftingLineOptions {
+                elements_per_semispan: 12,
+                ..Default::default()
+            };
+            let cond = |sign: f64| FlightCondition {
+                airspeed: 20.0,
+                alpha: 0.08,
+                beta: sign * 0.05,
+                rates: [sign * 0.3, 0.1, -sign * 0.2],
+                density: 0.002,
+                reference_point: [-0.3, 0.0, -0.05],
+                reference: Reference::from_main_wing(&surfaces).unwrap(),
+                ground: None,
+            };
+            let mut ll = LiftingLine::new(&surfaces, options.clone()).unwrap();
+            assert!(ll.mirror.is_some());
+            assert!(ll.solve(&cond(1.0)).unwrap().iterations > 0);
+            let mirrored = ll.solve(&cond(-1.0)).unwrap();
+            assert_eq!(mirrored.iterations == 0, taken, "{airfoil:?}");
+            let cold = LiftingLine::new(&surfaces, options)
+                .unwrap()
+                .solve(&cond(-1.0))
+                .unwrap();
+            let (a, b) = (mirrored.coefficients, cold.coefficients);
+            for (x, y) in [
+                (a.lift, b.lift),
+                (a.drag, b.drag),
+                (a.side, b.side),
+                (a.roll, b.roll),
+                (a.pitch, b.pitch),
+                (a.yaw, b.yaw),
+            ] {
+                assert!(
+                    (x - y).abs() <= 1e-10 * y.abs().max(1e-3),
+                    "{airfoil:?}: {x} {y}"
+                );
+            }
+        }
+    }
+
     /// The mirrored columns equal the computed ones ([`mirror_columns`]): on a two-section wing
     /// with dihedral, a tail and a fin in the symmetry plane (near wake on), the bound matrices,
     /// the influence at 5 deg with a pitch rate and its three rate derivatives, each filled

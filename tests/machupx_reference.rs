@@ -247,10 +247,10 @@ fn print_grid_study() {
     }
 }
 
-/// Terms outside the tolerance today (README, MachUpX table): on the two-section wing, whose
-/// tail sits in the wing's wake plane, MachUpX's discrete legs are not grid-converged (its model
-/// run in glidersim reproduces its three grids and moves by 2% at the next); the high-aspect
-/// wing's CS_pbar, a fin root in the tail's root legs, is open. The baseline's CS_beta and the two-section
+/// Terms outside the tolerance today (README, MachUpX table), each one MachUpX has not
+/// converged: its model run in glidersim reproduces its three grids and moves by 2% at the
+/// next (the two-section wing, whose tail sits in the wing's wake plane; the high-aspect wing's
+/// CS_pbar, a fin root in the tail's root legs). The baseline's CS_beta and the two-section
 /// wing's CD_L2 were outside at the former default of 20 per semispan.
 const KNOWN_DISAGREEMENTS: [&str; 4] = [
     "two-section-swept Cm_alpha",

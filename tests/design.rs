@@ -235,10 +235,10 @@ fn impossible_designs_name_the_field_and_the_reason() {
     }
 }
 
-/// The derivatives converge as the element count doubles (10, 20, 40, 80 per semispan), and
-/// the shipped 20 elements per semispan are within 0.3% of 80 (Cn_beta 0.235%: the fin root
-/// sees the tail's root legs spread into a sheet, README "near wake"; 0.15% with discrete legs;
-/// the grid-convergence property of the README is 0.5%).
+/// The derivatives converge as the element count doubles (D/2, D, 2D, 4D per semispan of the
+/// wing and fin, D the default 40, the tail at half), and the default is within 0.3% of 4D (the
+/// grid-convergence property of the README is 0.5% at 8D; at the former default of 20 the
+/// largest change here was Cn_beta, 0.235% from 20 to 80).
 #[test]
 fn derivatives_converge_with_the_element_count() {
     let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();

@@ -404,15 +404,7 @@ mod symmetry {
                 .solve(&cond)
                 .unwrap()
                 .coefficients;
-            let pairs = [
-                (a.lift, b.lift),
-                (a.drag, b.drag),
-                (a.side, b.side),
-                (a.roll, b.roll),
-                (a.pitch, b.pitch),
-                (a.yaw, b.yaw),
-            ];
-            for (x, y) in pairs {
+            for (x, y) in a.as_array().into_iter().zip(b.as_array()) {
                 println!("{n}: {x:.15e} {y:.15e}");
                 assert!((x - y).abs() <= tol * a.lift.abs());
             }

@@ -164,8 +164,7 @@ fn all_geometries_are_grid_converged() {
 /// wing's wake plane) and the shipped optimum.
 #[test]
 fn rate_pairs_match_exact_solves() {
-    let coefficient =
-        |k: &Coefficients, m: usize| [k.lift, k.drag, k.side, k.roll, k.pitch, k.yaw][m];
+    let coefficient = |k: &Coefficients, m: usize| k.as_array()[m];
     const STEP: f64 = 1e-4;
     let mut worst: f64 = 0.0;
     for case in ["baseline", "two-section-swept", "optimized"] {

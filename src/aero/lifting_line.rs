@@ -386,6 +386,19 @@ enum Influence {
     Scratch,
 }
 
+/// The matrices `which` names (a free function over the two fields, so that the caller can
+/// write another field, the Jacobian, while it reads them).
+fn influence_of<'a>(
+    cache: &'a [InfluenceEntry],
+    scratch: &'a [DMatrix<f64>; 3],
+    which: Influence,
+) -> &'a [DMatrix<f64>; 3] {
+    match which {
+        Influence::Cached(idx) => &cache[idx].v,
+        Influence::Scratch => scratch,
+    }
+}
+
 #[derive(Debug, Clone)]
 struct InfluenceEntry {
     key: Vec<u64>,
@@ -433,6 +446,15 @@ pub struct Coefficients {
     /// Induced drag: the inviscid force `sum rho Gamma_i V_i x dl_i` along `e_D`, over `qS`
     /// (near field).
     pub induced_drag: f64,
+}
+
+impl Coefficients {
+    /// `[CL, CD, CS, Cl, Cm, Cn]` (the induced drag apart).
+    pub fn as_array(&self) -> [f64; 6] {
+        [
+            self.lift, self.drag, self.side, self.roll, self.pitch, self.yaw,
+        ]
+    }
 }
 
 /// Result of [`LiftingLine::solve`].
@@ -1153,8 +1175,10 @@ impl LiftingLine {
             let (c, sj) = (self.geometry[j].chain, self.geometry[j].surface);
             for i in 0..ne {
                 let p = self.elements[i].control_point;
-                let (chain, d2) = self.chain_seen(i, j);
-                let mut vij = if self.geometry[i].surface == sj {
+                let same = self.geometry[i].surface == sj;
+                let d2 = if same { 0.0 } else { self.core2[sj] };
+                let mut vij = if same {
+                    let (chain, _) = self.chain_seen(i, j);
                     leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2)
                 } else {
                     let [l0, l1] = carry.legs(i, shared, |end| {
@@ -1568,7 +1592,7 @@ impl LiftingLine {
             return Err(LiftingLineError::Input("zero local freestream".into()));
         }
         let key = solution_key(v_air, omega, ref_point, &c.ground);
-        if self.remembered_start(&key, c.ground.is_some()) {
+        if self.remembered_start(&key, (v_air, omega, ref_point), c.ground.is_some()) {
             self.residual(which);
             let rel = self.rhs.amax() / scale;
             if rel <= self.options.tolerance {
@@ -1653,7 +1677,12 @@ impl LiftingLine {
     /// element's, negated on an element that is its own mirror, a fin in the plane). True if
     /// one was found: the caller checks its residual (a cambered fin, say, is not mirror-
     /// symmetric however its geometry is).
-    fn remembered_start(&mut self, key: &[u64], ground: bool) -> bool {
+    fn remembered_start(
+        &mut self,
+        key: &[u64],
+        (v_air, omega, ref_point): (V3, V3, V3),
+        ground: bool,
+    ) -> bool {
         if let Some((_, g)) = self.recent.iter().rev().find(|(k, _)| k[..] == key[..]) {
             self.gamma.copy_from(g);
             return true;
@@ -1661,13 +1690,8 @@ impl LiftingLine {
         let Some(map) = self.mirror.as_deref().filter(|_| !ground) else {
             return false;
         };
-        let f = |k: usize| f64::from_bits(key[k]);
-        let mirrored = solution_key(
-            V3::new(f(0), -f(1), f(2)),
-            V3::new(-f(3), f(4), -f(5)),
-            V3::new(f(6), -f(7), f(8)),
-            &None,
-        );
+        let r = |x: V3| V3::new(x.x, -x.y, x.z);
+        let mirrored = solution_key(r(v_air), -r(omega), r(ref_point), &None);
         let Some((_, g)) = self.recent.iter().rev().find(|(k, _)| *k == mirrored) else {
             return false;
         };
@@ -1706,10 +1730,7 @@ impl LiftingLine {
                 - 0.5 * wp.norm_squared() * e.area * e.airfoil.cl_alpha * (wa * e.n - wn * e.a)
                     / den;
         }
-        let v = match which {
-            Influence::Cached(idx) => &self.cache[idx].v,
-            Influence::Scratch => &self.scratch,
-        };
+        let v = influence_of(&self.cache, &self.scratch, which);
         assemble(&mut self.jac, v, kvec, diag);
         Ok(Lu::new(&self.jac))
     }
@@ -1754,10 +1775,7 @@ impl LiftingLine {
             let a_inf = vi.dot(&e.n).atan2(vi.dot(&e.a));
             self.rhs[i] = 0.5 * vp * vp * e.area * e.cl(a_inf);
         }
-        let v = match which {
-            Influence::Cached(idx) => &self.cache[idx].v,
-            Influence::Scratch => &self.scratch,
-        };
+        let v = influence_of(&self.cache, &self.scratch, which);
         assemble(&mut self.jac, v, kvec, diag);
         let lu = Lu::new(&self.jac);
         self.gamma.copy_from(&self.rhs);
@@ -1769,10 +1787,7 @@ impl LiftingLine {
 
     /// Computes W_i into self.w and R_i into self.rhs; returns max |R_i|.
     fn residual(&mut self, which: Influence) -> f64 {
-        let v = match which {
-            Influence::Cached(idx) => &self.cache[idx].v,
-            Influence::Scratch => &self.scratch,
-        };
+        let v = influence_of(&self.cache, &self.scratch, which);
         let ne = self.elements.len();
         // W = V_inf + sum_c e_c (V_c Gamma): three matrix-vector products (contiguous columns).
         for c in 0..3 {
@@ -2177,14 +2192,7 @@ mod tests {
                 .solve(&cond(-1.0))
                 .unwrap();
             let (a, b) = (mirrored.coefficients, cold.coefficients);
-            for (x, y) in [
-                (a.lift, b.lift),
-                (a.drag, b.drag),
-                (a.side, b.side),
-                (a.roll, b.roll),
-                (a.pitch, b.pitch),
-                (a.yaw, b.yaw),
-            ] {
+            for (x, y) in a.as_array().into_iter().zip(b.as_array()) {
                 assert!(
                     (x - y).abs() <= 1e-10 * y.abs().max(1e-3),
                     "{airfoil:?}: {x} {y}"

@@ -116,8 +116,9 @@ fn rate_pairs_exact(b: divan::Bencher) {
     });
 }
 
-/// The same seven solutions by `LiftingLine::solve_rate_pairs` (one matrix, its rate
-/// derivative, the base factorization), from an empty cache.
+/// The same seven states by `LiftingLine::solve_rate_pairs` (one matrix, one factorization of
+/// the Newton Jacobian, the rate derivative's product with the circulation: the perturbed
+/// states along the solution's tangent), from an empty cache.
 #[divan::bench]
 fn rate_pairs_linearized(b: divan::Bencher) {
     let (ll, cond, steps) = rate_setup();

@@ -152,20 +152,21 @@ fn all_geometries_are_grid_converged() {
     ]);
 }
 
-/// `LiftingLine::solve_rate_pairs` (the influence matrix at a perturbed rate to first order in
-/// the rate, iterated from the base solution) against exact solves at each perturbed rate (a new
-/// matrix each), at `derive`'s rate step (1e-4 in pbar, qbar, rbar) and three angles of attack:
-/// the central-difference rate derivatives of all six coefficients agree within 1e-6 relative
-/// (floor 1e-3; measured worst 5.7e-7, CD_qbar of the two-section wing). The neglected term is
-/// O(h^2); at the former step 0.005 it was 1.4e-3 (CD_qbar), but so was the exact central
-/// difference's own truncation error against its zero-step limit (two-section CD_qbar 0.197319
-/// at 0.005, 0.197085 at 1e-4; Cm_qbar -41.099 / -41.062): hence the smaller step, which no
-/// longer costs a matrix build. Cases: the baseline, the two-section swept wing (tail in the
-/// wing's wake plane) and the shipped optimum.
+/// `LiftingLine::solve_rate_pairs` (the loads along the solution's tangent in each rate, from
+/// the linearized residual and the analytic derivative of the leg kernel) against exact solves
+/// at each perturbed rate (a new matrix each), at three angles of attack: the central-difference
+/// rate derivatives of all six coefficients agree within 2e-7 relative (floor 1e-3) with exact
+/// central differences at a quarter of `derive`'s step (1e-4 in pbar, qbar, rbar). Measured:
+/// 5.1e-8 there, 7.0e-7 at the full step, all on the qbar terms: the exact difference's own
+/// O(h^2) truncation (16 times smaller at a quarter step), so the tangent is the zero-step
+/// limit and a wrong term of the linearization (a dropped leg derivative, a freestream sign)
+/// is an O(1) error. Cases: the baseline, the two-section swept wing (tail in the wing's wake
+/// plane) and the shipped optimum.
 #[test]
 fn rate_pairs_match_exact_solves() {
     let coefficient = |k: &Coefficients, m: usize| k.as_array()[m];
     const STEP: f64 = 1e-4;
+    const QUARTER: f64 = 0.25;
     let mut worst: f64 = 0.0;
     for case in ["baseline", "two-section-swept", "optimized"] {
         let d = design(case);
@@ -194,19 +195,20 @@ fn rate_pairs_match_exact_solves() {
             for (k, pair) in pairs.iter().enumerate() {
                 let mut exact = |sign: f64| {
                     let mut c = cond;
-                    c.rates[k] = sign * steps[k];
+                    c.rates[k] = sign * QUARTER * steps[k];
                     ll.solve(&c).unwrap().coefficients
                 };
                 let (plus, minus) = (exact(1.0), exact(-1.0));
                 for m in 0..6 {
-                    let want = (coefficient(&plus, m) - coefficient(&minus, m)) / (2.0 * STEP);
+                    let want =
+                        (coefficient(&plus, m) - coefficient(&minus, m)) / (2.0 * QUARTER * STEP);
                     let got = (coefficient(&pair[0].coefficients, m)
                         - coefficient(&pair[1].coefficients, m))
                         / (2.0 * STEP);
                     let rel = (got - want).abs() / want.abs().max(1e-3);
                     worst = worst.max(rel);
                     assert!(
-                        rel < 1e-6,
+                        rel < 2e-7,
                         "{case} alpha {alpha} axis {k} coefficient {m}: {got} vs {want} ({rel:e})"
                     );
                 }

@@ -378,27 +378,6 @@ impl Lu {
     }
 }
 
-/// Which influence matrices a solve uses: a cache entry or the scratch set of
-/// [`LiftingLine::solve_rate_pairs`].
-#[derive(Debug, Clone, Copy)]
-enum Influence {
-    Cached(usize),
-    Scratch,
-}
-
-/// The matrices `which` names (a free function over the two fields, so that the caller can
-/// write another field, the Jacobian, while it reads them).
-fn influence_of<'a>(
-    cache: &'a [InfluenceEntry],
-    scratch: &'a [DMatrix<f64>; 3],
-    which: Influence,
-) -> &'a [DMatrix<f64>; 3] {
-    match which {
-        Influence::Cached(idx) => &cache[idx].v,
-        Influence::Scratch => scratch,
-    }
-}
-
 #[derive(Debug, Clone)]
 struct InfluenceEntry {
     key: Vec<u64>,
@@ -503,15 +482,11 @@ pub struct LiftingLine {
     bound: [DMatrix<f64>; 3],
     options: LiftingLineOptions,
     cache: Vec<InfluenceEntry>,
-    /// Influence at a perturbed rate ([`LiftingLine::solve_rate_pairs`]).
-    scratch: [DMatrix<f64>; 3],
     // Work vectors (reused between solves: no allocation in the Newton loop besides LU).
     v_inf: Vec<V3>,
     w: Vec<V3>,
     /// The induced velocity's components `V_c Gamma`.
     wc: [DVector<f64>; 3],
-    /// `dV/d(omega_k / V)` ([`LiftingLine::solve_rate_pairs`]), `[axis][component]`.
-    drate: Vec<[DMatrix<f64>; 3]>,
     gamma: DVector<f64>,
     rhs: DVector<f64>,
     jac: DMatrix<f64>,
@@ -999,15 +974,9 @@ impl LiftingLine {
             near,
             options,
             cache: Vec::new(),
-            scratch: [
-                DMatrix::zeros(ne, ne),
-                DMatrix::zeros(ne, ne),
-                DMatrix::zeros(ne, ne),
-            ],
             v_inf: vec![V3::zeros(); ne],
             w: vec![V3::zeros(); ne],
             wc: [DVector::zeros(ne), DVector::zeros(ne), DVector::zeros(ne)],
-            drate: Vec::new(),
             gamma: DVector::zeros(ne),
             recent: Vec::new(),
             rhs: DVector::zeros(ne),
@@ -1316,7 +1285,7 @@ impl LiftingLine {
     pub fn solve(&mut self, cond: &FlightCondition) -> Result<Solution, LiftingLineError> {
         let (v_air, omega, ref_point) = check_condition(cond)?;
         let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
-        Ok(self.solve_at(cond, Influence::Cached(idx), None)?.0)
+        Ok(self.solve_at(cond, idx, None)?.0)
     }
 
     /// The solution at `base` and at each of `near` (conditions close to it: a few degrees in
@@ -1335,40 +1304,39 @@ impl LiftingLine {
     ) -> Result<(Solution, Vec<Solution>), LiftingLineError> {
         let (v_air, omega, ref_point) = check_condition(base)?;
         let idx = self.influence_index(v_air, omega, &base.ground, ref_point);
-        let (sol, lu) = self.solve_at(base, Influence::Cached(idx), None)?;
+        let (sol, lu) = self.solve_at(base, idx, None)?;
         // A cold solve's factorization is owned: no copy.
-        let lu = self.owned_lu(lu, Influence::Cached(idx))?;
+        let lu = self.owned_lu(lu, idx)?;
         let gamma0 = self.gamma.clone();
         let mut out = Vec::with_capacity(near.len());
         for c in near {
             let (v_air, omega, ref_point) = check_condition(c)?;
             let idx = self.influence_index(v_air, omega, &c.ground, ref_point);
-            out.push(
-                self.solve_at(c, Influence::Cached(idx), Some((&gamma0, &lu)))?
-                    .0,
-            );
+            out.push(self.solve_at(c, idx, Some((&gamma0, &lu)))?.0);
         }
         Ok((sol, out))
     }
 
-    /// The solution at `cond` and, for each body axis `k`, at `cond` with the rate `omega_k`
-    /// changed by `+steps[k]` and by `-steps[k]` [rad/s]: `(base, [[p+, p-], [q+, q-], [r+, r-]])`,
-    /// for central differences in the rates at the cost of one influence matrix.
+    /// The solution at `cond` and, for each body axis `k`, the loads at `cond` with the rate
+    /// `omega_k` changed by `+steps[k]` and by `-steps[k]` [rad/s], to first order in the step:
+    /// `(base, [[p+, p-], [q+, q-], [r+, r-]])`, for central differences in the rates at the
+    /// cost of one influence matrix and one factorization.
     ///
-    /// The legs' direction includes the rotation (default [`WakeModel::Freestream`] with
-    /// [`LiftingLineOptions::wake_rotation`]), so the exact matrix at each perturbed rate is a
-    /// new build. Here it is its first-order expansion in the rate,
-    /// `V(omega + h e_k) = V(omega) + h dV/d(omega_k)`, with
-    /// `dV/d(omega_k) = sum_legs (d v_leg / d u) (d u / d omega_k)` (the analytic derivative of
-    /// the leg kernel, [`leg_velocity_derivative`], along the change of each leg's direction).
-    /// The neglected `O(h^2)` matrix term is even in `h`, but the perturbed solves' responses
-    /// to it are not, so it changes a central difference by `O(h^2)` (measured against exact
-    /// perturbed solves: within 5.7e-7 relative on every rate derivative at `derive`'s step
-    /// 1e-4 in the dimensionless rates, test `rate_pairs_match_exact_solves`; 1.4e-3 at 0.005
-    /// on the qbar terms; the same expansion in alpha and beta at 0.5 deg was 1.4e-2 off on
-    /// Cn_beta, README, Cost). Each perturbed solve starts from the base solution and
-    /// iterates with the base's factored matrix (no new factorization while it contracts).
-    /// With a ground plane the perturbed matrices are built exactly.
+    /// The rate enters the residual `R(Gamma, omega)` of [`Self::solve`] through the local
+    /// freestream, `dV_inf,i/d(omega_k) = -e_k x (r_i - r_ref)`, and, where the legs follow it
+    /// (default [`WakeModel::Freestream`] with [`LiftingLineOptions::wake_rotation`]), through
+    /// the legs' directions: `dV/d(omega_k) = sum_legs (d v_leg / d u)(d u / d omega_k)` (the
+    /// analytic derivative of the leg kernel, [`leg_velocity_derivative`]), of which only the
+    /// product with the base circulation is formed ([`Self::rate_influence_times`]).
+    /// Linearized at the base solution: `J dGamma_k = -k . (dV_inf,k + dV_k Gamma)` (J the
+    /// Newton Jacobian at the solution, `k_i = dR_i/dW_i`) and
+    /// `dW_k = dV_inf,k + V dGamma_k + dV_k Gamma`; the state `k, +-` is the loads at
+    /// `Gamma +- h dGamma_k`, `W +- h dW_k`. A central difference of these is the derivative of
+    /// the loads along the solution's exact tangent, so it differs from one of exact perturbed
+    /// solves (a new matrix each) only by `O(h^2)` and the solves' tolerance over `h` (test
+    /// `rate_pairs_match_exact_solves`: within 1e-6 relative at `derive`'s step 1e-4 in the
+    /// dimensionless rates). The perturbed states report no iterations and the base's residual.
+    /// With a ground plane and legs that follow the rotation they are exact solves instead.
     pub fn solve_rate_pairs(
         &mut self,
         cond: &FlightCondition,
@@ -1395,46 +1363,65 @@ impl LiftingLine {
             return Ok((base, [pair(0)?, pair(1)?, pair(2)?]));
         }
         let idx = self.influence_index(v_air, omega, &cond.ground, ref_point);
-        let (base, lu) = self.solve_at(cond, Influence::Cached(idx), None)?;
-        // A cold solve's factorization is owned: no copy.
-        let lu = self.owned_lu(lu, Influence::Cached(idx))?;
-        let gamma0 = self.gamma.clone();
+        let base = self.solve_at(cond, idx, None)?.0;
+        let ne = self.elements.len();
+        let (mut kvec, mut diag) = (vec![V3::zeros(); ne], vec![0.0; ne]);
+        let lu = self.newton_lu(idx, &mut kvec, &mut diag)?;
+        let (gamma0, w0) = (self.gamma.clone(), self.w.clone());
         let speed = v_air.norm();
-        let mut drate = std::mem::take(&mut self.drate);
-        if depends {
-            self.rate_influence_derivative(v_air / speed, omega / speed, ref_point, &mut drate);
-        }
-        let dv = depends.then_some(&drate);
-        let mut solve_k = |k: usize, sign: f64| -> Result<Solution, LiftingLineError> {
-            let which = match &dv {
-                Some(dv) => {
-                    // dV was taken with respect to omega / V (the leg direction's variable).
-                    self.expand_into_scratch(idx, &dv[k], sign * steps[k] / speed);
-                    Influence::Scratch
-                }
-                None => Influence::Cached(idx),
-            };
-            let warm = Some((&gamma0, &lu));
-            Ok(self.solve_at(&perturbed(k, sign), which, warm)?.0)
+        let dv_gamma = if depends {
+            self.rate_influence_times(v_air / speed, omega / speed, ref_point, &gamma0)
+        } else {
+            std::array::from_fn(|_| vec![V3::zeros(); ne])
         };
         let mut pairs = Vec::with_capacity(3);
-        for k in 0..3 {
-            pairs.push([solve_k(k, 1.0)?, solve_k(k, -1.0)?]);
+        for (k, dvg) in dv_gamma.iter().enumerate() {
+            // The change of W at fixed Gamma; dV_k Gamma was taken per unit omega / V.
+            let e_k = V3::ith(k, 1.0);
+            let mut dw: Vec<V3> = (0..ne)
+                .map(|i| -e_k.cross(&(self.elements[i].control_point - ref_point)) + dvg[i] / speed)
+                .collect();
+            let mut dgamma = DVector::from_iterator(ne, (0..ne).map(|i| -kvec[i].dot(&dw[i])));
+            if !lu.solve_mut(&mut dgamma) {
+                return Err(LiftingLineError::Singular("Newton Jacobian".into()));
+            }
+            for c in 0..3 {
+                matvec(&mut self.wc[c], &self.cache[idx].v[c], &dgamma);
+            }
+            for (i, d) in dw.iter_mut().enumerate() {
+                *d += V3::new(self.wc[0][i], self.wc[1][i], self.wc[2][i]);
+            }
+            let mut state = |sign: f64| {
+                let h = sign * steps[k];
+                self.gamma.copy_from(&gamma0);
+                self.gamma.axpy(h, &dgamma, 1.0);
+                for ((w, a), d) in self.w.iter_mut().zip(&w0).zip(&dw) {
+                    *w = a + h * d;
+                }
+                self.loads(&perturbed(k, sign), v_air, 0, base.residual)
+            };
+            pairs.push([state(1.0), state(-1.0)]);
         }
-        self.drate = drate;
+        // The base solution stays the current state.
+        self.gamma.copy_from(&gamma0);
+        self.w.copy_from_slice(&w0);
         let [p, q, r]: [[Solution; 2]; 3] = pairs.try_into().expect("three axes");
         Ok((base, [p, q, r]))
     }
 
-    /// `dV/d(omega_k / V)` for k = x, y, z at the freestream direction `u_air` and normalized
-    /// rates `omega_n = omega / V`: `[axis][component]` matrices (see [`Self::solve_rate_pairs`]).
-    fn rate_influence_derivative(
+    /// `(dV/d(omega_k / V)) gamma` for k = x, y, z at the freestream direction `u_air` and
+    /// normalized rates `omega_n = omega / V`: per axis, the change of the induced velocity at
+    /// each control point (see [`Self::solve_rate_pairs`]). Under a mirror-symmetric condition
+    /// only the computed columns are evaluated: a column `m(j) > j` stands for its mirror too,
+    /// `dV_k(m(i), m(j)) = t_k R dV_k(i, j)` (`R = diag(1, -1, 1)` as in [`mirror_columns`],
+    /// `t = (-1, 1, -1)` the parity of the rates, a pseudovector).
+    fn rate_influence_times(
         &self,
         u_air: V3,
         omega_n: V3,
         ref_point: V3,
-        out: &mut Vec<[DMatrix<f64>; 3]>,
-    ) {
+        gamma: &DVector<f64>,
+    ) -> [Vec<V3>; 3] {
         let dirs = self.leg_directions(u_air, omega_n, ref_point);
         let ddirs = self.direction_derivatives(|k, eps| {
             self.leg_directions(u_air, omega_n + eps * V3::ith(k, 1.0), ref_point)
@@ -1443,7 +1430,22 @@ impl LiftingLine {
         // mirror-symmetric only with it in the plane y = 0 (to 1e-12 ft: a CG's y is rounding).
         let symmetric =
             u_air.y == 0.0 && omega_n.x == 0.0 && omega_n.z == 0.0 && ref_point.y.abs() <= 1e-12;
-        self.influence_derivative(u_air, &dirs, &ddirs, symmetric, out);
+        let mirror = self.mirror.as_deref().filter(|_| symmetric);
+        let ne = self.elements.len();
+        let mut out: [Vec<V3>; 3] = std::array::from_fn(|_| vec![V3::zeros(); ne]);
+        let parity = [-1.0, 1.0, -1.0];
+        self.influence_derivative(u_air, &dirs, &ddirs, mirror, |i, j, dv| {
+            for k in 0..3 {
+                out[k][i] += dv[k] * gamma[j];
+            }
+            if let Some(m) = mirror.filter(|m| m[j] > j) {
+                for k in 0..3 {
+                    let d = dv[k] * (parity[k] * gamma[m[j]]);
+                    out[k][m[i]] += V3::new(d.x, -d.y, d.z);
+                }
+            }
+        });
+        out
     }
 
     /// The derivatives of every leg direction with respect to three parameters, from `dirs(k, eps)`
@@ -1470,22 +1472,19 @@ impl LiftingLine {
     /// `dV/dx_k = sum_legs (d v_leg / d u) (d u / d x_k)` for the three parameters of `ddirs`
     /// (leg directions `dirs`, their derivatives `ddirs[chain][k]`), by the analytic derivative
     /// of the leg kernel ([`leg_velocity_derivative`]); free air (the bound and joint segments
-    /// do not depend on the legs): `[parameter][component]` matrices into `out`.
+    /// do not depend on the legs). Each contribution to entry `(i, j)` goes to
+    /// `sink(i, j, [dV_0, dV_1, dV_2](i, j))` (an entry may come in parts: the near wake's
+    /// correction after the legs); with `mirror`, only the columns that are not mirrored.
     fn influence_derivative(
         &self,
         u_air: V3,
         dirs: &[LegDirs],
         ddirs: &[[LegDirs; 3]],
-        symmetric: bool,
-        out: &mut Vec<[DMatrix<f64>; 3]>,
+        mirror: Option<&[usize]>,
+        mut sink: impl FnMut(usize, usize, &[V3; 3]),
     ) {
         let ne = self.elements.len();
         let dirs0 = self.zero_rate_directions(u_air);
-        if out.len() != 3 || out.first().is_some_and(|m| m[0].nrows() != ne) {
-            let zero = || DMatrix::zeros(ne, ne);
-            *out = (0..3).map(|_| [zero(), zero(), zero()]).collect();
-        }
-        let mirror = self.mirror.as_deref().filter(|_| symmetric);
         // Other surfaces' rows carry a shared joint's derivatives over (see build_influence).
         let mut carry = LegCarry::new(ne);
         for j in (0..ne).filter(|&j| !is_mirrored(mirror, j)) {
@@ -1521,50 +1520,20 @@ impl LiftingLine {
                         leg_velocity_derivative(p - joint, u, d2, du)
                     })
                 };
-                for k in 0..3 {
-                    let dv = a[k] - b[k];
-                    for c in 0..3 {
-                        out[k][c][(i, j)] = dv[c];
-                    }
-                }
+                sink(i, j, &std::array::from_fn(|k| a[k] - b[k]));
             }
             let d2 = self.core2[self.geometry[j].surface];
             for (i, p, s0, s1) in self.near_pairs(j, &dirs0) {
                 let [f0, f1] = &self.fans[j];
                 let a = fan_leg_excess_derivative(p, f1, u1, d2, &du1);
                 let b = fan_leg_excess_derivative(p, f0, u0, d2, &du0);
-                for k in 0..3 {
-                    let dv = s1 * a[k] - s0 * b[k];
-                    for c in 0..3 {
-                        out[k][c][(i, j)] += dv[c];
-                    }
-                }
+                sink(i, j, &std::array::from_fn(|k| s1 * a[k] - s0 * b[k]));
             }
             carry.next(j);
         }
-        if let Some(m) = mirror {
-            // The mirror turns (p, q, r) into (-p, q, -r) (a pseudovector): the roll and yaw
-            // derivatives change sign with it.
-            for (k, sign) in [-1.0, 1.0, -1.0].into_iter().enumerate() {
-                mirror_columns(&mut out[k], m, sign);
-            }
-        }
     }
 
-    /// The scratch influence `V0 + h dV`: `V0` the cache entry `idx`, `dv` a derivative.
-    fn expand_into_scratch(&mut self, idx: usize, dv: &[DMatrix<f64>; 3], h: f64) {
-        for (c, d) in dv.iter().enumerate() {
-            let (dst, v0) = (
-                self.scratch[c].as_mut_slice(),
-                self.cache[idx].v[c].as_slice(),
-            );
-            for ((x, a), b) in dst.iter_mut().zip(v0).zip(d.as_slice()) {
-                *x = a + h * b;
-            }
-        }
-    }
-
-    /// Solves at `c` (checked) with the influence `which`; `warm`: a start for Gamma and a
+    /// Solves at `c` (checked) with the influence `idx` (a cache entry); `warm`: a start for Gamma and a
     /// factored matrix to iterate with instead of the linearized start (borrowed: a warm solve
     /// that keeps it copies no matrix). A remembered solution ([`Self::remembered_start`]) that
     /// already meets the tolerance is taken first. Returns the solution and the last
@@ -1573,7 +1542,7 @@ impl LiftingLine {
     fn solve_at<'a>(
         &mut self,
         c: &FlightCondition,
-        which: Influence,
+        idx: usize,
         warm: Option<(&DVector<f64>, &'a Lu)>,
     ) -> Result<(Solution, Option<Cow<'a, Lu>>), LiftingLineError> {
         let (sa, ca) = c.alpha.sin_cos();
@@ -1593,7 +1562,7 @@ impl LiftingLine {
         }
         let key = solution_key(v_air, omega, ref_point, &c.ground);
         if self.remembered_start(&key, (v_air, omega, ref_point), c.ground.is_some()) {
-            self.residual(which);
+            self.residual(idx);
             let rel = self.rhs.amax() / scale;
             if rel <= self.options.tolerance {
                 return Ok((self.loads(c, v_air, 0, rel), None));
@@ -1606,13 +1575,13 @@ impl LiftingLine {
                 self.gamma.copy_from(gamma);
                 Cow::Borrowed(lu)
             }
-            None => Cow::Owned(self.linearized_start(which, &mut kvec, &mut diag)?),
+            None => Cow::Owned(self.linearized_start(idx, &mut kvec, &mut diag)?),
         };
 
         // Newton, reusing the factored Jacobian while it contracts the residual fast (the
         // nonlinearity is mild: the linearized system's matrix is close to the Jacobian), and
         // refactoring only when it does not: most solves then need one factorization.
-        self.residual(which);
+        self.residual(idx);
         let mut rel = self.rhs.amax() / scale;
         let mut iterations = 0;
         let mut fresh = false;
@@ -1623,7 +1592,7 @@ impl LiftingLine {
                 if lu.solve_mut(&mut self.rhs) && self.rhs.iter().all(|g| g.is_finite()) {
                     self.step.copy_from(&self.rhs);
                     self.gamma.axpy(1.0, &self.step, 1.0);
-                    self.residual(which);
+                    self.residual(idx);
                     let new_rel = self.rhs.amax() / scale;
                     if new_rel <= 0.1 * rel {
                         rel = new_rel;
@@ -1631,7 +1600,7 @@ impl LiftingLine {
                     }
                     // Too slow (or growing): undo, and take full Newton steps from here.
                     self.gamma.axpy(-1.0, &self.step, 1.0);
-                    self.residual(which);
+                    self.residual(idx);
                 }
                 fresh = true;
                 continue;
@@ -1643,7 +1612,7 @@ impl LiftingLine {
                 });
             }
             iterations += 1;
-            lu = Cow::Owned(self.newton_lu(which, &mut kvec, &mut diag)?);
+            lu = Cow::Owned(self.newton_lu(idx, &mut kvec, &mut diag)?);
             // rhs holds R; the step solves J d = -R.
             self.rhs.neg_mut();
             if !lu.solve_mut(&mut self.rhs) || self.rhs.iter().any(|g| !g.is_finite()) {
@@ -1654,7 +1623,7 @@ impl LiftingLine {
             let mut lambda = 1.0;
             loop {
                 self.gamma.axpy(lambda, &self.step, 1.0);
-                self.residual(which);
+                self.residual(idx);
                 let new_rel = self.rhs.amax() / scale;
                 if new_rel < rel || lambda < 1e-3 || new_rel <= self.options.tolerance {
                     rel = new_rel;
@@ -1704,7 +1673,7 @@ impl LiftingLine {
     /// The Newton Jacobian at the current Gamma (whose residual `self.w` holds), factored.
     fn newton_lu(
         &mut self,
-        which: Influence,
+        idx: usize,
         kvec: &mut [V3],
         diag: &mut [f64],
     ) -> Result<Lu, LiftingLineError> {
@@ -1730,23 +1699,19 @@ impl LiftingLine {
                 - 0.5 * wp.norm_squared() * e.area * e.airfoil.cl_alpha * (wa * e.n - wn * e.a)
                     / den;
         }
-        let v = influence_of(&self.cache, &self.scratch, which);
+        let v = &self.cache[idx].v;
         assemble(&mut self.jac, v, kvec, diag);
         Ok(Lu::new(&self.jac))
     }
 
     /// The factorization a warm start needs: the one a solve used, else the Newton Jacobian at
     /// the remembered solution it took.
-    fn owned_lu(
-        &mut self,
-        lu: Option<Cow<'_, Lu>>,
-        which: Influence,
-    ) -> Result<Lu, LiftingLineError> {
+    fn owned_lu(&mut self, lu: Option<Cow<'_, Lu>>, idx: usize) -> Result<Lu, LiftingLineError> {
         match lu {
             Some(lu) => Ok(lu.into_owned()),
             None => {
                 let ne = self.elements.len();
-                self.newton_lu(which, &mut vec![V3::zeros(); ne], &mut vec![0.0; ne])
+                self.newton_lu(idx, &mut vec![V3::zeros(); ne], &mut vec![0.0; ne])
             }
         }
     }
@@ -1754,7 +1719,7 @@ impl LiftingLine {
     /// The linearized start (see [`Self::solve`]): sets Gamma, returns the factored matrix.
     fn linearized_start(
         &mut self,
-        which: Influence,
+        idx: usize,
         kvec: &mut [V3],
         diag: &mut [f64],
     ) -> Result<Lu, LiftingLineError> {
@@ -1775,7 +1740,7 @@ impl LiftingLine {
             let a_inf = vi.dot(&e.n).atan2(vi.dot(&e.a));
             self.rhs[i] = 0.5 * vp * vp * e.area * e.cl(a_inf);
         }
-        let v = influence_of(&self.cache, &self.scratch, which);
+        let v = &self.cache[idx].v;
         assemble(&mut self.jac, v, kvec, diag);
         let lu = Lu::new(&self.jac);
         self.gamma.copy_from(&self.rhs);
@@ -1786,8 +1751,8 @@ impl LiftingLine {
     }
 
     /// Computes W_i into self.w and R_i into self.rhs; returns max |R_i|.
-    fn residual(&mut self, which: Influence) -> f64 {
-        let v = influence_of(&self.cache, &self.scratch, which);
+    fn residual(&mut self, idx: usize) -> f64 {
+        let v = &self.cache[idx].v;
         let ne = self.elements.len();
         // W = V_inf + sum_c e_c (V_c Gamma): three matrix-vector products (contiguous columns).
         for c in 0..3 {
@@ -2207,7 +2172,8 @@ mod tests {
     /// from the mirror, agree with every column computed directly within 1e-12 of the matrix's
     /// largest entry (rounding: the mirrored geometry is the right half's with y negated, the
     /// fin's y is cos(90 deg) = 6e-17 of its span). A sign error would be off by twice the
-    /// entry, and a wrong map by the entries' spread.
+    /// entry, and a wrong map by the entries' spread. The rate derivatives are compared as
+    /// their products with a circulation (the only form the solver forms).
     #[test]
     fn mirrored_columns_are_the_computed_ones() {
         let wing = two_section_wing();
@@ -2258,27 +2224,38 @@ mod tests {
         ll.build_influence(u, &dirs, None, true, &mut sym);
         full.build_influence(u, &dirs, None, true, &mut all);
         close(&sym, &all, "influence");
-        let (mut dsym, mut dall) = (Vec::new(), Vec::new());
-        let ddirs = ll.direction_derivatives(|k, eps| {
-            ll.leg_directions(u, omega + eps * V3::ith(k, 1.0), V3::new(-0.3, 0.0, 0.05))
-        });
-        ll.influence_derivative(u, &dirs, &ddirs, true, &mut dsym);
-        full.influence_derivative(u, &dirs, &ddirs, true, &mut dall);
-        for k in 0..3 {
-            close(&dsym[k], &dall[k], &format!("rate derivative {k}"));
-        }
+        // The rate derivatives' products with a circulation that is not symmetric (so that a
+        // wrong sign or map in the mirrored columns' share shows), every column computed against
+        // half of them standing for their mirrors.
+        let gamma = DVector::from_fn(ne, |j, _| 1.0 + 0.37 * j as f64 - 0.002 * (j * j) as f64);
+        let close_products = |a: &[Vec<V3>; 3], b: &[Vec<V3>; 3], what: &str| {
+            for k in 0..3 {
+                let scale = b[k].iter().map(|v| v.amax()).fold(0.0, f64::max);
+                let err = a[k]
+                    .iter()
+                    .zip(&b[k])
+                    .map(|(x, y)| (x - y).amax())
+                    .fold(0.0, f64::max);
+                assert!(
+                    scale > 0.0 && err <= 1e-12 * scale,
+                    "{what} {k}: {err:e} of {scale:e}"
+                );
+            }
+        };
+        let on = V3::new(-0.3, 0.0, 0.05);
+        close_products(
+            &ll.rate_influence_times(u, omega, on, &gamma),
+            &full.rate_influence_times(u, omega, on, &gamma),
+            "rate derivative times gamma",
+        );
         // A reference point off the plane: the roll and yaw derivatives are not symmetric, and
         // the mirror must not be used.
         let off = V3::new(-0.3, 0.4, 0.05);
-        ll.rate_influence_derivative(u, omega, off, &mut dsym);
-        full.rate_influence_derivative(u, omega, off, &mut dall);
-        for k in 0..3 {
-            close(
-                &dsym[k],
-                &dall[k],
-                &format!("rate derivative {k}, reference off the plane"),
-            );
-        }
+        close_products(
+            &ll.rate_influence_times(u, omega, off, &gamma),
+            &full.rate_influence_times(u, omega, off, &gamma),
+            "rate derivative times gamma, reference off the plane",
+        );
         // A condition with sideslip and all three rates, then its mirror image, which the
         // cache fills from the first; against the mirror built directly. The first entry is
         // doubled before the mirror is asked for, so that a direct build (the mirror's lookup

@@ -19,11 +19,11 @@ use crate::model::{steady_airspeed, CourseFile, G_STANDARD};
 pub(crate) const ANGLE_STEP: f64 = 0.5 * std::f64::consts::PI / 180.0;
 /// Sideslip of the CD_S2 fit [rad] (5 deg, the polar's range).
 const SIDESLIP_FIT: f64 = 5.0 * std::f64::consts::PI / 180.0;
-/// Step of the dimensionless rates pbar, qbar, rbar in their central differences. Small because
-/// the perturbed solves reuse the base matrix to first order (`LiftingLine::solve_rate_pairs`,
-/// whose error is O(step^2)): at 0.005 the central difference itself was up to 1.2e-3 from its
-/// zero-step limit (CD_qbar of a two-section wing), at 1e-4 within 1e-6 (test
-/// `rate_pairs_match_exact_solves`).
+/// Step of the dimensionless rates pbar, qbar, rbar in their central differences. The perturbed
+/// states lie on the solution's tangent (`LiftingLine::solve_rate_pairs`), so the difference is
+/// the zero-step derivative up to the loads' own curvature; small all the same (at 0.005 an
+/// exact central difference was up to 1.2e-3 from its zero-step limit, CD_qbar of a
+/// two-section wing; at 1e-4 within 7e-7, test `rate_pairs_match_exact_solves`).
 const RATE_STEP: f64 = 1e-4;
 /// Angles of attack of the polar and the CL-dependent rate fits [rad] (-5, 0, +5 deg: A17).
 const FIT_ALPHAS: [f64; 3] = [
@@ -226,8 +226,8 @@ pub(crate) fn derive_on(
     // The design state and its alpha and beta derivatives.
     // The perturbed states with exact matrices, started from the design state's solution and
     // factorization (`LiftingLine::solve_near`: the same solutions to the Newton tolerance,
-    // one factorization fewer each). The first-order matrix of the rate pairs is not used
-    // here: at 0.5 deg its central differences were up to 1.4e-2 from these (README, Cost).
+    // one factorization fewer each). The rate pairs' first-order matrices were not used here:
+    // at 0.5 deg their central differences were up to 1.4e-2 from these (README, Cost).
     let (base, near) = ll
         .solve_near(
             &condition(0.0, 0.0, [0.0; 3]),
@@ -275,7 +275,7 @@ pub(crate) fn derive_on(
     ];
     for (k, &alpha) in FIT_ALPHAS.iter().enumerate() {
         // The state and its six rate perturbations on one influence matrix (the perturbed
-        // matrices to first order in the rate; `LiftingLine::solve_rate_pairs`).
+        // states along the solution's tangent in each rate; `LiftingLine::solve_rate_pairs`).
         let (s, [[pp, pm], [qp, qm], [rp, rm]]) = ll
             .solve_rate_pairs(&condition(alpha, 0.0, [0.0; 3]), rate_steps)
             .map_err(ll_err)?;

@@ -36,6 +36,7 @@ use super::discretize::{
 use super::geometry::{AirfoilData, Side, Surface};
 use super::near_wake::{near_wake, near_weight, Fan, SPREAD};
 use nalgebra::{DMatrix, DVector, Vector3};
+use rayon::prelude::*;
 use std::borrow::Cow;
 use std::f64::consts::PI;
 
@@ -832,6 +833,72 @@ impl<T: Copy + Default> LegCarry<T> {
     }
 }
 
+/// Mutable columns `start..` of the x, y, z influence matrices (column-major, `rows` each).
+struct Columns<'a> {
+    start: usize,
+    rows: usize,
+    data: [&'a mut [f64]; 3],
+}
+
+impl Columns<'_> {
+    fn add(&mut self, i: usize, j: usize, v: V3) {
+        let k = (j - self.start) * self.rows + i;
+        for c in 0..3 {
+            self.data[c][k] += v[c];
+        }
+    }
+
+    fn set(&mut self, i: usize, j: usize, v: V3) {
+        let k = (j - self.start) * self.rows + i;
+        for c in 0..3 {
+            self.data[c][k] = v[c];
+        }
+    }
+}
+
+/// The column where the columns `j` with `computed(j)` split in two halves of equal count.
+fn balanced_split(n: usize, computed: impl Fn(usize) -> bool) -> usize {
+    let total = (0..n).filter(|&j| computed(j)).count();
+    let mut seen = 0;
+    for j in 0..n {
+        if seen >= total / 2 {
+            return j;
+        }
+        seen += usize::from(computed(j));
+    }
+    n
+}
+
+/// Fills the columns of `v` in two column ranges, one per task on the current rayon pool
+/// (each range as it would be in order: `fill(range, columns)`), split so that each holds half
+/// of the columns with `computed(j)`. The columns are independent, so the result is the
+/// sequential one bit for bit; inside an already busy pool (the optimizer's candidates) the
+/// second range simply runs after the first.
+fn fill_columns_parallel(
+    v: &mut [DMatrix<f64>; 3],
+    computed: impl Fn(usize) -> bool,
+    fill: impl Fn(std::ops::Range<usize>, &mut Columns) + Sync,
+) {
+    let rows = v[0].nrows();
+    let n = v[0].ncols();
+    let split = balanced_split(n, computed);
+    let [x, y, z] = v;
+    let (xa, xb) = x.as_mut_slice().split_at_mut(split * rows);
+    let (ya, yb) = y.as_mut_slice().split_at_mut(split * rows);
+    let (za, zb) = z.as_mut_slice().split_at_mut(split * rows);
+    let mut a = Columns {
+        start: 0,
+        rows,
+        data: [xa, ya, za],
+    };
+    let mut b = Columns {
+        start: split,
+        rows,
+        data: [xb, yb, zb],
+    };
+    rayon::join(|| fill(0..split, &mut a), || fill(split..n, &mut b));
+}
+
 fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
     x - 2.0 * (x - plane.0).dot(&plane.1) * plane.1
 }
@@ -932,18 +999,20 @@ impl LiftingLine {
                 own_pos[j] = k;
             }
         }
+        // Each control point's effective chains are its own (on the current rayon pool).
+        let per_point: Vec<Vec<Chain>> = (0..geometry.len())
+            .into_par_iter()
+            .map(|i| {
+                let wing = &own[geometry[i].surface];
+                let (joint, blend) = (options.joint_length, options.blending_distance);
+                effective_chains(&geometry, wing, i, joint, blend)
+            })
+            .collect();
         let mut effective = Vec::new();
         let mut eff_start = Vec::with_capacity(geometry.len());
-        for i in 0..geometry.len() {
+        for chains in per_point {
             eff_start.push(effective.len());
-            let wing = &own[geometry[i].surface];
-            effective.extend(effective_chains(
-                &geometry,
-                wing,
-                i,
-                options.joint_length,
-                options.blending_distance,
-            ));
+            effective.extend(chains);
         }
         let ne = elements.len();
         let (fans, near) = if options.near_wake_spread {
@@ -984,20 +1053,23 @@ impl LiftingLine {
             step: DVector::zeros(ne),
         };
         // The geometry is mirror-symmetric whenever the map exists.
-        let mirror = ll.mirror.clone();
-        for j in (0..ne).filter(|&j| !is_mirrored(mirror.as_deref(), j)) {
-            for i in 0..ne {
-                let (chain, d2) = ll.chain_seen(i, j);
-                let p = ll.elements[i].control_point;
-                let v = chain_fixed_velocity(p, &chain, i == j, d2);
-                for c in 0..3 {
-                    ll.bound[c][(i, j)] = v[c];
+        let mut bound =
+            std::mem::replace(&mut ll.bound, std::array::from_fn(|_| DMatrix::zeros(0, 0)));
+        let mirror = ll.mirror.as_deref();
+        let computed = |j: usize| !is_mirrored(mirror, j);
+        fill_columns_parallel(&mut bound, computed, |range, out| {
+            for j in range.filter(|&j| computed(j)) {
+                for i in 0..ne {
+                    let (chain, d2) = ll.chain_seen(i, j);
+                    let p = ll.elements[i].control_point;
+                    out.set(i, j, chain_fixed_velocity(p, &chain, i == j, d2));
                 }
             }
+        });
+        if let Some(m) = mirror {
+            mirror_columns(&mut bound, m, 1.0);
         }
-        if let Some(m) = mirror.as_deref() {
-            mirror_columns(&mut ll.bound, m, 1.0);
-        }
+        ll.bound = bound;
         Ok(ll)
     }
 
@@ -1108,7 +1180,7 @@ impl LiftingLine {
     }
 
     /// Full influence (fixed segments + legs + images) for the given leg directions and ground,
-    /// into `v` (matrices of the right size, overwritten).
+    /// into `v` (matrices of the right size, every entry overwritten).
     fn build_influence(
         &self,
         u_air: V3,
@@ -1118,9 +1190,6 @@ impl LiftingLine {
         v: &mut [DMatrix<f64>; 3],
     ) {
         let ne = self.elements.len();
-        for (dst, src) in v.iter_mut().zip(&self.bound) {
-            dst.copy_from(src);
-        }
         let dirs0 = self.zero_rate_directions(u_air);
         let mirror = self
             .mirror
@@ -1129,50 +1198,68 @@ impl LiftingLine {
         // Column by column: the matrices are column-major. Other surfaces' rows see a joint
         // that the previous column shares with this one (same place, same direction) through
         // the same leg: its velocities are carried over instead of evaluated twice.
-        let mut carry = LegCarry::new(ne);
-        for j in (0..ne).filter(|&j| !is_mirrored(mirror, j)) {
-            let (u0, u1) = dirs[j];
-            let joint = |k: usize, e: usize| {
-                let (c, d) = (&self.geometry[k].chain, dirs[k]);
-                if e == 0 {
-                    (c.j0, d.0)
-                } else {
-                    (c.j1, d.1)
-                }
-            };
-            let shared = carry.shared(self, j, joint);
-            let (c, sj) = (self.geometry[j].chain, self.geometry[j].surface);
-            for i in 0..ne {
-                let p = self.elements[i].control_point;
-                let same = self.geometry[i].surface == sj;
-                let d2 = if same { 0.0 } else { self.core2[sj] };
-                let mut vij = if same {
-                    let (chain, _) = self.chain_seen(i, j);
-                    leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2)
-                } else {
-                    let [l0, l1] = carry.legs(i, shared, |end| {
-                        let (joint, u) = if end == 0 { (c.j0, u0) } else { (c.j1, u1) };
-                        leg_velocity(p - joint, u, d2)
-                    });
-                    l1 - l0
-                };
-                if let Some(plane) = image {
-                    vij -= self.image_velocity(p, &self.geometry[j].chain, dirs[j], plane, d2);
-                }
-                for c in 0..3 {
-                    v[c][(i, j)] += vij[c];
-                }
+        let computed = |j: usize| !is_mirrored(mirror, j);
+        fill_columns_parallel(v, computed, |range, out| {
+            let mut carry = LegCarry::new(ne);
+            for j in range.filter(|&j| computed(j)) {
+                self.influence_column(j, dirs, &dirs0, image, &mut carry, out);
+                carry.next(j);
             }
-            self.near_excess(j, &dirs0, dirs[j], &mut |i, dv| {
-                for c in 0..3 {
-                    v[c][(i, j)] += dv[c];
-                }
-            });
-            carry.next(j);
-        }
+        });
         if let Some(m) = mirror {
             mirror_columns(v, m, 1.0);
         }
+    }
+
+    /// Column `j` of the whole influence into `out`: the bound and joint segments' (`bound`)
+    /// plus the legs', the ground image's and the near wake's (see [`Self::build_influence`]);
+    /// `carry` holds the previous column's legs.
+    fn influence_column(
+        &self,
+        j: usize,
+        dirs: &[LegDirs],
+        dirs0: &[LegDirs],
+        image: Option<(V3, V3)>,
+        carry: &mut LegCarry<V3>,
+        out: &mut Columns,
+    ) {
+        let ne = self.elements.len();
+        let (u0, u1) = dirs[j];
+        let joint = |k: usize, e: usize| {
+            let (c, d) = (&self.geometry[k].chain, dirs[k]);
+            if e == 0 {
+                (c.j0, d.0)
+            } else {
+                (c.j1, d.1)
+            }
+        };
+        let shared = carry.shared(self, j, joint);
+        let (c, sj) = (self.geometry[j].chain, self.geometry[j].surface);
+        for i in 0..ne {
+            let p = self.elements[i].control_point;
+            let same = self.geometry[i].surface == sj;
+            let d2 = if same { 0.0 } else { self.core2[sj] };
+            let mut vij = if same {
+                let (chain, _) = self.chain_seen(i, j);
+                leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2)
+            } else {
+                let [l0, l1] = carry.legs(i, shared, |end| {
+                    let (joint, u) = if end == 0 { (c.j0, u0) } else { (c.j1, u1) };
+                    leg_velocity(p - joint, u, d2)
+                });
+                l1 - l0
+            };
+            if let Some(plane) = image {
+                vij -= self.image_velocity(p, &self.geometry[j].chain, dirs[j], plane, d2);
+            }
+            let b = &self.bound;
+            out.set(
+                i,
+                j,
+                vij + V3::new(b[0][(i, j)], b[1][(i, j)], b[2][(i, j)]),
+            );
+        }
+        self.near_excess(j, dirs0, dirs[j], &mut |i, dv| out.add(i, j, dv));
     }
 
     /// Velocity at p of the ground image (mirror `plane = (origin, normal)`) of a chain, with
@@ -1432,19 +1519,33 @@ impl LiftingLine {
             u_air.y == 0.0 && omega_n.x == 0.0 && omega_n.z == 0.0 && ref_point.y.abs() <= 1e-12;
         let mirror = self.mirror.as_deref().filter(|_| symmetric);
         let ne = self.elements.len();
-        let mut out: [Vec<V3>; 3] = std::array::from_fn(|_| vec![V3::zeros(); ne]);
+        let dirs0 = self.zero_rate_directions(u_air);
         let parity = [-1.0, 1.0, -1.0];
-        self.influence_derivative(u_air, &dirs, &ddirs, mirror, |i, j, dv| {
-            for k in 0..3 {
-                out[k][i] += dv[k] * gamma[j];
-            }
-            if let Some(m) = mirror.filter(|m| m[j] > j) {
+        // Two column ranges, one task each on the current rayon pool, summed (the sum's order
+        // is fixed, so the result does not depend on the pool).
+        let part = |columns: std::ops::Range<usize>| {
+            let mut out: [Vec<V3>; 3] = std::array::from_fn(|_| vec![V3::zeros(); ne]);
+            let dirs = (&dirs[..], &dirs0[..]);
+            self.influence_derivative(dirs, &ddirs, mirror, columns, |i, j, dv| {
                 for k in 0..3 {
-                    let d = dv[k] * (parity[k] * gamma[m[j]]);
-                    out[k][m[i]] += V3::new(d.x, -d.y, d.z);
+                    out[k][i] += dv[k] * gamma[j];
                 }
+                if let Some(m) = mirror.filter(|m| m[j] > j) {
+                    for k in 0..3 {
+                        let d = dv[k] * (parity[k] * gamma[m[j]]);
+                        out[k][m[i]] += V3::new(d.x, -d.y, d.z);
+                    }
+                }
+            });
+            out
+        };
+        let split = balanced_split(ne, |j| !is_mirrored(mirror, j));
+        let (mut out, rest) = rayon::join(|| part(0..split), || part(split..ne));
+        for (o, r) in out.iter_mut().zip(&rest) {
+            for (a, b) in o.iter_mut().zip(r) {
+                *a += b;
             }
-        });
+        }
         out
     }
 
@@ -1474,20 +1575,20 @@ impl LiftingLine {
     /// of the leg kernel ([`leg_velocity_derivative`]); free air (the bound and joint segments
     /// do not depend on the legs). Each contribution to entry `(i, j)` goes to
     /// `sink(i, j, [dV_0, dV_1, dV_2](i, j))` (an entry may come in parts: the near wake's
-    /// correction after the legs); with `mirror`, only the columns that are not mirrored.
+    /// correction after the legs), for the columns in `columns`; with `mirror`, only those
+    /// that are not mirrored.
     fn influence_derivative(
         &self,
-        u_air: V3,
-        dirs: &[LegDirs],
+        (dirs, dirs0): (&[LegDirs], &[LegDirs]),
         ddirs: &[[LegDirs; 3]],
         mirror: Option<&[usize]>,
+        columns: std::ops::Range<usize>,
         mut sink: impl FnMut(usize, usize, &[V3; 3]),
     ) {
         let ne = self.elements.len();
-        let dirs0 = self.zero_rate_directions(u_air);
         // Other surfaces' rows carry a shared joint's derivatives over (see build_influence).
         let mut carry = LegCarry::new(ne);
-        for j in (0..ne).filter(|&j| !is_mirrored(mirror, j)) {
+        for j in columns.filter(|&j| !is_mirrored(mirror, j)) {
             let (u0, u1) = dirs[j];
             let du0 = ddirs[j].map(|d| d.0);
             let du1 = ddirs[j].map(|d| d.1);
@@ -1523,7 +1624,7 @@ impl LiftingLine {
                 sink(i, j, &std::array::from_fn(|k| a[k] - b[k]));
             }
             let d2 = self.core2[self.geometry[j].surface];
-            for (i, p, s0, s1) in self.near_pairs(j, &dirs0) {
+            for (i, p, s0, s1) in self.near_pairs(j, dirs0) {
                 let [f0, f1] = &self.fans[j];
                 let a = fan_leg_excess_derivative(p, f1, u1, d2, &du1);
                 let b = fan_leg_excess_derivative(p, f0, u0, d2, &du0);
@@ -2162,6 +2263,41 @@ mod tests {
                     (x - y).abs() <= 1e-10 * y.abs().max(1e-3),
                     "{airfoil:?}: {x} {y}"
                 );
+            }
+        }
+    }
+
+    /// The two column ranges of [`fill_columns_parallel`] hold half of the computed columns
+    /// each and together write every computed column once, at its own place: each entry is
+    /// set to a code of its row and column, and read back from the three matrices.
+    #[test]
+    fn parallel_columns_write_each_column_once_in_place() {
+        // Computed: 0..4 and 8..10 of 12 (a mirror's pattern); 3 in each half.
+        let computed = |j: usize| j < 4 || (8..10).contains(&j);
+        assert_eq!(balanced_split(12, computed), 3);
+        assert_eq!(balanced_split(5, |_| true), 2);
+        assert_eq!(balanced_split(3, |_| false), 0);
+        let (rows, n) = (7, 12);
+        let mut v: [DMatrix<f64>; 3] =
+            std::array::from_fn(|_| DMatrix::from_element(rows, n, -1.0));
+        fill_columns_parallel(&mut v, computed, |range, out| {
+            for j in range.filter(|&j| computed(j)) {
+                for i in 0..rows {
+                    let code = (100 * j + i) as f64;
+                    out.set(i, j, V3::new(code, code + 0.25, code + 0.5));
+                    out.add(i, j, V3::new(1.0, 1.0, 1.0));
+                }
+            }
+        });
+        for j in 0..n {
+            for i in 0..rows {
+                let want = |c: usize| match computed(j) {
+                    true => (100 * j + i) as f64 + 0.25 * c as f64 + 1.0,
+                    false => -1.0,
+                };
+                for (c, m) in v.iter().enumerate() {
+                    assert_eq!(m[(i, j)], want(c), "entry ({i}, {j}) of matrix {c}");
+                }
             }
         }
     }

@@ -1,8 +1,9 @@
 //! The long search behind `scenarios/best-known-design.json`, the best design known for the
 //! baseline's design space (issue 23's yardstick for the default `optimize`): the default
 //! search (the `range` objective) from five seeds, then one larger run whose initial population
-//! holds the five optima, and a last one from its population. About 40,000 candidates, 8
-//! minutes on two cores.
+//! holds the five optima and the two designs the repository ships as the best so far (the
+//! shipped optimum and the previous best known design, re-encoded), and a last one from its
+//! population. About 40,000 candidates, 8 minutes on two cores.
 //!
 //!     cargo run --release --example best_known_search -- OUTPUT.json
 
@@ -36,7 +37,19 @@ fn main() {
         );
         starts.push(r.best_x);
     }
-    // (seed, population, generations, final population) of the runs from the five optima.
+    // The best designs known so far, so that the yardstick never falls behind them.
+    for file in [
+        "scenarios/optimized-design.json",
+        "scenarios/best-known-design.json",
+    ] {
+        let d = load_design(&root.join(file)).unwrap();
+        starts.push(
+            problem
+                .encode(&d)
+                .expect("a design of the baseline's space"),
+        );
+    }
+    // (seed, population, generations, final population) of the runs from the seven starts.
     let mut best = Vec::new();
     for (seed, population, generations, final_population) in [(7, 100, 120, 16), (11, 60, 120, 8)] {
         let de = DeOptions {
@@ -49,7 +62,7 @@ fn main() {
         };
         let r = differential_evolution(&problem, &de, &|| {}).unwrap();
         eprintln!(
-            "seed {seed}, {population} x {generations} (from the five optima, then from the last population): {:.1} ft at {:.4} ft-lbf, {} candidates",
+            "seed {seed}, {population} x {generations} (from the seven starts, then from the last population): {:.1} ft at {:.4} ft-lbf, {} candidates",
             r.best.objective, r.best.detail.energy_ft_lbf, r.evaluations
         );
         starts = r.population.clone();

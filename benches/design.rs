@@ -66,12 +66,20 @@ fn derivative_set_without_mirror(b: divan::Bencher) {
     derivative_set_with(b, |o| o.mirror_symmetry = false);
 }
 
-/// One solve of the baseline at the design state, influence matrices already built.
+/// One solve of the baseline at the design state, influence matrices already built: a cold
+/// Newton solve each time (the airspeed cycles through 16 values, more than the solutions the
+/// lifting line remembers, and the matrix depends only on the freestream's direction).
 #[divan::bench]
 fn one_lifting_line_solve(b: divan::Bencher) {
     let (mut ll, cond, _) = rate_setup();
     ll.solve(&cond).unwrap();
-    b.bench_local(|| ll.solve(divan::black_box(&cond)).unwrap());
+    let mut k = 0;
+    b.bench_local(|| {
+        k = (k + 1) % 16;
+        let mut c = cond;
+        c.airspeed *= 1.0 + 1e-3 * k as f64;
+        ll.solve(divan::black_box(&c)).unwrap()
+    });
 }
 
 /// The baseline's lifting line at the design state (no matrix built yet), its condition and

@@ -11,9 +11,10 @@
 //! The alpha_hat pair (downwash lag) is asserted like every other term: it changed by up to 12%
 //! (high aspect ratio) from 20 elements while the tail in the wing's wake plane saw the wing's
 //! legs one by one; with the near wake spread into a sheet ([`LiftingLineOptions`]'s
-//! `near_wake_spread`) it changes by 0.30% at most. CD_L2qbar
-//! (-0.06 on the swept wing) changes by up to 0.0037 (6%; asserted 0.005 absolute): it enters
-//! the drag as CD_L2qbar CL^2 qbar, under 2e-5 of CD in flight (qbar < 0.01).
+//! `near_wake_spread`) it changes by 0.30% at most. CD_L2qbar (-0.058 on the swept wing)
+//! changes by up to 6.3e-4 there (1.08%, the one term outside 0.5%; asserted 0.005 absolute):
+//! it enters the drag as CD_L2qbar CL^2 qbar, an error under 6.3e-6 in CD in flight
+//! (qbar < 0.01, CL < 1).
 
 mod common;
 
@@ -158,9 +159,9 @@ fn all_geometries_are_grid_converged() {
 /// rate derivatives of all six coefficients agree within 2e-7 relative (floor 1e-3) with exact
 /// central differences at a quarter of `derive`'s step (1e-4 in pbar, qbar, rbar). Measured:
 /// 5.1e-8 there, 7.0e-7 at the full step, all on the qbar terms: the exact difference's own
-/// O(h^2) truncation (16 times smaller at a quarter step), so the tangent is the zero-step
-/// limit and a wrong term of the linearization (a dropped leg derivative, a freestream sign)
-/// is an O(1) error. Cases: the baseline, the two-section swept wing (tail in the wing's wake
+/// O(h^2) truncation (14 times smaller at a quarter step, 16 for pure h^2), so the tangent is
+/// the zero-step limit and a wrong term of the linearization (a dropped leg derivative, a
+/// freestream sign) is an O(1) error. Cases: the baseline, the two-section swept wing (tail in the wing's wake
 /// plane) and the shipped optimum.
 #[test]
 fn rate_pairs_match_exact_solves() {

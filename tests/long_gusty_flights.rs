@@ -205,9 +205,9 @@ fn the_backoff_objective_on_a_long_glide_is_the_best_range_a_dense_grid_finds_be
         "{choice:?} against {top}"
     );
     // The longest clean flight on a 0.01 ft-lbf grid over the objective's interval [top/2,
-    // top] and at top, lowest searched energy 1 ft-lbf; the golden section stops at 0.25 ft-lbf, so the
-    // objective may fall short by the range's slope over that (about 10 ft per ft-lbf here).
-    // It may also lie between the grid's energies, above the grid's best by the range's
+    // top] and at top, lowest searched energy 1 ft-lbf; the golden section stops at 0.25
+    // ft-lbf, so the objective may fall short by the range's slope over that (about 10 ft per
+    // ft-lbf here). It may also lie between the grid's energies, above the grid's best by the range's
     // curvature over half a step (measured 1.8e-6 relative): 1e-5 allows for that.
     let lo = (0.5 * top).max(glidersim::tools::MIN_SEARCH_ENERGY);
     // The interval's top is a grid point too: where the range still rises there (about 70 ft

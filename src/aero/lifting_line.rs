@@ -500,6 +500,16 @@ pub struct LiftingLine {
 /// Solutions [`LiftingLine`] remembers as starts.
 const RECENT_SOLUTIONS: usize = 8;
 
+/// A reference point's |y| [ft] taken as in the plane y = 0 (a design's CG is there to
+/// rounding, 1e-18).
+const IN_PLANE_Y: f64 = 1e-12;
+
+/// The mirror image `y -> -y` of a point or polar vector (`R = diag(1, -1, 1)`; a pseudovector,
+/// the rates, is `-R`).
+fn reflect_y(x: V3) -> V3 {
+    V3::new(x.x, -x.y, x.z)
+}
+
 /// A flight condition's bits for [`LiftingLine`]'s remembered solutions: freestream, rates,
 /// the reference point with a rounding-level y (a CG's) taken as 0, and the ground (signed
 /// zeros alike). Only a
@@ -507,7 +517,7 @@ const RECENT_SOLUTIONS: usize = 8;
 fn solution_key(v_air: V3, omega: V3, ref_point: V3, ground: &Option<Ground>) -> Vec<u64> {
     let r = V3::new(
         ref_point.x,
-        if ref_point.y.abs() <= 1e-12 {
+        if ref_point.y.abs() <= IN_PLANE_Y {
             0.0
         } else {
             ref_point.y
@@ -1299,7 +1309,7 @@ impl LiftingLine {
         }
         // The mirror image of a cached condition (the other sideslip, roll or yaw rate of a
         // pair) is that entry's matrices mirrored: no kernel evaluated.
-        let r = |x: V3| V3::new(x.x, -x.y, x.z);
+        let r = reflect_y;
         let mirrored = (self.mirror.is_some() && image.is_none())
             .then(|| self.influence_key(r(v_air), -r(omega), r(ref_point), None))
             .and_then(|mk| self.cache.iter().position(|e| e.key == mk));
@@ -1407,7 +1417,8 @@ impl LiftingLine {
     /// The solution at `cond` and, for each body axis `k`, the loads at `cond` with the rate
     /// `omega_k` changed by `+steps[k]` and by `-steps[k]` [rad/s], to first order in the step:
     /// `(base, [[p+, p-], [q+, q-], [r+, r-]])`, for central differences in the rates at the
-    /// cost of one influence matrix and one factorization.
+    /// cost of one influence matrix and, beyond the base solve's, one factorization (the Newton
+    /// Jacobian at the converged base: the base solve's last one was taken an iterate earlier).
     ///
     /// The rate enters the residual `R(Gamma, omega)` of [`Self::solve`] through the local
     /// freestream, `dV_inf,i/d(omega_k) = -e_k x (r_i - r_ref)`, and, where the legs follow it
@@ -1421,8 +1432,10 @@ impl LiftingLine {
     /// `Gamma +- h dGamma_k`, `W +- h dW_k`. A central difference of these is the derivative of
     /// the loads along the solution's exact tangent, so it differs from one of exact perturbed
     /// solves (a new matrix each) only by `O(h^2)` and the solves' tolerance over `h` (test
-    /// `rate_pairs_match_exact_solves`: within 1e-6 relative at `derive`'s step 1e-4 in the
-    /// dimensionless rates). The perturbed states report no iterations and the base's residual.
+    /// `rate_pairs_match_exact_solves`: 5.1e-8 relative from exact solves at a quarter of
+    /// `derive`'s step 1e-4 in the dimensionless rates, 7.0e-7 at the full step, which is the
+    /// exact difference's own truncation). The perturbed states report no iterations and the
+    /// base's residual.
     /// With a ground plane and legs that follow the rotation they are exact solves instead.
     pub fn solve_rate_pairs(
         &mut self,
@@ -1514,9 +1527,11 @@ impl LiftingLine {
             self.leg_directions(u_air, omega_n + eps * V3::ith(k, 1.0), ref_point)
         });
         // The derivatives along the roll and yaw rates turn the legs about the reference point:
-        // mirror-symmetric only with it in the plane y = 0 (to 1e-12 ft: a CG's y is rounding).
-        let symmetric =
-            u_air.y == 0.0 && omega_n.x == 0.0 && omega_n.z == 0.0 && ref_point.y.abs() <= 1e-12;
+        // mirror-symmetric only with it in the plane y = 0 (a CG's y is rounding).
+        let symmetric = u_air.y == 0.0
+            && omega_n.x == 0.0
+            && omega_n.z == 0.0
+            && ref_point.y.abs() <= IN_PLANE_Y;
         let mirror = self.mirror.as_deref().filter(|_| symmetric);
         let ne = self.elements.len();
         let dirs0 = self.zero_rate_directions(u_air);
@@ -1532,8 +1547,7 @@ impl LiftingLine {
                 }
                 if let Some(m) = mirror.filter(|m| m[j] > j) {
                     for k in 0..3 {
-                        let d = dv[k] * (parity[k] * gamma[m[j]]);
-                        out[k][m[i]] += V3::new(d.x, -d.y, d.z);
+                        out[k][m[i]] += reflect_y(dv[k] * (parity[k] * gamma[m[j]]));
                     }
                 }
             });
@@ -1760,7 +1774,7 @@ impl LiftingLine {
         let Some(map) = self.mirror.as_deref().filter(|_| !ground) else {
             return false;
         };
-        let r = |x: V3| V3::new(x.x, -x.y, x.z);
+        let r = reflect_y;
         let mirrored = solution_key(r(v_air), -r(omega), r(ref_point), &None);
         let Some((_, g)) = self.recent.iter().rev().find(|(k, _)| *k == mirrored) else {
             return false;
@@ -2402,7 +2416,7 @@ mod tests {
             V3::new(0.1, 0.02, -0.05),
             V3::new(-0.3, 0.01, 0.05),
         );
-        let r = |x: V3| V3::new(x.x, -x.y, x.z);
+        let r = reflect_y;
         let first = ll.influence_index(v_air, omega, &None, r_ref);
         for m in ll.cache[first].v.iter_mut() {
             *m *= 2.0;

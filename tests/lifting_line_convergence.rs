@@ -11,10 +11,10 @@
 //! The alpha_hat pair (downwash lag) is asserted like every other term: it changed by up to 12%
 //! (high aspect ratio) from 20 elements while the tail in the wing's wake plane saw the wing's
 //! legs one by one; with the near wake spread into a sheet ([`LiftingLineOptions`]'s
-//! `near_wake_spread`) it changes by 0.30% at most. CD_L2qbar (-0.058 on the swept wing)
-//! changes by up to 6.3e-4 there (1.08%, the one term outside 0.5%; asserted 0.005 absolute):
-//! it enters the drag as CD_L2qbar CL^2 qbar, an error under 6.3e-6 in CD in flight
-//! (qbar < 0.01, CL < 1).
+//! `near_wake_spread`) it changes by 0.30% at most. CD_L2qbar (-0.058 on the swept wing, whose
+//! tail sits in the wing's wake plane at the fit's middle angle) changed by 1.08% while the
+//! spread ended 2 node widths from the legs; with it reaching 5 widths (the near-wake module's
+//! doc, `aero::near_wake`) it changes by 0.16%.
 
 mod common;
 
@@ -27,9 +27,6 @@ use glidersim::design::{
 };
 
 type Term = (&'static str, fn(&DerivativeSet) -> f64, f64);
-
-/// Marker of CD_L2qbar: asserted on its absolute change, see the module docs.
-const CD_L2QBAR: f64 = -2.0;
 
 /// Every aerodynamic entry of the course JSON and the floor of its relative change.
 const TERMS: [Term; 27] = [
@@ -47,7 +44,7 @@ const TERMS: [Term; 27] = [
     ("CD_S2", |x| x.cd_s2, 0.002),
     ("CD_qbar", |x| x.cd_qbar, 1e-4),
     ("CD_Lqbar", |x| x.cd_lqbar, 1e-4),
-    ("CD_L2qbar", |x| x.cd_l2qbar, CD_L2QBAR),
+    ("CD_L2qbar", |x| x.cd_l2qbar, 1e-4),
     ("Cl_beta", |x| x.croll_beta, 0.002),
     ("Cl_pbar", |x| x.croll_pbar, 0.002),
     ("Cl_rbar", |x| x.croll_rbar, 0.002),
@@ -93,14 +90,8 @@ fn check(case: &str) -> Vec<String> {
     let mut worst = (0.0, "");
     for (name, f, floor) in TERMS {
         let (x, y) = (f(&a.derivatives), f(&b.derivatives));
-        let rel = (x - y).abs() / y.abs().max(if floor < 0.0 { 0.002 } else { floor });
+        let rel = (x - y).abs() / y.abs().max(floor);
         println!("{case:24} {name:14} {x:12.6} {y:12.6} {:8.3}%", 100.0 * rel);
-        if floor == CD_L2QBAR {
-            if (x - y).abs() >= 0.005 {
-                failures.push(format!("{case} {name}: {x} -> {y}"));
-            }
-            continue;
-        }
         if rel >= 0.005 {
             failures.push(format!("{case} {name}: {:.3}%", 100.0 * rel));
         }

@@ -34,7 +34,7 @@ use super::discretize::{
     ElementGeometry,
 };
 use super::geometry::{AirfoilData, Side, Surface};
-use super::near_wake::{near_wake, near_weight, Fan, SPREAD};
+use super::near_wake::{near_wake, near_weight, Fan, NearWeight};
 use nalgebra::{DMatrix, DVector, Vector3};
 use rayon::prelude::*;
 use std::borrow::Cow;
@@ -913,37 +913,75 @@ fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
     x - 2.0 * (x - plane.0).dot(&plane.1) * plane.1
 }
 
-/// Unit-strength fixed segments of a fan against its node's single joint segment, at `p`:
-/// `1/k sum_m (n -> X_m + X_m -> X_m + (J - n)) - (n -> J)`.
-fn fan_fixed_excess(p: V3, f: &Fan, d2: f64) -> V3 {
+/// Unit-strength fixed segments and legs along `u` of a fan (its sub-legs leaving the lifting
+/// line at `places`, `k` of them) against its node's single joint segment and leg, at `p`:
+/// `1/k sum_m (n -> X_m + X_m -> X_m + (J - n) + leg_m) - (n -> J) - leg`.
+fn fan_places_excess(p: V3, f: &Fan, places: &[V3], u: V3, d2: f64) -> V3 {
     let mut v = V3::zeros();
-    for m in 0..SPREAD {
-        v += segment_velocity(p - f.node, p - f.places[m], d2)
-            + segment_velocity(p - f.places[m], p - f.sub_joint(m), d2);
+    for &x in places {
+        let joint = f.sub_joint(x);
+        v += segment_velocity(p - f.node, p - x, d2)
+            + segment_velocity(p - x, p - joint, d2)
+            + leg_velocity(p - joint, u, d2);
     }
-    v / SPREAD as f64 - segment_velocity(p - f.node, p - f.joint, d2)
+    v / places.len() as f64
+        - segment_velocity(p - f.node, p - f.joint, d2)
+        - leg_velocity(p - f.joint, u, d2)
 }
 
-/// Unit-strength legs along `u` of a fan against its node's single leg, at `p`.
-fn fan_leg_excess(p: V3, f: &Fan, u: V3, d2: f64) -> V3 {
-    let mut v = V3::zeros();
-    for m in 0..SPREAD {
-        v += leg_velocity(p - f.sub_joint(m), u, d2);
-    }
-    v / SPREAD as f64 - leg_velocity(p - f.joint, u, d2)
+/// [`fan_places_excess`] of the fan as `w` weighs it between its fine and its coarse places
+/// (the spread share `w.spread` not applied).
+fn fan_excess(p: V3, f: &Fan, w: NearWeight, u: V3, d2: f64) -> V3 {
+    mix(w.fine, |fine| {
+        let places: &[V3] = if fine { &f.places } else { &f.coarse };
+        fan_places_excess(p, f, places, u, d2)
+    })
 }
 
-/// [`leg_velocity_derivative`] of [`fan_leg_excess`].
-fn fan_leg_excess_derivative(p: V3, f: &Fan, u: V3, d2: f64, du: &[V3; 3]) -> [V3; 3] {
-    let mut v = [V3::zeros(); 3];
-    for m in 0..SPREAD {
-        let d = leg_velocity_derivative(p - f.sub_joint(m), u, d2, du);
-        for k in 0..3 {
-            v[k] += d[k] / SPREAD as f64;
+/// `t a + (1 - t) b` of `a = e(true)`, `b = e(false)`, evaluating only the side needed at
+/// `t` = 1 or 0.
+fn mix<T>(t: f64, e: impl Fn(bool) -> T) -> T
+where
+    T: std::ops::Mul<f64, Output = T> + std::ops::Add<Output = T>,
+{
+    if t >= 1.0 {
+        e(true)
+    } else if t <= 0.0 {
+        e(false)
+    } else {
+        e(true) * t + e(false) * (1.0 - t)
+    }
+}
+
+/// [`leg_velocity_derivative`] of the legs of [`fan_excess`].
+fn fan_leg_excess_derivative(
+    p: V3,
+    f: &Fan,
+    w: NearWeight,
+    u: V3,
+    d2: f64,
+    du: &[V3; 3],
+) -> [V3; 3] {
+    let of = |places: &[V3]| -> [V3; 3] {
+        let mut v = [V3::zeros(); 3];
+        for &x in places {
+            let d = leg_velocity_derivative(p - f.sub_joint(x), u, d2, du);
+            for k in 0..3 {
+                v[k] += d[k] / places.len() as f64;
+            }
         }
+        let d = leg_velocity_derivative(p - f.joint, u, d2, du);
+        std::array::from_fn(|k| v[k] - d[k])
+    };
+    let t = w.fine;
+    if t >= 1.0 {
+        of(&f.places)
+    } else if t <= 0.0 {
+        of(&f.coarse)
+    } else {
+        let (a, b) = (of(&f.places), of(&f.coarse));
+        std::array::from_fn(|k| a[k] * t + b[k] * (1.0 - t))
     }
-    let d = leg_velocity_derivative(p - f.joint, u, d2, du);
-    std::array::from_fn(|k| v[k] - d[k])
 }
 
 impl LiftingLine {
@@ -1119,19 +1157,23 @@ impl LiftingLine {
     }
 
     /// The control points that see a fan of element j with a non-zero weight, for the legs'
-    /// directions at zero rate `dirs0` (every chain's): `(i, control point, s0, s1)`, the weights
+    /// directions at zero rate `dirs0` (every chain's): `(i, control point, w0, w1)`, the weights
     /// of its fans at p0 and p1 ([`super::near_wake`]).
     fn near_pairs<'a>(
         &'a self,
         j: usize,
         dirs0: &'a [LegDirs],
-    ) -> impl Iterator<Item = (usize, V3, f64, f64)> + 'a {
+    ) -> impl Iterator<Item = (usize, V3, NearWeight, NearWeight)> + 'a {
+        const UNSEEN: NearWeight = NearWeight {
+            spread: 0.0,
+            fine: 0.0,
+        };
         self.near[j].iter().filter_map(move |&(i, seen)| {
             let p = self.elements[i].control_point;
             let (w0, [f0, f1]) = (dirs0[j], &self.fans[j]);
-            let w = |on: bool, f: &Fan, u: V3| if on { near_weight(p, f, u) } else { 0.0 };
+            let w = |on: bool, f: &Fan, u: V3| if on { near_weight(p, f, u) } else { UNSEEN };
             let (s0, s1) = (w(seen[0], f0, w0.0), w(seen[1], f1, w0.1));
-            (s0 > 0.0 || s1 > 0.0).then_some((i, p, s0, s1))
+            (s0.spread > 0.0 || s1.spread > 0.0).then_some((i, p, s0, s1))
         })
     }
 
@@ -1150,11 +1192,11 @@ impl LiftingLine {
             let [f0, f1] = &self.fans[j];
             let mut v = V3::zeros();
             // The chain runs j0 -> p0 -> p1 -> j1: out of the lifting line at p1, into it at p0.
-            if s1 > 0.0 {
-                v += s1 * (fan_fixed_excess(p, f1, d2) + fan_leg_excess(p, f1, u1, d2));
+            if s1.spread > 0.0 {
+                v += s1.spread * fan_excess(p, f1, s1, u1, d2);
             }
-            if s0 > 0.0 {
-                v -= s0 * (fan_fixed_excess(p, f0, d2) + fan_leg_excess(p, f0, u0, d2));
+            if s0.spread > 0.0 {
+                v -= s0.spread * fan_excess(p, f0, s0, u0, d2);
             }
             f(i, v);
         }
@@ -1640,9 +1682,13 @@ impl LiftingLine {
             let d2 = self.core2[self.geometry[j].surface];
             for (i, p, s0, s1) in self.near_pairs(j, dirs0) {
                 let [f0, f1] = &self.fans[j];
-                let a = fan_leg_excess_derivative(p, f1, u1, d2, &du1);
-                let b = fan_leg_excess_derivative(p, f0, u0, d2, &du0);
-                sink(i, j, &std::array::from_fn(|k| s1 * a[k] - s0 * b[k]));
+                let a = fan_leg_excess_derivative(p, f1, s1, u1, d2, &du1);
+                let b = fan_leg_excess_derivative(p, f0, s0, u0, d2, &du0);
+                sink(
+                    i,
+                    j,
+                    &std::array::from_fn(|k| s1.spread * a[k] - s0.spread * b[k]),
+                );
             }
             carry.next(j);
         }
@@ -2099,7 +2145,7 @@ pub fn straight_wing_ground_table(
 
 #[cfg(test)]
 mod tests {
-    use super::super::near_wake::fan;
+    use super::super::near_wake::{fan, SPREAD};
     use super::*;
 
     /// A fan's sub-legs seen far downstream are the uniform vortex strip they stand for: unit
@@ -2107,8 +2153,11 @@ mod tests {
     /// `(y, z)` the 2D strip `v_y = (atan((y - a) / z) - atan((y - b) / z)) / (2 pi w)`,
     /// `v_z = -ln(((y - a)^2 + z^2) / ((y - b)^2 + z^2)) / (4 pi w)`, `w = b - a`. The midpoint
     /// rule of 8 sub-legs errs by about `(w / 8)^2 / (24 d^2)` at distance `d`, more close to
-    /// the strip (measured 4.7e-4 to 6.5e-4 at these points): 1e-3 allowed. The single leg at
-    /// the node is off by 5-11% there (checked, so the test bites).
+    /// the strip (measured 4.7e-4 to 6.5e-4 at points 1.25-1.8 widths from its centre): 1e-3
+    /// allowed. The two Gauss sub-legs, used from 1 to 5 widths, err by about
+    /// `w^4 / (180 d^4)` (1.3e-4 at 2.3 widths): measured 2.1e-4 at 2.25-2.3 widths, 1e-3
+    /// allowed. The single leg at the node (0.1 off the strip's centre) is off by 5-11% at the
+    /// near points and 4-7% at the far ones (checked, so the test bites).
     #[test]
     fn a_fan_far_downstream_is_a_uniform_strip() {
         let (a, b) = (-0.3, 0.5);
@@ -2120,23 +2169,34 @@ mod tests {
         );
         let u = -V3::x();
         let w = b - a;
-        for (y, z) in [(1.5, 0.2), (-1.2, 0.4), (0.1, 1.0)] {
-            let p = V3::new(-1e5, y, z);
-            let single = leg_velocity(p - f.joint, u, 0.0);
-            let spread = fan_leg_excess(p, &f, u, 0.0) + single;
-            let vy = (((y - a) / z).atan() - ((y - b) / z).atan()) / (2.0 * PI * w);
-            let vz = -(((y - a).powi(2) + z * z) / ((y - b).powi(2) + z * z)).ln() / (4.0 * PI * w);
-            let exact = V3::new(0.0, vy, vz);
-            let err = |v: V3| (v - exact).norm() / exact.norm();
-            assert!(
-                err(spread) < 1e-3,
-                "({y}, {z}): {spread:?} against {exact:?}"
-            );
-            assert!(
-                err(single) > 1e-2,
-                "({y}, {z}): the single leg {}",
-                err(single)
-            );
+        let near = [(1.5, 0.2), (-1.2, 0.4), (0.1, 1.0)];
+        let far = [(1.9, 0.3), (-1.5, 0.9), (0.1, 1.8)];
+        for (places, points) in [(&f.places[..], near), (&f.coarse[..], far)] {
+            for (y, z) in points {
+                let p = V3::new(-1e5, y, z);
+                let single = leg_velocity(p - f.joint, u, 0.0);
+                let spread = fan_places_excess(p, &f, places, u, 0.0) + single;
+                let vy = (((y - a) / z).atan() - ((y - b) / z).atan()) / (2.0 * PI * w);
+                let vz =
+                    -(((y - a).powi(2) + z * z) / ((y - b).powi(2) + z * z)).ln() / (4.0 * PI * w);
+                let exact = V3::new(0.0, vy, vz);
+                let err = |v: V3| (v - exact).norm() / exact.norm();
+                println!(
+                    "{} places, ({y}, {z}): {:.2e}, single {:.2e}",
+                    places.len(),
+                    err(spread),
+                    err(single)
+                );
+                assert!(
+                    err(spread) < 1e-3,
+                    "({y}, {z}): {spread:?} against {exact:?}"
+                );
+                assert!(
+                    err(single) > 1e-2,
+                    "({y}, {z}): the single leg {}",
+                    err(single)
+                );
+            }
         }
     }
 

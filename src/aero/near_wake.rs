@@ -15,10 +15,19 @@
 //! circulations still cancel there exactly. The converged answer is unchanged (a fan is one
 //! node wide and vanishes with refinement); the coarse grid gets the sheet's answer.
 //!
+//! The row against its sheet is not only the exponential term: a node's single leg stands for
+//! its strip of width `w` with a relative error of about `w^2 / (24 d^2)` at distance `d`
+//! (0.4% at 2.5 widths, where the spread used to end), and a tail in the wing's wake plane
+//! sums that error over the wing's nodes near it (the swept wing's CD_L2qbar moved 1.08% from
+//! 40 to 320 elements with the spread ending at 2 widths, 0.18% with it ending at 5).
+//!
 //! A fan costs `SPREAD` kernels, so it is used only near the legs: the weight [`near_weight`]
 //! is 1 within `NEAR_INNER` node widths of the node's legs (the half-line from its joint along
 //! the freestream), 0 beyond `NEAR_OUTER`, a smooth step between, per node and control point;
-//! the influence is `(1 - s) v_leg + s v_fan`. Per node, not per element: an element whose two
+//! the influence is `(1 - s) v_leg + s v_fan`. Beyond `FINE_INNER` widths the fan's strip is
+//! integrated by two Gauss points instead of the `SPREAD`-point midpoint rule (error about
+//! `w^4 / (180 d^4)`: 4e-4 at 2 widths, below the midpoint rule's 6.5e-4 at 1 width), with a
+//! smooth step from `FINE_INNER` to `FINE_OUTER`: `v_fan = t v_8 + (1 - t) v_2`. Per node, not per element: an element whose two
 //! nodes had different weights from the element beside it would leave a node's fan carrying
 //! that element's whole circulation instead of the difference of the two. The weight is
 //! measured along the node's leg direction at zero rate (the freestream under the wake model,
@@ -37,31 +46,51 @@ type V3 = Vector3<f64>;
 /// 0.02%; 4 leaves the high-aspect wing's alpha_hat pair at 4.1%).
 pub(crate) const SPREAD: usize = 8;
 
+/// Gauss points of the coarse fan (two-point Gauss-Legendre on the strip).
+pub(crate) const COARSE: usize = 2;
+/// Shares of the path of the coarse fan's sub-legs: `1/2 -+ 1/(2 sqrt 3)`.
+const GAUSS_SHARES: [f64; COARSE] = [0.211_324_865_405_187_1, 0.788_675_134_594_812_9];
+
 /// Inside this many node widths of a joint the spread is used in full...
-const NEAR_INNER: f64 = 1.0;
+const NEAR_INNER: f64 = 3.0;
 /// ...and beyond this many not at all.
-const NEAR_OUTER: f64 = 2.0;
+const NEAR_OUTER: f64 = 5.0;
+/// Inside this many node widths the fan has its `SPREAD` sub-legs...
+const FINE_INNER: f64 = 1.0;
+/// ...and beyond this many its two Gauss sub-legs.
+const FINE_OUTER: f64 = 2.0;
 /// Slope of the legs to body x up to which the candidates of [`near_candidate`] hold
 /// (tan 26.6 deg, beyond the lifting line's range of alpha and beta).
 const CANDIDATE_SLOPE: f64 = 0.5;
 
-/// The spread legs of one node of one element: the node, its joint, and the `SPREAD` places
-/// its sub-legs leave the lifting line (shares `(m + 1/2) / SPREAD` of the path from the
-/// control point before the node, through it, to the control point after it), and the node's
-/// width (that path's length) [ft]. Both elements of a node see the same fan.
+/// The spread legs of one node of one element: the node, its joint, the `SPREAD` places its
+/// sub-legs leave the lifting line (shares `(m + 1/2) / SPREAD` of the path from the control
+/// point before the node, through it, to the control point after it), the `COARSE` places of
+/// the two-point Gauss rule on the same path, and the node's width (that path's length) [ft].
+/// Both elements of a node see the same fan.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Fan {
     pub node: V3,
     pub joint: V3,
     pub places: [V3; SPREAD],
+    pub coarse: [V3; COARSE],
     pub width: f64,
 }
 
 impl Fan {
-    /// Where sub-leg `m`'s joint is: its place moved by the node's joint offset.
-    pub fn sub_joint(&self, m: usize) -> V3 {
-        self.places[m] + (self.joint - self.node)
+    /// Where the joint of a sub-leg leaving the lifting line at `place` is: the place moved by
+    /// the node's joint offset.
+    pub fn sub_joint(&self, place: V3) -> V3 {
+        place + (self.joint - self.node)
     }
+}
+
+/// How a control point sees a fan: `spread`, the share of the fan against the single leg, and
+/// `fine`, the share of the `SPREAD`-point fan against the two-point one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct NearWeight {
+    pub spread: f64,
+    pub fine: f64,
 }
 
 /// A point at share `t` of the path `a -> b -> e`, by length.
@@ -101,6 +130,7 @@ pub(crate) fn fan(before: V3, node: V3, after: V3, joint: V3) -> Fan {
         places: std::array::from_fn(|m| {
             along(before, node, after, (m as f64 + 0.5) / SPREAD as f64)
         }),
+        coarse: GAUSS_SHARES.map(|t| along(before, node, after, t)),
         width: (node - before).norm() + (after - node).norm(),
     }
 }
@@ -148,14 +178,23 @@ fn near_candidate(p: V3, f: &Fan) -> bool {
     d.yz().norm() - CANDIDATE_SLOPE * aft < reach
 }
 
-/// The weight of a fan seen from `p` for legs along the unit direction `u` (the node's leg
-/// direction at zero rate: it follows the freestream and the wake model, not the rotation):
-/// 1 within `NEAR_INNER` widths of the legs, 0 beyond `NEAR_OUTER`, `3 t^2 - 2 t^3` between
-/// (`t = (NEAR_OUTER - d / width) / (NEAR_OUTER - NEAR_INNER)`).
-pub(crate) fn near_weight(p: V3, f: &Fan, u: V3) -> f64 {
-    let d = distance_to_legs(p, f, u) / f.width.max(f64::MIN_POSITIVE);
-    let t = ((NEAR_OUTER - d) / (NEAR_OUTER - NEAR_INNER)).clamp(0.0, 1.0);
+/// 1 within `inner` widths, 0 beyond `outer`, `3 t^2 - 2 t^3` between
+/// (`t = (outer - d) / (outer - inner)`), at `d` widths.
+fn smooth_step(d: f64, inner: f64, outer: f64) -> f64 {
+    let t = ((outer - d) / (outer - inner)).clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
+}
+
+/// The weights of a fan seen from `p` for legs along the unit direction `u` (the node's leg
+/// direction at zero rate: it follows the freestream and the wake model, not the rotation):
+/// `spread` steps from 1 within `NEAR_INNER` widths of the legs to 0 beyond `NEAR_OUTER`,
+/// `fine` from 1 within `FINE_INNER` to 0 beyond `FINE_OUTER` ([`smooth_step`]).
+pub(crate) fn near_weight(p: V3, f: &Fan, u: V3) -> NearWeight {
+    let d = distance_to_legs(p, f, u) / f.width.max(f64::MIN_POSITIVE);
+    NearWeight {
+        spread: smooth_step(d, NEAR_INNER, NEAR_OUTER),
+        fine: smooth_step(d, FINE_INNER, FINE_OUTER),
+    }
 }
 
 /// The near wake of a discretization: the fans of every element and, per element, the

@@ -5,8 +5,16 @@
 //!
 //! The relative change is taken against `max(|value|, floor)`: terms that are zero by symmetry or
 //! nearly so (CS_pbar, Cn_pbar, CD_L, ...) have no meaningful relative change; the floor is
-//! 0.002 for the force and moment derivatives (the MachUpX comparison's absolute floor),
-//! 1e-4 for the drag-polar terms, whose magnitudes are 1e-3 to 1e-2.
+//! 0.002 for the force and moment derivatives and the rate derivatives of the drag (the MachUpX
+//! comparison's absolute floor; CD_qbar, CD_Lqbar and CD_L2qbar are 0.06-1 in magnitude where
+//! they are not near zero), 1e-4 for the drag-polar terms, whose magnitudes are 1e-3 to 1e-2.
+//!
+//! The reference grid refines every count 8 times and the widest element of a swept main-wing
+//! section ([`LiftingLineOptions`]' `swept_element_width`) 8 times. A high-aspect-ratio swept
+//! wing (an optimum of the search, aspect ratio 69.5, in `tests/data`) needs that floor: with
+//! the span rule alone its CL_qbar changed by 17% from 40 to 320, its trim alpha by 0.10 deg;
+//! with it every term is within 0.08% of 8 times the resolution (5,100 elements, 8.7 GB, the
+//! ignored test below), and the default run checks it against twice the resolution.
 //!
 //! The alpha_hat pair (downwash lag) is asserted like every other term: it changed by up to 12%
 //! (high aspect ratio) from 20 elements while the tail in the wing's wake plane saw the wing's
@@ -20,6 +28,7 @@ mod common;
 
 use glidersim::aero::lifting_line::{
     Coefficients, FlightCondition, LiftingLine, LiftingLineOptions, Reference, DEFAULT_ELEMENTS,
+    DEFAULT_SWEPT_ELEMENT_WIDTH,
 };
 use glidersim::design::machupx::design_airspeed;
 use glidersim::design::{
@@ -42,9 +51,9 @@ const TERMS: [Term; 27] = [
     ("CD_L", |x| x.cd_l, 1e-4),
     ("CD_L2", |x| x.cd_l2, 1e-4),
     ("CD_S2", |x| x.cd_s2, 0.002),
-    ("CD_qbar", |x| x.cd_qbar, 1e-4),
-    ("CD_Lqbar", |x| x.cd_lqbar, 1e-4),
-    ("CD_L2qbar", |x| x.cd_l2qbar, 1e-4),
+    ("CD_qbar", |x| x.cd_qbar, 0.002),
+    ("CD_Lqbar", |x| x.cd_lqbar, 0.002),
+    ("CD_L2qbar", |x| x.cd_l2qbar, 0.002),
     ("Cl_beta", |x| x.croll_beta, 0.002),
     ("Cl_pbar", |x| x.croll_pbar, 0.002),
     ("Cl_rbar", |x| x.croll_rbar, 0.002),
@@ -67,12 +76,14 @@ fn design(case: &str) -> Design {
     load_design(&path).unwrap()
 }
 
-fn report(case: &str, n: usize) -> DesignReport {
-    let d = design(case);
+/// The derivation at `refine` times the count `n0` and `1 / refine` of the default widest
+/// element of a swept main-wing section.
+fn report(d: &Design, n0: usize, refine: usize) -> DesignReport {
     derive_with(
-        &d,
+        d,
         LiftingLineOptions {
-            elements_per_semispan: n,
+            elements_per_semispan: refine * n0,
+            swept_element_width: DEFAULT_SWEPT_ELEMENT_WIDTH / refine as f64,
             ..Default::default()
         },
     )
@@ -82,10 +93,15 @@ fn report(case: &str, n: usize) -> DesignReport {
 /// Checks every term N0 -> 8 N0 (N0 the default count, or the environment's `N0`; trim alpha
 /// < 0.05 deg); returns the failures.
 fn check(case: &str) -> Vec<String> {
+    check_design(case, &design(case), 8)
+}
+
+/// [`check`] of the design `d` against `refine` times the default grid.
+fn check_design(case: &str, d: &Design, refine: usize) -> Vec<String> {
     let n0: usize = std::env::var("N0")
         .map(|x| x.parse().unwrap())
         .unwrap_or(DEFAULT_ELEMENTS);
-    let (a, b) = (report(case, n0), report(case, 8 * n0));
+    let (a, b) = (report(d, n0, 1), report(d, n0, refine));
     let mut failures = Vec::new();
     let mut worst = (0.0, "");
     for (name, f, floor) in TERMS {
@@ -120,6 +136,28 @@ fn assert_converged(cases: &[&str]) {
         .collect();
     let failures: Vec<String> = cases.iter().flat_map(|c| check(c)).collect();
     assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// [`check_design`] of the high-aspect-ratio swept wing (the search's kind of design) against
+/// `refine` times the default resolution.
+fn assert_high_aspect_swept_converged(refine: usize) {
+    let path = common::repo().join("tests/data/high-aspect-swept-design.json");
+    let failures = check_design("high-aspect-swept", &load_design(&path).unwrap(), refine);
+    assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// The high-aspect-ratio swept wing against twice the default resolution.
+#[test]
+fn high_aspect_swept_wing_is_grid_converged() {
+    assert_high_aspect_swept_converged(2);
+}
+
+/// The same against 8 times the default resolution (5,100 elements, 8.7 GB resident, about
+/// 2.5 minutes here): `cargo test --release --test lifting_line_convergence -- --ignored`.
+#[test]
+#[ignore]
+fn high_aspect_swept_wing_is_grid_converged_to_8x() {
+    assert_high_aspect_swept_converged(8);
 }
 
 /// The swept and cranked wings (which did not converge before the general method) and the

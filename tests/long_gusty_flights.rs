@@ -136,7 +136,7 @@ fn montecarlo_runs_are_the_replays_of_their_seeds_whatever_the_first_horizon() {
 
 /// The optimizer's problem on the long glide's design file, one objective.
 fn assess(objective: glidersim::tools::Objective) -> glidersim::tools::Assessment {
-    use glidersim::tools::{GliderProblem, OptimizeOptions};
+    use glidersim::tools::{GliderProblem, Grid, OptimizeOptions};
     let d =
         glidersim::design::load_design(&common::repo().join("tests/data/long-glide-design.json"))
             .unwrap();
@@ -148,7 +148,7 @@ fn assess(objective: glidersim::tools::Objective) -> glidersim::tools::Assessmen
         },
     )
     .unwrap();
-    let a = p.assess_design(&d, p.options.elements);
+    let a = p.assess_design(&d, Grid::Search);
     assert_eq!(a.violation, 0.0, "{:?} {:?}", a.error, a.constraints);
     a
 }

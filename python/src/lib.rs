@@ -1195,7 +1195,8 @@ fn glider_from_json(py: Python<'_>, doc: &Value, label: &str) -> PyResult<Py<Gli
 /// Args:
 ///     design: a design-file Glider, or a path or dict of a design file.
 ///     elements: lifting-line elements per semispan of the main wing and the fin (a
-///         horizontal tail gets half), default 40.
+///         horizontal tail gets half; a swept main-wing section at least enough that none
+///         is wider than 0.2 of its chord), default 40.
 ///     steps: place and trim the surfaces by the handout's design steps A4-A13 first.
 ///     target_margin: static margin target of step A8, default 0.20.
 ///     target_cn_beta: Cn_beta target of step A9 [1/rad], default 0.10.
@@ -1280,8 +1281,8 @@ fn design(
 ///     spiral_doubling: shortest spiral doubling time allowed [s], default 10.
 ///     cn_beta_min: smallest Cn_beta allowed [1/rad], default 0.
 ///     allow_divergent: allow divergent short period, phugoid, Dutch roll or roll modes.
-///     elements: lifting-line elements per semispan during the search, default 40 (the
-///         grid `design` derives with, which the result uses).
+///     elements: lifting-line elements per semispan during the search, by the span rule
+///         alone, default 40 (the result is re-derived on `design`'s grid).
 ///     time_limit: wall-time budget [s]: the search stops there and returns its best design
 ///         so far (``stopped_early`` is "time_limit"); default None.
 ///     robust_constraints: require the static-margin floor, cn_beta_min and spiral_doubling

@@ -34,7 +34,9 @@
 //! `u_j = normalize(u_a - (u_a.T) T)`.
 
 use super::geometry::{Side, Surface};
-use super::lifting_line::{LiftingLineError, LiftingLineOptions, SectionModel};
+use super::lifting_line::{
+    LiftingLineError, LiftingLineOptions, SectionModel, DEFAULT_SWEPT_ELEMENT_WIDTH,
+};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -135,14 +137,30 @@ fn section_directions(surface: &Surface) -> Result<Vec<V3>, LiftingLineError> {
     Ok(dirs)
 }
 
+/// Sweep below which a section counts as unswept for [`section_counts`]' floor [rad].
+const UNSWEPT: f64 = 1e-6;
+/// Most elements a half of the main wing gets from [`section_counts`]' swept floor at the
+/// default width, `SWEPT_HALF_BUDGET * 0.2 / w` at width `w` (the floors' increments over the
+/// span rule are scaled down to fit; a span-rule count above it stays): a bound on the work
+/// of any planform.
+pub const SWEPT_HALF_BUDGET: usize = 450;
+
 /// Elements per section: `N` for a lone section, else `max(2, ceil(N / 2), round(N L_k / L))`
 /// (a short outer panel resolves its break and tip like a long one: with counts by span share
 /// alone the shipped optimum's 0.3-semispan outer panel kept CS_Lpbar and CD_L2 0.7% from
 /// their converged values at 40 per semispan).
-pub(crate) fn section_counts(surface: &Surface, n: usize) -> Vec<usize> {
+///
+/// On the main wing a swept section gets at least `ceil(pi L_k / (2 w c_k))` elements (`w` =
+/// `swept_width`, `c_k` its mean chord; 0 for none), so that its widest cosine-spaced element,
+/// about `pi L_k / (2 n_k)`, is at most `w` mean chords: on a swept section the joint segments
+/// (a fraction of the chord long) turn each leg by the sweep angle, and the answer converges
+/// only once the elements are narrower than a few joint lengths (README, grid convergence:
+/// the shipped optimum's CL_qbar moved 17% from 40 to 320 with 35 inner elements 1.3 chords
+/// wide). A half has at most [`SWEPT_HALF_BUDGET`] `0.2 / w` elements by the floors.
+pub(crate) fn section_counts(surface: &Surface, n: usize, swept_width: f64) -> Vec<usize> {
     let total: f64 = surface.sections.iter().map(|s| s.span).sum();
     let single = surface.sections.len() == 1;
-    surface
+    let base: Vec<usize> = surface
         .sections
         .iter()
         .map(|s| {
@@ -153,6 +171,35 @@ pub(crate) fn section_counts(surface: &Surface, n: usize) -> Vec<usize> {
                 k.max(n.div_ceil(2)).max(2)
             }
         })
+        .collect();
+    if !(surface.is_main && swept_width > 0.0) {
+        return base;
+    }
+    let budget = (SWEPT_HALF_BUDGET as f64 * DEFAULT_SWEPT_ELEMENT_WIDTH / swept_width)
+        .min(1e6)
+        .ceil() as usize;
+    let floored: Vec<usize> = surface
+        .sections
+        .iter()
+        .zip(&base)
+        .map(|(s, &b)| {
+            let chord = 0.5 * (s.root_chord + s.tip_chord);
+            if s.sweep.abs() < UNSWEPT || chord.is_nan() || chord <= 0.0 {
+                return b;
+            }
+            let floor = (PI * s.span / (2.0 * swept_width * chord)).ceil();
+            b.max(floor.min(budget as f64) as usize)
+        })
+        .collect();
+    let (sum_base, sum_floored) = (base.iter().sum::<usize>(), floored.iter().sum::<usize>());
+    let budget = sum_base.max(budget);
+    if sum_floored <= budget {
+        return floored;
+    }
+    let (extra, room) = (sum_floored - sum_base, budget - sum_base);
+    base.iter()
+        .zip(&floored)
+        .map(|(&b, &f)| b + (f - b) * room / extra)
         .collect()
 }
 
@@ -181,7 +228,7 @@ pub(crate) fn discretize_surface(
     out: &mut Vec<ElementGeometry>,
 ) -> Result<(), LiftingLineError> {
     let dirs = section_directions(surface)?;
-    let counts = section_counts(surface, n);
+    let counts = section_counts(surface, n, options.swept_element_width);
     let two_sided = surface.side == Side::Both;
     let start = out.len();
     let mut root = V3::from(surface.root_quarter_chord);

@@ -173,6 +173,10 @@ pub struct LiftingLineOptions {
     /// Blending distance of the effective lifting line (MachUpX `blending_distance`, 1.0;
     /// 0 disables the blending).
     pub blending_distance: f64,
+    /// Widest element of a swept section of the main wing, in mean chords of the section (its
+    /// count is raised to fit; see `section_counts` in `discretize`; default 0.2, 0 keeps the
+    /// span rule alone, as the optimizer's search does).
+    pub swept_element_width: f64,
     /// Cross-surface vortex core radius as a fraction of the shedding surface's mean chord
     /// (`delta = core_fraction * S_half / span_half`), Scully kernel `1/(h^2 + delta^2)`, on
     /// the filaments of one surface seen from another surface's control points only. Default
@@ -207,6 +211,12 @@ pub struct LiftingLineOptions {
 /// nine geometries).
 pub const DEFAULT_ELEMENTS: usize = 40;
 
+/// Default [`LiftingLineOptions::swept_element_width`]: the widest element of a swept main-wing
+/// section 0.2 of its mean chord (README, grid convergence: the shipped optimum's 10.8 ft inner
+/// panel of 0.37 ft chord then gets 229 elements, and every term is within 0.5% of twice the
+/// resolution).
+pub const DEFAULT_SWEPT_ELEMENT_WIDTH: f64 = 0.2;
+
 /// Default [`LiftingLineOptions::tail_share`]: a horizontal tail's terms at half the count
 /// moved no term by more than the grid study's tolerance (README, grid convergence).
 pub const DEFAULT_TAIL_SHARE: f64 = 0.5;
@@ -231,9 +241,13 @@ impl LiftingLineOptions {
 
     /// Elements of surface `index` in all (both halves, every section).
     pub fn surface_element_total(&self, index: usize, surface: &Surface) -> usize {
-        let per_half: usize = section_counts(surface, self.semispan_elements(index, surface))
-            .iter()
-            .sum();
+        let per_half: usize = section_counts(
+            surface,
+            self.semispan_elements(index, surface),
+            self.swept_element_width,
+        )
+        .iter()
+        .sum();
         if surface.side == Side::Both {
             2 * per_half
         } else {
@@ -253,6 +267,7 @@ impl Default for LiftingLineOptions {
             section_model: SectionModel::Swept,
             joint_length: 0.15,
             blending_distance: 1.0,
+            swept_element_width: DEFAULT_SWEPT_ELEMENT_WIDTH,
             core_fraction: 0.05,
             near_wake_spread: true,
             mirror_symmetry: true,
@@ -997,10 +1012,12 @@ impl LiftingLine {
         let nonneg = |x: f64| x >= 0.0 && x.is_finite();
         if !(nonneg(options.core_fraction)
             && nonneg(options.joint_length)
-            && nonneg(options.blending_distance))
+            && nonneg(options.blending_distance)
+            && nonneg(options.swept_element_width))
         {
             return Err(LiftingLineError::Input(
-                "core_fraction, joint_length and blending_distance must be >= 0".into(),
+                "core_fraction, joint_length, blending_distance and swept_element_width must be >= 0"
+                    .into(),
             ));
         }
         if !(options.tail_share > 0.0 && options.tail_share <= 1.0) {
@@ -2222,6 +2239,31 @@ mod tests {
                 .collect(),
             is_main: name == "wing",
         }
+    }
+
+    /// The swept floor of `section_counts`: on a swept main-wing section no element is wider
+    /// than `swept_element_width` mean chords (6 ft at 0.45 ft: 105 elements instead of 40, the
+    /// widest 0.0898 ft against 0.09 allowed), an unswept section keeps the span rule, a tail
+    /// gets no floor, and a planform that would need more is held to the budget (a 600 ft
+    /// panel: 450 a half, not 10,472).
+    #[test]
+    fn swept_sections_are_resolved_to_their_chord() {
+        let widest = |s: &Surface| -> (usize, f64) {
+            let ll = LiftingLine::new(std::slice::from_ref(s), LiftingLineOptions::default())
+                .unwrap();
+            let right: Vec<&ElementGeometry> = ll.geometry.iter().filter(|g| !g.left).collect();
+            (right.len(), right.iter().map(|g| g.length).fold(0.0, f64::max))
+        };
+        let swept = surface("wing", Side::Both, [0.0; 3], &[(6.0, 0.3, 0.0)]);
+        let (n, w) = widest(&swept);
+        assert_eq!(n, 105);
+        assert!(w <= 0.2 * 0.45 && w > 0.19 * 0.45, "{w}");
+        let unswept = surface("wing", Side::Both, [0.0; 3], &[(6.0, 0.0, 0.0)]);
+        assert_eq!(widest(&unswept).0, DEFAULT_ELEMENTS);
+        let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(6.0, 0.3, 0.0)]);
+        assert_eq!(widest(&tail).0, DEFAULT_ELEMENTS / 2);
+        let hostile = surface("wing", Side::Both, [0.0; 3], &[(600.0, 0.3, 0.0)]);
+        assert_eq!(widest(&hostile).0, super::super::discretize::SWEPT_HALF_BUDGET);
     }
 
     /// A two-section wing with sweep and dihedral changing at the break.

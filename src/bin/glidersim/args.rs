@@ -283,7 +283,8 @@ pub enum Command {
         #[arg(short = 'o', long)]
         output: Option<PathBuf>,
         /// Lifting-line elements per semispan of the main wing and the fin (a horizontal tail
-        /// gets half; a short section of a multi-section surface at least half).
+        /// gets half; a short section of a multi-section surface at least half; a swept
+        /// section of the main wing at least enough that none is wider than 0.2 of its chord).
         #[arg(long, default_value_t = DesignRequest::default().elements)]
         elements: usize,
         /// Print JSON (the report, with the course JSON inside).
@@ -546,8 +547,8 @@ pub struct OptimizeArgs {
     /// per candidate that meets them).
     #[arg(long)]
     pub robust_constraints: bool,
-    /// Lifting-line elements per semispan during the search (the default is `design`'s grid,
-    /// which the result uses).
+    /// Lifting-line elements per semispan during the search, by the span rule alone (the
+    /// result is re-derived on `design`'s grid, which also resolves swept sections).
     #[arg(long, default_value_t = OptimizeOptions::default().elements)]
     pub elements: usize,
     /// Wall-time budget [s]: the search stops there and reports the best design so far

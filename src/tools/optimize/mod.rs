@@ -343,6 +343,19 @@ impl Default for OptimizeOptions {
     }
 }
 
+/// Which lifting-line grid an assessment uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Grid {
+    /// The search's: [`OptimizeOptions::elements`] per semispan by the span rule alone (no
+    /// floor for swept sections: a candidate costs what a 40-element derivation costs, and the
+    /// flown range of the search's optima moves by 0.03-0.5% to the final grid; README).
+    Search,
+    /// The written optimum's: [`OptimizeOptions::final_elements`] and the default grid of
+    /// `design` (swept main-wing sections resolved to 0.2 chord).
+    Final,
+}
+
 /// Where a candidate ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -525,14 +538,8 @@ impl GliderProblem {
         // would build one at the count being checked).
         let (shape, _) =
             problem.unbalanced(&problem.bounds().iter().map(|b| b.0).collect::<Vec<_>>());
-        for n in [problem.options.elements, problem.options.final_elements] {
-            crate::design::check_elements(
-                &shape.surfaces,
-                &LiftingLineOptions {
-                    elements_per_semispan: n,
-                    ..Default::default()
-                },
-            )?;
+        for grid in [Grid::Search, Grid::Final] {
+            crate::design::check_elements(&shape.surfaces, &problem.grid(grid))?;
         }
         Ok(problem)
     }
@@ -628,11 +635,30 @@ impl GliderProblem {
         (d, x[26])
     }
 
-    fn search_grid(&self) -> LiftingLineOptions {
-        LiftingLineOptions {
-            elements_per_semispan: self.options.elements,
-            ..Default::default()
+    /// The lifting-line options of `grid`.
+    pub fn grid(&self, grid: Grid) -> LiftingLineOptions {
+        match grid {
+            Grid::Search => LiftingLineOptions {
+                elements_per_semispan: self.options.elements,
+                swept_element_width: 0.0,
+                ..Default::default()
+            },
+            Grid::Final => LiftingLineOptions {
+                elements_per_semispan: self.options.final_elements,
+                ..Default::default()
+            },
         }
+    }
+
+    fn search_grid(&self) -> LiftingLineOptions {
+        self.grid(Grid::Search)
+    }
+
+    /// [`Self::design`] with the washer placed for its static margin on `grid` (the written
+    /// optimum: on the final grid, so that `design` reads the margin it was balanced to).
+    pub fn design_on(&self, x: &[f64], grid: Grid) -> Design {
+        let (d, share) = self.unbalanced(x);
+        balance_for_margin(&d, self.margin_of_share(share), &self.grid(grid)).unwrap_or(d)
     }
 
     /// The static margin of a share of [floor, ceiling].
@@ -922,12 +948,12 @@ impl GliderProblem {
 
     /// Rules, derivatives, stability and the objective of a design with `elements` per
     /// semispan.
-    pub fn assess_design(&self, d: &Design, elements: usize) -> Assessment {
-        self.assess(d, elements, None)
+    pub fn assess_design(&self, d: &Design, grid: Grid) -> Assessment {
+        self.assess(d, grid, None)
     }
 
     /// [`Self::assess_design`], with the derivation given when it was made already.
-    fn assess(&self, d: &Design, elements: usize, derived: Option<DesignReport>) -> Assessment {
+    fn assess(&self, d: &Design, grid: Grid, derived: Option<DesignReport>) -> Assessment {
         let mut a = Assessment {
             stage: Stage::Rules,
             objective: f64::NAN,
@@ -953,10 +979,7 @@ impl GliderProblem {
             return a;
         }
         a.stage = Stage::Derivatives;
-        let options = LiftingLineOptions {
-            elements_per_semispan: elements,
-            ..Default::default()
-        };
+        let options = self.grid(grid);
         let glider = match derived {
             Some(r) => Ok(r),
             None => derive_with(d, options.clone()),
@@ -1135,7 +1158,6 @@ impl Problem for GliderProblem {
         // Balanced and derived on one lifting line, once the rules pass (they do not depend
         // on where the washer sits in the tube): a design that breaks one costs no solve.
         let (d, share) = self.unbalanced(x);
-        let elements = self.options.elements;
         let rules_pass = mass_properties(&d)
             .map(|m| check_rules(&d, &m).iter().all(|r| r.passed))
             .unwrap_or(false);
@@ -1143,8 +1165,8 @@ impl Problem for GliderProblem {
             .then(|| derive_balanced(&d, self.margin_of_share(share), &self.search_grid()).ok())
             .flatten();
         let a = match derived {
-            Some((d, report)) => self.assess(&d, elements, Some(report)),
-            None => self.assess_design(&d, elements),
+            Some((d, report)) => self.assess(&d, Grid::Search, Some(report)),
+            None => self.assess_design(&d, Grid::Search),
         };
         self.tally(&a);
         Scored {
@@ -1297,8 +1319,8 @@ fn modes_of(g: &Glider) -> Vec<ModeSummary> {
 /// Assess a design for the report at the full element count: the search's objective, and
 /// the range at the best energy below the cliff with the default integrator.
 pub fn evaluate_for_report(problem: &GliderProblem, d: &Design) -> Evaluated {
-    let search = problem.assess_design(d, problem.options.elements);
-    let full = problem.assess_design(d, problem.options.final_elements);
+    let search = problem.assess_design(d, Grid::Search);
+    let full = problem.assess_design(d, Grid::Final);
     let best_energy = full
         .glider
         .as_ref()
@@ -1525,11 +1547,11 @@ pub fn optimize(
             *e = result.best.detail.energy_ft_lbf;
         }
     }
-    let mut design = problem.design(&best_x);
+    let mut design = problem.design_on(&best_x, Grid::Final);
     // The written energy, at the final element count and the default integrator: the
     // variable's energy if it still flies there without stalling, else (and always for the
     // Backoff objective) the energy search's.
-    let full = problem.assess_design(&design, options.final_elements);
+    let full = problem.assess_design(&design, Grid::Final);
     if let Some(g) = &full.glider {
         let flies = |e: f64| {
             competition_flight(g, e, &FlightOptions::default())
@@ -1550,13 +1572,7 @@ pub fn optimize(
                     .map(|c| c.energy_ft_lbf);
         }
     }
-    let report = derive_with(
-        &design,
-        LiftingLineOptions {
-            elements_per_semispan: options.final_elements,
-            ..Default::default()
-        },
-    )?;
+    let report = derive_with(&design, problem.grid(Grid::Final))?;
     let optimum = evaluate_for_report(&problem, &design);
     let baseline = evaluate_for_report(&problem, template);
     let variables = problem.variables();

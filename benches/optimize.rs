@@ -9,7 +9,7 @@ use std::path::Path;
 use glidersim::design::{derive_with, load_design, LiftingLineOptions};
 use glidersim::sim::{competition_flight, FlightOptions, Method};
 use glidersim::tools::{
-    differential_evolution, energy_search, optimize, DeOptions, GliderProblem, Objective,
+    differential_evolution, energy_search, optimize, DeOptions, GliderProblem, Grid, Objective,
     OptimizeOptions, Problem,
 };
 
@@ -152,32 +152,15 @@ fn best_known_range() -> f64 {
 fn derivatives_search_grid(b: divan::Bencher) {
     let (p, _) = problem(Objective::Range);
     let d = p.design(&p.encode(&p.template).unwrap());
-    b.bench(|| {
-        derive_with(
-            &d,
-            LiftingLineOptions {
-                elements_per_semispan: p.options.elements,
-                ..Default::default()
-            },
-        )
-        .unwrap()
-        .derivatives
-        .cl0
-    });
+    let grid = p.grid(Grid::Search);
+    b.bench(|| derive_with(&d, grid.clone()).unwrap().derivatives.cl0);
 }
 
 /// The course JSON of the template candidate at the search's grid.
 fn search_course_json() -> String {
     let (p, _) = problem(Objective::Range);
     let d = p.design(&p.encode(&p.template).unwrap());
-    let r = derive_with(
-        &d,
-        LiftingLineOptions {
-            elements_per_semispan: p.options.elements,
-            ..Default::default()
-        },
-    )
-    .unwrap();
+    let r = derive_with(&d, p.grid(Grid::Search)).unwrap();
     r.course.to_json_text()
 }
 

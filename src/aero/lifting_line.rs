@@ -2249,10 +2249,13 @@ mod tests {
     #[test]
     fn swept_sections_are_resolved_to_their_chord() {
         let widest = |s: &Surface| -> (usize, f64) {
-            let ll = LiftingLine::new(std::slice::from_ref(s), LiftingLineOptions::default())
-                .unwrap();
+            let ll =
+                LiftingLine::new(std::slice::from_ref(s), LiftingLineOptions::default()).unwrap();
             let right: Vec<&ElementGeometry> = ll.geometry.iter().filter(|g| !g.left).collect();
-            (right.len(), right.iter().map(|g| g.length).fold(0.0, f64::max))
+            (
+                right.len(),
+                right.iter().map(|g| g.length).fold(0.0, f64::max),
+            )
         };
         let swept = surface("wing", Side::Both, [0.0; 3], &[(6.0, 0.3, 0.0)]);
         let (n, w) = widest(&swept);
@@ -2263,7 +2266,10 @@ mod tests {
         let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(6.0, 0.3, 0.0)]);
         assert_eq!(widest(&tail).0, DEFAULT_ELEMENTS / 2);
         let hostile = surface("wing", Side::Both, [0.0; 3], &[(600.0, 0.3, 0.0)]);
-        assert_eq!(widest(&hostile).0, super::super::discretize::SWEPT_HALF_BUDGET);
+        assert_eq!(
+            widest(&hostile).0,
+            super::super::discretize::SWEPT_HALF_BUDGET
+        );
     }
 
     /// A two-section wing with sweep and dihedral changing at the break.

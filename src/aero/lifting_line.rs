@@ -213,8 +213,8 @@ pub const DEFAULT_ELEMENTS: usize = 40;
 
 /// Default [`LiftingLineOptions::swept_element_width`]: the widest element of a swept main-wing
 /// section 0.2 of its mean chord (README, grid convergence: the shipped optimum's 10.8 ft inner
-/// panel of 0.37 ft chord then gets 229 elements, and every term is within 0.5% of twice the
-/// resolution).
+/// panel of 0.37 ft chord then gets 229 elements, and every term is within 0.08% of 8 times
+/// the resolution).
 pub const DEFAULT_SWEPT_ELEMENT_WIDTH: f64 = 0.2;
 
 /// Default [`LiftingLineOptions::tail_share`]: a horizontal tail's terms at half the count

@@ -349,7 +349,8 @@ impl Default for OptimizeOptions {
 pub enum Grid {
     /// The search's: [`OptimizeOptions::elements`] per semispan by the span rule alone (no
     /// floor for swept sections: a candidate costs what a 40-element derivation costs, and the
-    /// flown range of the search's optima moves by 0.03-0.5% to the final grid; README).
+    /// best range of the shipped optimum and of the best known design moves by +0.17% and
+    /// -0.77% to the final grid; README).
     Search,
     /// The written optimum's: [`OptimizeOptions::final_elements`] and the default grid of
     /// `design` (swept main-wing sections resolved to 0.2 chord).
@@ -946,8 +947,7 @@ impl GliderProblem {
         ])
     }
 
-    /// Rules, derivatives, stability and the objective of a design with `elements` per
-    /// semispan.
+    /// Rules, derivatives, stability and the objective of a design on `grid`.
     pub fn assess_design(&self, d: &Design, grid: Grid) -> Assessment {
         self.assess(d, grid, None)
     }

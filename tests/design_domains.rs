@@ -308,6 +308,19 @@ fn element_counts_are_bounded_with_a_typed_error() {
     }
     let e = check_elements(&many, &opts(200)).unwrap_err();
     assert!(e.to_string().contains("1800 lifting-line elements"), "{e}");
+    // A high-aspect swept wing at 100 per semispan: the swept floor's share is named (its two
+    // panels 120 + 307 a half against 50 + 63 by the span rule: 628 of the 1,054, the tail's
+    // halves 50 each and the fin 100).
+    let swept = load_design(&common::repo().join("scenarios/best-known-design.json")).unwrap();
+    let e = check_elements(&swept.surfaces, &opts(100)).unwrap_err();
+    let text = e.to_string();
+    elements_error(e, "100");
+    assert!(
+        text.contains("1054 lifting-line elements")
+            && text.contains("628 of them from the main wing's swept sections"),
+        "{text}"
+    );
+    check_elements(&swept.surfaces, &opts(40)).unwrap();
     // The optimizer refuses them up front.
     for n in [0usize, 100_000] {
         for (elements, final_elements) in [(n, 20), (10, n)] {

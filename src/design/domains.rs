@@ -212,11 +212,31 @@ pub fn check_elements(surfaces: &[Surface], options: &LiftingLineOptions) -> Res
         total = total.saturating_add(options.surface_element_total(i, s));
     }
     if total > MAX_TOTAL_ELEMENTS {
+        // The swept floor's share, named so that a user knows lowering the count only lowers
+        // the rest.
+        let unfloored = LiftingLineOptions {
+            swept_element_width: 0.0,
+            ..options.clone()
+        };
+        let rest: usize = surfaces
+            .iter()
+            .enumerate()
+            .map(|(i, s)| unfloored.surface_element_total(i, s))
+            .fold(0, usize::saturating_add);
+        let floor = if total > rest {
+            format!(
+                ", {} of them from the main wing's swept sections (each element at most {} of their chord wide, whatever the count)",
+                total - rest,
+                options.swept_element_width
+            )
+        } else {
+            String::new()
+        };
         return Err(Error::out_of_range(
             Parameter::Elements,
             options.elements_per_semispan,
             format!(
-                "gives {total} lifting-line elements on {} surfaces; at most {MAX_TOTAL_ELEMENTS} in all (the solve is dense: time grows as the cube, memory as the square of the total)",
+                "gives {total} lifting-line elements on {} surfaces{floor}; at most {MAX_TOTAL_ELEMENTS} in all (the solve is dense: time grows as the cube, memory as the square of the total)",
                 surfaces.len()
             ),
         ));

@@ -22,7 +22,9 @@
 //! `near_wake_spread`) it changes by 0.30% at most. CD_L2qbar (-0.058 on the swept wing, whose
 //! tail sits in the wing's wake plane at the fit's middle angle) changed by 1.08% while the
 //! spread ended 2 node widths from the legs; with it reaching 5 widths (the near-wake module's
-//! doc, `aero::near_wake`) it changes by 0.16%.
+//! doc, `aero::near_wake`) it changed by 0.16%, and by 0.48% since the swept floor gives that
+//! wing 49 elements (the tail's count then matters: 0.64 / 0.48 / 0.10% at 18 / 20 / 22 tail
+//! elements, 0.19% from 26; README).
 
 mod common;
 

@@ -192,11 +192,11 @@ pub(crate) fn section_counts(surface: &Surface, n: usize, swept_width: f64) -> V
         })
         .collect();
     let (sum_base, sum_floored) = (base.iter().sum::<usize>(), floored.iter().sum::<usize>());
-    let budget = sum_base.max(budget);
-    if sum_floored <= budget {
+    let cap = sum_base.max(budget);
+    if sum_floored <= cap {
         return floored;
     }
-    let (extra, room) = (sum_floored - sum_base, budget - sum_base);
+    let (extra, room) = (sum_floored - sum_base, cap - sum_base);
     base.iter()
         .zip(&floored)
         .map(|(&b, &f)| b + (f - b) * room / extra)

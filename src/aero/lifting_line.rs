@@ -944,28 +944,20 @@ fn fan_places_excess(p: V3, f: &Fan, places: &[V3], u: V3, d2: f64) -> V3 {
         - leg_velocity(p - f.joint, u, d2)
 }
 
+/// The fan's two rules with their weights: its `SPREAD` places at `fine`, its Gauss pair at
+/// `1 - fine`; a rule of weight 0 is left out (not evaluated).
+fn fan_rules(f: &Fan, fine: f64) -> impl Iterator<Item = (&[V3], f64)> {
+    [(&f.places[..], fine), (&f.coarse[..], 1.0 - fine)]
+        .into_iter()
+        .filter(|&(_, t)| t > 0.0)
+}
+
 /// [`fan_places_excess`] of the fan as `w` weighs it between its fine and its coarse places
 /// (the spread share `w.spread` not applied).
 fn fan_excess(p: V3, f: &Fan, w: NearWeight, u: V3, d2: f64) -> V3 {
-    mix(w.fine, |fine| {
-        let places: &[V3] = if fine { &f.places } else { &f.coarse };
-        fan_places_excess(p, f, places, u, d2)
+    fan_rules(f, w.fine).fold(V3::zeros(), |v, (places, t)| {
+        v + fan_places_excess(p, f, places, u, d2) * t
     })
-}
-
-/// `t a + (1 - t) b` of `a = e(true)`, `b = e(false)`, evaluating only the side needed at
-/// `t` = 1 or 0.
-fn mix<T>(t: f64, e: impl Fn(bool) -> T) -> T
-where
-    T: std::ops::Mul<f64, Output = T> + std::ops::Add<Output = T>,
-{
-    if t >= 1.0 {
-        e(true)
-    } else if t <= 0.0 {
-        e(false)
-    } else {
-        e(true) * t + e(false) * (1.0 - t)
-    }
 }
 
 /// [`leg_velocity_derivative`] of the legs of [`fan_excess`].
@@ -988,15 +980,10 @@ fn fan_leg_excess_derivative(
         let d = leg_velocity_derivative(p - f.joint, u, d2, du);
         std::array::from_fn(|k| v[k] - d[k])
     };
-    let t = w.fine;
-    if t >= 1.0 {
-        of(&f.places)
-    } else if t <= 0.0 {
-        of(&f.coarse)
-    } else {
-        let (a, b) = (of(&f.places), of(&f.coarse));
-        std::array::from_fn(|k| a[k] * t + b[k] * (1.0 - t))
-    }
+    fan_rules(f, w.fine).fold([V3::zeros(); 3], |v, (places, t)| {
+        let d = of(places);
+        std::array::from_fn(|k| v[k] + d[k] * t)
+    })
 }
 
 impl LiftingLine {

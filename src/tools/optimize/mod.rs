@@ -599,10 +599,9 @@ impl GliderProblem {
         v
     }
 
-    /// The design of a point (clamped to the bounds).
+    /// The design of a point (clamped to the bounds), balanced on the search grid.
     pub fn design(&self, x: &[f64]) -> Design {
-        let (d, share) = self.unbalanced(x);
-        self.balanced(d, share)
+        self.design_on(x, Grid::Search)
     }
 
     /// The design of a point with its ballast mid-tube, and the static margin share it is to
@@ -655,8 +654,10 @@ impl GliderProblem {
         self.grid(Grid::Search)
     }
 
-    /// [`Self::design`] with the washer placed for its static margin on `grid` (the written
-    /// optimum: on the final grid, so that `design` reads the margin it was balanced to).
+    /// The design of a point with its washer slid along the tube to its static margin
+    /// ([`balance_for_margin`] on `grid`; unchanged where the lifting line fails, which the
+    /// assessment then reports). The written optimum is balanced on the final grid, so that
+    /// `design` reads the margin it was balanced to.
     pub fn design_on(&self, x: &[f64], grid: Grid) -> Design {
         let (d, share) = self.unbalanced(x);
         balance_for_margin(&d, self.margin_of_share(share), &self.grid(grid)).unwrap_or(d)
@@ -666,13 +667,6 @@ impl GliderProblem {
     fn margin_of_share(&self, share: f64) -> f64 {
         let st = &self.options.stability;
         st.static_margin_min + share * (st.static_margin_max - st.static_margin_min)
-    }
-
-    /// The design with its ballast slid along the tube to the static margin of `share`
-    /// ([`balance_for_margin`] at the search's grid; unchanged where the lifting line fails,
-    /// which the assessment then reports).
-    fn balanced(&self, d: Design, share: f64) -> Design {
-        balance_for_margin(&d, self.margin_of_share(share), &self.search_grid()).unwrap_or(d)
     }
 
     /// The design of a clamped point with the given wing semispan and root chord.

@@ -35,8 +35,8 @@ fn derivative_set_with(b: divan::Bencher, change: impl Fn(&mut LiftingLineOption
     b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
 }
 
-/// The same at other element counts per semispan of the wing and fin (the tail at half; 20
-/// and 80: 80 and 320 in all).
+/// The same at other element counts per semispan of the wing and fin (the tail at 0.65 of it;
+/// 20 and 80: 86 and 344 in all).
 #[divan::bench(args = [20, 80])]
 fn derivative_set_elements(b: divan::Bencher, n: usize) {
     derivative_set_with(b, |o| o.elements_per_semispan = n);

@@ -393,19 +393,23 @@ fn the_balanced_ballast_gives_its_static_margin_when_derived() {
 }
 
 /// Per-surface element counts equal to the default rule's (the wing and fin at the default,
-/// the tail at half) reproduce the default derivation exactly, the downwash-lag pair included:
+/// the tail at its share) reproduce the default derivation exactly, the downwash-lag pair included:
 /// the tail-alone solve behind it takes the tail's own override (it took the wing's, the
 /// override list's first entry, when the tail was solved alone).
 #[test]
 fn explicit_counts_equal_to_the_rule_give_the_default_derivation() {
-    use glidersim::aero::lifting_line::DEFAULT_ELEMENTS;
+    use glidersim::aero::lifting_line::{DEFAULT_ELEMENTS, DEFAULT_TAIL_SHARE};
     let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
     let default = glidersim::design::derive(&d).unwrap().derivatives;
     let n = DEFAULT_ELEMENTS;
     let explicit = glidersim::design::derive_with(
         &d,
         glidersim::design::LiftingLineOptions {
-            surface_elements: vec![Some(n), Some(n / 2), Some(n)],
+            surface_elements: vec![
+                Some(n),
+                Some((DEFAULT_TAIL_SHARE * n as f64).round() as usize),
+                Some(n),
+            ],
             ..Default::default()
         },
     )

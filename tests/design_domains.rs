@@ -291,15 +291,15 @@ fn element_counts_are_bounded_with_a_typed_error() {
         ..Default::default()
     };
     elements_error(check_elements(&d.surfaces, &o).unwrap_err(), "0");
-    // 200 per semispan on the baseline (wing halves and fin 200 each, the tail's halves 100)
-    // is 800 in all, and with every surface at 200 it is 1,000: allowed.
+    // 200 per semispan on the baseline (wing halves and fin 200 each, the tail's halves 130 at
+    // its share of 0.65) is 860 in all, and with every surface at 200 it is 1,000: allowed.
     check_elements(&d.surfaces, &opts(200)).unwrap();
     let every = LiftingLineOptions {
         surface_elements: vec![Some(200); 3],
         ..opts(200)
     };
     check_elements(&d.surfaces, &every).unwrap();
-    // Five more tails at 100 per half make 1,800: refused by the total.
+    // Five more tails at 130 per half make 2,160: refused by the total.
     let mut many = d.surfaces.clone();
     for k in 0..5 {
         let mut t = d.surfaces[1].clone();
@@ -307,16 +307,16 @@ fn element_counts_are_bounded_with_a_typed_error() {
         many.push(t);
     }
     let e = check_elements(&many, &opts(200)).unwrap_err();
-    assert!(e.to_string().contains("1800 lifting-line elements"), "{e}");
+    assert!(e.to_string().contains("2160 lifting-line elements"), "{e}");
     // A high-aspect swept wing at 100 per semispan: the swept floor's share is named (its two
-    // panels 120 + 307 a half against 50 + 63 by the span rule: 628 of the 1,054, the tail's
-    // halves 50 each and the fin 100).
+    // panels 120 + 307 a half against 50 + 63 by the span rule: 628 of the 1,084, the tail's
+    // halves 65 each and the fin 100).
     let swept = load_design(&common::repo().join("scenarios/best-known-design.json")).unwrap();
     let e = check_elements(&swept.surfaces, &opts(100)).unwrap_err();
     let text = e.to_string();
     elements_error(e, "100");
     assert!(
-        text.contains("1054 lifting-line elements")
+        text.contains("1084 lifting-line elements")
             && text.contains("628 of them from the main wing's swept sections"),
         "{text}"
     );

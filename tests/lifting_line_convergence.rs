@@ -184,6 +184,47 @@ fn all_geometries_are_grid_converged() {
     ]);
 }
 
+/// Nine variants of those geometries, made after the default grid and core were measured on
+/// the ten above, each moving one part into or near another surface's legs
+/// (`tests/data/grid-variants/`): the baseline's tail raised 0.05 ft; the flat wing with a tall
+/// fin with its fin 1.0 ft tall, 2.0 ft tall and swept 20 deg, its fin root 0.2 ft aft of the
+/// tail's quarter chord (over the tail's root legs just behind their joints), its tail raised
+/// 0.02 ft (into the wing's legs' core), its wing tapered to 0.6 and swept 10 deg; the swept
+/// wing swept 25 deg, its tail 0.3 ft further aft; the two-section swept wing's tail with 8 deg
+/// of dihedral. One term exceeds the 0.5%, and the test holds it to that: the flat wing's
+/// CS_Lpbar (0.0018, below the 0.002 floor) with its tail 0.02 ft above the wing's wake plane,
+/// 0.73% of the floor (1.5e-5), set by the wing's count (80 per semispan: 0.17%). At the
+/// previous default (Scully's core at 0.05 chord, the tail at half the count) the fin over the
+/// tail's legs was 1.34% and the tapered swept wing's CD_L2qbar 0.55% (README).
+#[test]
+fn variant_geometries_are_grid_converged() {
+    const KNOWN: [&str; 1] = ["flatfin-tail-near-plane CS_Lpbar"];
+    let dir = common::repo().join("tests/data/grid-variants");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter_map(|f| f.strip_suffix(".json").map(str::to_string))
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 9, "{names:?}");
+    let only = std::env::var("CASES").unwrap_or_default();
+    let mut failures: Vec<String> = Vec::new();
+    for name in names
+        .iter()
+        .filter(|n| only.is_empty() || only.split(',').any(|o| o == n.as_str()))
+    {
+        let d = load_design(&dir.join(format!("{name}.json"))).unwrap();
+        failures.extend(check_design(name, &d, 8));
+    }
+    let terms: Vec<&str> = failures
+        .iter()
+        .map(|f| f.split(':').next().unwrap())
+        .collect();
+    if only.is_empty() {
+        assert_eq!(terms, KNOWN, "{failures:?}");
+    }
+}
+
 /// `LiftingLine::solve_rate_pairs` (the loads along the solution's tangent in each rate, from
 /// the linearized residual and the analytic derivative of the leg kernel) against exact solves
 /// at each perturbed rate (a new matrix each), at three angles of attack: the central-difference

@@ -265,8 +265,9 @@ const DRAG_TERMS: [&str; 4] = ["CD0", "CD_L0", "CD_L", "CD_L2"];
 /// Agreement with MachUpX 2.7.2 at its finest grid (4 x 20 elements per semispan), on every
 /// term where MachUpX is grid-converged (its 2x -> 4x change below 0.5% of the value, floor as
 /// below): within 1% (absolute floor 0.002; 1e-4 for the polar terms), trim alpha within
-/// 0.05 deg. glidersim runs at its default grid and model (the 0.05-chord core between surfaces
-/// included: its effect where MachUpX converges is below 0.3%). Prints the README table.
+/// 0.05 deg. glidersim runs at its default grid and model (the 0.08-chord core between surfaces
+/// included: on the diagnostic, where MachUpX converges to four digits, every term is within
+/// 0.32% of it). Prints the README table.
 #[test]
 fn agrees_with_machupx() {
     let mut compared = 0;

@@ -19,8 +19,8 @@
 //!   quarter-chord line, the in-plane velocity `V_p = V - (V.s) s` in the section lift, and the
 //!   thin-airfoil sweep correction of the zero-lift angle, `CL = CL_alpha (alpha - alpha_L0 /
 //!   cos Lambda)`.
-//! - The exact Biot-Savart kernel within a surface; between surfaces a Scully core of 0.05 mean
-//!   chord of the shedding surface (see [`LiftingLineOptions::core_fraction`]).
+//! - The exact Biot-Savart kernel within a surface; between surfaces Vatistas' core of order 2
+//!   and 0.08 mean chord of the shedding surface (see [`LiftingLineOptions::core_fraction`]).
 //! - The near wake between surfaces ([`super::near_wake`]): a control point within about one
 //!   element of another surface's trailing legs sees each node's leg spread into a sheet of 8
 //!   sub-legs between the control points either side of it (a tail in the wing's wake plane
@@ -155,7 +155,7 @@ pub struct LiftingLineOptions {
     /// README's grid-convergence table for the default).
     pub elements_per_semispan: usize,
     /// Share of `elements_per_semispan` per half of a two-sided surface other than the main
-    /// wing (a horizontal tail): rounded, at least 2. Default 0.5.
+    /// wing (a horizontal tail): rounded, at least 2. Default [`DEFAULT_TAIL_SHARE`].
     pub tail_share: f64,
     /// Per-surface override of the count of [`LiftingLineOptions::semispan_elements`], indexed
     /// like the surface slice (missing or `None` entries use the rule).
@@ -178,13 +178,10 @@ pub struct LiftingLineOptions {
     /// span rule alone, as the optimizer's search does).
     pub swept_element_width: f64,
     /// Cross-surface vortex core radius as a fraction of the shedding surface's mean chord
-    /// (`delta = core_fraction * S_half / span_half`), Scully kernel `1/(h^2 + delta^2)`, on
-    /// the filaments of one surface seen from another surface's control points only. Default
-    /// 0.05: where a control point sits in another surface's trailing legs (a fin root in the
-    /// symmetry plane, which the tail's and the wing's root legs cross in sideslip) the exact
-    /// kernel makes the lateral terms jump with the grid (3-5%); 0.05 chord makes them converge
-    /// and moves no term of the diagnostic with the tail out of the wake plane by more than
-    /// 0.3% (README, "Lifting line: modelling choices").
+    /// (`delta = core_fraction * S_half / span_half`), Vatistas' kernel of order 2,
+    /// `1/sqrt(h^4 + delta^4)` for the exact `1/h^2` (see [`core_denominator`]), on the
+    /// filaments of one surface seen from another surface's control points only. Default
+    /// [`DEFAULT_CORE_FRACTION`].
     pub core_fraction: f64,
     /// Whether another surface's control points within a few element widths of a surface's
     /// trailing legs see them spread into a sheet ([`super::near_wake`]; default true). False
@@ -217,9 +214,19 @@ pub const DEFAULT_ELEMENTS: usize = 40;
 /// the resolution).
 pub const DEFAULT_SWEPT_ELEMENT_WIDTH: f64 = 0.2;
 
-/// Default [`LiftingLineOptions::tail_share`]: a horizontal tail's terms at half the count
-/// moved no term by more than the grid study's tolerance (README, grid convergence).
-pub const DEFAULT_TAIL_SHARE: f64 = 0.5;
+/// Default [`LiftingLineOptions::tail_share`]: a horizontal tail at 0.65 of the count (26 of
+/// 40 a half) keeps every term within the grid study's tolerance; at 0.5 a tail in a swept
+/// wing's wake plane left CD_L2qbar at 0.5% (README, grid convergence).
+pub const DEFAULT_TAIL_SHARE: f64 = 0.65;
+
+/// Default [`LiftingLineOptions::core_fraction`]. Where a control point sits in another
+/// surface's trailing legs (a fin root in the tail's and the wing's root legs, which cross it
+/// in sideslip) the exact kernel makes the lateral terms jump with the grid (3-5%); a core
+/// makes them converge. Vatistas' kernel of order 2 at 0.08 chord does that and, unlike
+/// Scully's `1/(h^2 + delta^2)` (off the exact kernel by `(delta/h)^2` far from the leg, where
+/// Vatistas' is off by `(delta/h)^4 / 2`), moves no term of the diagnostic with the tail out of
+/// the wake plane by more than 0.3% from MachUpX (README, "The lifting line").
+pub const DEFAULT_CORE_FRACTION: f64 = 0.08;
 
 impl LiftingLineOptions {
     /// Elements per half of surface `index`: its `surface_elements` entry if set, else
@@ -268,7 +275,7 @@ impl Default for LiftingLineOptions {
             joint_length: 0.15,
             blending_distance: 1.0,
             swept_element_width: DEFAULT_SWEPT_ELEMENT_WIDTH,
-            core_fraction: 0.05,
+            core_fraction: DEFAULT_CORE_FRACTION,
             near_wake_spread: true,
             mirror_symmetry: true,
             airfoil_override: None,
@@ -556,10 +563,24 @@ fn solution_key(v_air: V3, omega: V3, ref_point: V3, ground: &Option<Ground>) ->
     key
 }
 
+/// The cored kernel's `h^2` [ft^2]: Vatistas' core of order 2, `K = sqrt(h^4 + delta^4)`
+/// (Vatistas, Kozel & Mih, "A simpler model for concentrated vortices", Exp. Fluids 11, 1991:
+/// swirl `h / (2 pi (h^4 + delta^4)^(1/2))` of a unit line vortex), `h^2` itself when
+/// `delta = 0`. Linear in h inside the core like Scully's `h^2 + delta^2`, but off the exact
+/// kernel by only `(delta/h)^4 / 2` outside it.
+#[inline]
+fn core_denominator(h2: f64, delta2: f64) -> f64 {
+    if delta2 == 0.0 {
+        h2
+    } else {
+        (h2 * h2 + delta2 * delta2).sqrt()
+    }
+}
+
 /// Semi-infinite vortex filament of unit strength starting at X, running along the unit vector
 /// `u` to infinity, induced velocity at P with `r = P - X` [1/ft]:
-/// `v = (u x r)(r + u.r) / (4 pi r (h^2 + delta^2))`, `h^2 = |u x r|^2`
-/// (exact Biot-Savart `(u x r)/(4 pi r (r - u.r))` when `delta = 0`).
+/// `v = (u x r)(r + u.r) / (4 pi r K)`, `h^2 = |u x r|^2`, `K = sqrt(h^4 + delta^4)`
+/// ([`core_denominator`]; exact Biot-Savart `(u x r)/(4 pi r (r - u.r))` when `delta = 0`).
 #[inline]
 fn leg_velocity(r: V3, u: V3, delta2: f64) -> V3 {
     let rn = r.norm();
@@ -575,12 +596,13 @@ fn leg_velocity(r: V3, u: V3, delta2: f64) -> V3 {
     let a = u.dot(&r);
     // r + a without cancellation when a < 0.
     let rpa = if a >= 0.0 { rn + a } else { h2 / (rn - a) };
-    c * (rpa / (4.0 * PI * rn * (h2 + delta2)))
+    c * (rpa / (4.0 * PI * rn * core_denominator(h2, delta2)))
 }
 
 /// Straight vortex segment of unit strength from A to B, induced velocity at P with
 /// `r1 = P - A`, `r2 = P - B` [1/ft]:
-/// `v = (r1 + r2)(r1 r2 - r1.r2)(r1 x r2) / (4 pi r1 r2 (|r1 x r2|^2 + delta^2 |B - A|^2))`,
+/// `v = (r1 + r2)(r1 r2 - r1.r2)(r1 x r2) / (4 pi r1 r2 |B - A|^2 K)`, `K` the cored `h^2`
+/// ([`core_denominator`]) of the distance `h = |r1 x r2| / |B - A|` from the segment's line,
 /// which is Phillips' `(r1 + r2)(r1 x r2)/(4 pi r1 r2 (r1 r2 + r1.r2))` when `delta = 0`.
 #[inline]
 fn segment_velocity(r1: V3, r2: V3, delta2: f64) -> V3 {
@@ -603,7 +625,13 @@ fn segment_velocity(r1: V3, r2: V3, delta2: f64) -> V3 {
         // the formula would be 0/0.
         return V3::zeros();
     }
-    c * ((n1 + n2) * pm / (4.0 * PI * p * (c2 + delta2 * l2)))
+    // |B - A|^2 K(h^2) with h^2 = c2 / l2, without the division.
+    let core = if delta2 == 0.0 {
+        c2
+    } else {
+        (c2 * c2 + (delta2 * l2) * (delta2 * l2)).sqrt()
+    };
+    c * ((n1 + n2) * pm / (4.0 * PI * p * core))
 }
 
 /// Checks a flight condition; returns the air velocity relative to the aircraft `v_air`, the
@@ -642,8 +670,9 @@ fn check_condition(c: &FlightCondition) -> Result<(V3, V3, V3), LiftingLineError
 }
 
 /// Derivative of [`leg_velocity`] along changes `du[k]` of the leg's direction `u`:
-/// `dv = (du x r) f + (u x r) (du.r / (4 pi r (h^2 + delta^2)) - f 2 (u x r).(du x r) / (h^2 +
-/// delta^2))`, `f = (r + u.r) / (4 pi r (h^2 + delta^2))` (zero where the kernel is).
+/// `dv = (du x r) f + (u x r) (du.r / (4 pi r K) - f 2 (u x r).(du x r) (dK/dh^2) / K)`,
+/// `f = (r + u.r) / (4 pi r K)`, `K` [`core_denominator`], `dK/dh^2 = h^2 / K` (1 when
+/// `delta = 0`; zero where the kernel is).
 #[inline]
 fn leg_velocity_derivative(r: V3, u: V3, delta2: f64, du: &[V3; 3]) -> [V3; 3] {
     let rn = r.norm();
@@ -657,9 +686,11 @@ fn leg_velocity_derivative(r: V3, u: V3, delta2: f64, du: &[V3; 3]) -> [V3; 3] {
     }
     let a = u.dot(&r);
     let rpa = if a >= 0.0 { rn + a } else { h2 / (rn - a) };
-    let den = 1.0 / (4.0 * PI * rn * (h2 + delta2));
+    let k = core_denominator(h2, delta2);
+    let den = 1.0 / (4.0 * PI * rn * k);
     let f = rpa * den;
-    let g = f / (h2 + delta2);
+    // f (dK/dh^2) / K: dK/dh^2 = h^2 / K, which is 1 at delta = 0 (K = h^2).
+    let g = f * h2 / (k * k);
     du.map(|d| {
         let dc = d.cross(&r);
         dc * f + c * (d.dot(&r) * den - 2.0 * g * c.dot(&dc))
@@ -2251,7 +2282,8 @@ mod tests {
         let unswept = surface("wing", Side::Both, [0.0; 3], &[(6.0, 0.0, 0.0)]);
         assert_eq!(widest(&unswept).0, DEFAULT_ELEMENTS);
         let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(6.0, 0.3, 0.0)]);
-        assert_eq!(widest(&tail).0, DEFAULT_ELEMENTS / 2);
+        let tail_count = (DEFAULT_TAIL_SHARE * DEFAULT_ELEMENTS as f64).round() as usize;
+        assert_eq!(widest(&tail).0, tail_count);
         let hostile = surface("wing", Side::Both, [0.0; 3], &[(600.0, 0.3, 0.0)]);
         assert_eq!(
             widest(&hostile).0,

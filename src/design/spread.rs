@@ -27,7 +27,7 @@ pub struct ModelChoice {
 ///   follow the sideslip on a flat surface),
 /// - leg direction without the rotation term (MachUpX `match_machup_pro`),
 /// - streamwise sections (no swept-section model),
-/// - a Scully core of 0.02 or 0.2 mean chord between surfaces (the default is 0.05).
+/// - a core of 0.03 or 0.3 mean chord between surfaces (the default is 0.08).
 pub fn model_choices(base: &LiftingLineOptions) -> Vec<ModelChoice> {
     let with = |f: &dyn Fn(&mut LiftingLineOptions)| {
         let mut o = base.clone();
@@ -52,12 +52,12 @@ pub fn model_choices(base: &LiftingLineOptions) -> Vec<ModelChoice> {
             options: with(&|o| o.section_model = SectionModel::Streamwise),
         },
         ModelChoice {
-            name: "core 0.02 chord between surfaces",
-            options: with(&|o| o.core_fraction = 0.02),
+            name: "core 0.03 chord between surfaces",
+            options: with(&|o| o.core_fraction = 0.03),
         },
         ModelChoice {
-            name: "core 0.2 chord between surfaces",
-            options: with(&|o| o.core_fraction = 0.2),
+            name: "core 0.3 chord between surfaces",
+            options: with(&|o| o.core_fraction = 0.3),
         },
     ]
 }

@@ -283,7 +283,7 @@ pub enum Command {
         #[arg(short = 'o', long)]
         output: Option<PathBuf>,
         /// Lifting-line elements per semispan of the main wing and the fin (a horizontal tail
-        /// gets half; a short section of a multi-section surface at least half; a swept
+        /// gets 0.65 of it; a short section of a multi-section surface at least half; a swept
         /// section of the main wing at least enough that none is wider than 0.2 of its chord).
         #[arg(long, default_value_t = DesignRequest::default().elements)]
         elements: usize,

@@ -546,10 +546,20 @@ pub fn optimize(r: &glidersim::tools::OptimizeReport) {
             e.static_margin,
             if e.feasible { "yes" } else { "no" }
         );
-        outln!(
-            "    objective ({} elements, rtol {:e}; a design without an energy flies at 20 ft-lbf) {:.3}",
-            o.elements, o.rtol, e.objective
-        );
+        if e.objective.is_nan() && e.search_violation > 0.0 {
+            outln!(
+                "    objective ({} elements, rtol {:e}): not flown there, a rule or constraint fails on that grid by {:.2e}{}",
+                o.elements,
+                o.rtol,
+                e.search_violation,
+                if e.feasible { " (it holds on design's grid, where the design is balanced)" } else { "" }
+            );
+        } else {
+            outln!(
+                "    objective ({} elements, rtol {:e}; a design without an energy flies at 20 ft-lbf) {:.3}",
+                o.elements, o.rtol, e.objective
+            );
+        }
         if let Some(b) = e.best_energy {
             outln!(
                 "    best energy below the cliff: {:.3} ft at {:.4} ft-lbf (cliff {:.4} ft-lbf, {} flights)",

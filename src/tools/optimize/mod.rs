@@ -1194,9 +1194,15 @@ impl Problem for GliderProblem {
 #[derive(Debug, Clone, Serialize)]
 pub struct Evaluated {
     pub name: String,
-    /// The optimizer's objective on this design (search elements).
+    /// The optimizer's objective on this design (search elements; NaN where a rule or
+    /// constraint fails on that grid, which `search_violation` then measures).
     pub objective: f64,
+    /// Every rule and constraint holds on `design`'s grid (the grid the written design is
+    /// balanced and derived on, and what `glidersim design` reports).
     pub feasible: bool,
+    /// The Deb violation of the same design on the search grid (0 where it is feasible there;
+    /// the written optimum's margin, balanced on `design`'s grid, can fall a hair short there).
+    pub search_violation: f64,
     pub rules: Vec<DesignRule>,
     pub constraints: Vec<ConstraintMargin>,
     /// Range at the best energy below the cliff (full elements, default integrator).
@@ -1335,7 +1341,8 @@ pub fn evaluate_for_report(problem: &GliderProblem, d: &Design) -> Evaluated {
         at_launch_energy,
         name: d.name.clone(),
         objective: search.objective,
-        feasible: search.violation == 0.0 && full.violation == 0.0,
+        feasible: full.violation == 0.0,
+        search_violation: search.violation,
         rules: full.rules.clone(),
         constraints: full.constraints.clone(),
         best_energy,

@@ -184,9 +184,9 @@ fn all_geometries_are_grid_converged() {
     ]);
 }
 
-/// Nine variants of those geometries, made after the default grid and core were measured on
-/// the ten above, each moving one part into or near another surface's legs
-/// (`tests/data/grid-variants/`): the baseline's tail raised 0.05 ft; the flat wing with a tall
+/// Nine variants of those geometries, each moving one part into or near another surface's legs
+/// (`tests/data/grid-variants/`; they took part in choosing the core and the tail's count, so
+/// they are a wider test set, not a held-out one): the baseline's tail raised 0.05 ft; the flat wing with a tall
 /// fin with its fin 1.0 ft tall, 2.0 ft tall and swept 20 deg, its fin root 0.2 ft aft of the
 /// tail's quarter chord (over the tail's root legs just behind their joints), its tail raised
 /// 0.02 ft (into the wing's legs' core), its wing tapered to 0.6 and swept 10 deg; the swept

@@ -224,8 +224,9 @@ pub const DEFAULT_TAIL_SHARE: f64 = 0.65;
 /// in sideslip) the exact kernel makes the lateral terms jump with the grid (3-5%); a core
 /// makes them converge. Vatistas' kernel of order 2 at 0.08 chord does that and, unlike
 /// Scully's `1/(h^2 + delta^2)` (off the exact kernel by `(delta/h)^2` far from the leg, where
-/// Vatistas' is off by `(delta/h)^4 / 2`), moves no term of the diagnostic with the tail out of
-/// the wake plane by more than 0.3% from MachUpX (README, "The lifting line").
+/// Vatistas' is off by `(delta/h)^4 / 2`), leaves every term of the diagnostic with the tail
+/// out of the wake plane within 0.32% of MachUpX (Scully's at 0.05: Cm0 0.54%; README, "The
+/// lifting line").
 pub const DEFAULT_CORE_FRACTION: f64 = 0.08;
 
 impl LiftingLineOptions {

@@ -1201,7 +1201,8 @@ pub struct Evaluated {
     /// balanced and derived on, and what `glidersim design` reports).
     pub feasible: bool,
     /// The Deb violation of the same design on the search grid (0 where it is feasible there;
-    /// the written optimum's margin, balanced on `design`'s grid, can fall a hair short there).
+    /// the written optimum is balanced on `design`'s grid, and the search grid can read its
+    /// margin lower: the shipped optimum 0.0479 there against 0.0500).
     pub search_violation: f64,
     pub rules: Vec<DesignRule>,
     pub constraints: Vec<ConstraintMargin>,

@@ -29,8 +29,8 @@
 mod common;
 
 use glidersim::aero::lifting_line::{
-    Coefficients, FlightCondition, LiftingLine, LiftingLineOptions, Reference, DEFAULT_ELEMENTS,
-    DEFAULT_SWEPT_ELEMENT_WIDTH,
+    Coefficients, CoreKernel, FlightCondition, LiftingLine, LiftingLineOptions, Reference,
+    DEFAULT_ELEMENTS, DEFAULT_SWEPT_ELEMENT_WIDTH,
 };
 use glidersim::design::machupx::design_airspeed;
 use glidersim::design::{
@@ -234,14 +234,21 @@ fn variant_geometries_are_grid_converged() {
 /// O(h^2) truncation (14 times smaller at a quarter step, 16 for pure h^2), so the tangent is
 /// the zero-step limit and a wrong term of the linearization (a dropped leg derivative, a
 /// freestream sign) is an O(1) error. Cases: the baseline, the two-section swept wing (tail in the wing's wake
-/// plane) and the shipped optimum.
+/// plane) and the shipped optimum, with Vatistas' core; the baseline with Scully's too (each
+/// kernel has its own `dK/dh^2`: Scully's kernel with Vatistas' `dK/dh^2` failed this at
+/// 9.7e-7).
 #[test]
 fn rate_pairs_match_exact_solves() {
     let coefficient = |k: &Coefficients, m: usize| k.as_array()[m];
     const STEP: f64 = 1e-4;
     const QUARTER: f64 = 0.25;
     let mut worst: f64 = 0.0;
-    for case in ["baseline", "two-section-swept", "optimized"] {
+    for (case, kernel) in [
+        ("baseline", CoreKernel::Vatistas),
+        ("two-section-swept", CoreKernel::Vatistas),
+        ("optimized", CoreKernel::Vatistas),
+        ("baseline", CoreKernel::Scully),
+    ] {
         let d = design(case);
         let mass = mass_properties(&d).unwrap();
         let reference = Reference::from_main_wing(&d.surfaces).unwrap();
@@ -252,7 +259,11 @@ fn rate_pairs_match_exact_solves() {
             STEP * 2.0 * v / reference.chord,
             STEP * 2.0 * v / reference.span,
         ];
-        let mut ll = LiftingLine::new(&d.surfaces, LiftingLineOptions::default()).unwrap();
+        let options = LiftingLineOptions {
+            core_kernel: kernel,
+            ..Default::default()
+        };
+        let mut ll = LiftingLine::new(&d.surfaces, options).unwrap();
         for alpha in [-5.0f64, 0.0, 5.0] {
             let cond = FlightCondition {
                 airspeed: v,

@@ -96,6 +96,21 @@ pub enum SectionModel {
     Streamwise,
 }
 
+/// Shape of the vortex core between surfaces ([`LiftingLineOptions::core_kernel`]): the
+/// kernel's `h^2` (distance from the filament's line squared) becomes `K(h^2)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CoreKernel {
+    /// Vatistas' core of order 2, `K = sqrt(h^4 + delta^4)` (Vatistas, Kozel & Mih, "A
+    /// simpler model for concentrated vortices", Exp. Fluids 11, 1991: swirl
+    /// `h / (2 pi sqrt(h^4 + delta^4))` of a unit line vortex): linear in h inside the core,
+    /// off the exact kernel by `(delta/h)^4 / 2` outside it.
+    #[default]
+    Vatistas,
+    /// Scully's core, `K = h^2 + delta^2`: linear inside the core, off the exact kernel by
+    /// `(delta/h)^2` outside it (the default before Vatistas', at 0.05 chord).
+    Scully,
+}
+
 /// Ground plane for the image system.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ground {
@@ -178,11 +193,13 @@ pub struct LiftingLineOptions {
     /// span rule alone, as the optimizer's search does).
     pub swept_element_width: f64,
     /// Cross-surface vortex core radius as a fraction of the shedding surface's mean chord
-    /// (`delta = core_fraction * S_half / span_half`), Vatistas' kernel of order 2,
-    /// `1/sqrt(h^4 + delta^4)` for the exact `1/h^2` (see [`core_denominator`]), on the
-    /// filaments of one surface seen from another surface's control points only. Default
+    /// (`delta = core_fraction * S_half / span_half`), on the filaments of one surface seen
+    /// from another surface's control points only, with the kernel `core_kernel`. Default
     /// [`DEFAULT_CORE_FRACTION`].
     pub core_fraction: f64,
+    /// Shape of that core (default Vatistas' of order 2, `1/sqrt(h^4 + delta^4)` for the exact
+    /// `1/h^2`).
+    pub core_kernel: CoreKernel,
     /// Whether another surface's control points within a few element widths of a surface's
     /// trailing legs see them spread into a sheet ([`super::near_wake`]; default true). False
     /// is the discrete legs of MachUpX.
@@ -277,6 +294,7 @@ impl Default for LiftingLineOptions {
             blending_distance: 1.0,
             swept_element_width: DEFAULT_SWEPT_ELEMENT_WIDTH,
             core_fraction: DEFAULT_CORE_FRACTION,
+            core_kernel: CoreKernel::Vatistas,
             near_wake_spread: true,
             mirror_symmetry: true,
             airfoil_override: None,
@@ -489,8 +507,8 @@ pub struct LiftingLine {
     eff_start: Vec<usize>,
     /// Position of element j in its surface's span order.
     own_pos: Vec<usize>,
-    /// Core radius squared per surface [ft^2].
-    core2: Vec<f64>,
+    /// The core of each surface's filaments seen from another surface.
+    cores: Vec<Core>,
     /// The near wake ([`super::near_wake`]): the fans of each element's two nodes, and per
     /// element j the control points of other surfaces that may see a fan of it, with which of
     /// its two fans they may see.
@@ -564,49 +582,91 @@ fn solution_key(v_air: V3, omega: V3, ref_point: V3, ground: &Option<Ground>) ->
     key
 }
 
-/// The cored kernel's `h^2` [ft^2]: Vatistas' core of order 2, `K = sqrt(h^4 + delta^4)`
-/// (Vatistas, Kozel & Mih, "A simpler model for concentrated vortices", Exp. Fluids 11, 1991:
-/// swirl `h / (2 pi (h^4 + delta^4)^(1/2))` of a unit line vortex), `h^2` itself when
-/// `delta = 0`. Linear in h inside the core like Scully's `h^2 + delta^2`, but off the exact
-/// kernel by only `(delta/h)^4 / 2` outside it.
-#[inline]
-fn core_denominator(h2: f64, delta2: f64) -> f64 {
-    if delta2 == 0.0 {
-        h2
-    } else {
-        (h2 * h2 + delta2 * delta2).sqrt()
+/// A filament's core as a control point sees it: radius squared `delta2` [ft^2] and shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Core {
+    delta2: f64,
+    kernel: CoreKernel,
+}
+
+impl Core {
+    /// No core: the exact kernel (within a surface).
+    const EXACT: Core = Core {
+        delta2: 0.0,
+        kernel: CoreKernel::Vatistas,
+    };
+
+    #[inline]
+    fn is_exact(self) -> bool {
+        self.delta2 == 0.0
+    }
+
+    /// The cored `h^2` [ft^2], `K(h^2)` ([`CoreKernel`]); `h^2` itself without a core.
+    #[inline]
+    fn denominator(self, h2: f64) -> f64 {
+        if self.is_exact() {
+            return h2;
+        }
+        match self.kernel {
+            CoreKernel::Vatistas => (h2 * h2 + self.delta2 * self.delta2).sqrt(),
+            CoreKernel::Scully => h2 + self.delta2,
+        }
+    }
+
+    /// `L^2 K(c2 / L^2)` [ft^4] for a segment of length squared `l2` and `c2 = |r1 x r2|^2`,
+    /// without the division.
+    #[inline]
+    fn segment_denominator(self, c2: f64, l2: f64) -> f64 {
+        if self.is_exact() {
+            return c2;
+        }
+        let d = self.delta2 * l2;
+        match self.kernel {
+            CoreKernel::Vatistas => (c2 * c2 + d * d).sqrt(),
+            CoreKernel::Scully => c2 + d,
+        }
+    }
+
+    /// `f (dK/dh^2) / K` at `h2`, given `k = K(h2)`: `f h^2 / K^2` for Vatistas' kernel and
+    /// the exact one (`K = h^2`), `f / K` for Scully's.
+    #[inline]
+    fn times_slope_over_denominator(self, f: f64, h2: f64, k: f64) -> f64 {
+        match self.kernel {
+            CoreKernel::Scully if !self.is_exact() => f / k,
+            _ => f * h2 / (k * k),
+        }
     }
 }
 
 /// Semi-infinite vortex filament of unit strength starting at X, running along the unit vector
 /// `u` to infinity, induced velocity at P with `r = P - X` [1/ft]:
-/// `v = (u x r)(r + u.r) / (4 pi r K)`, `h^2 = |u x r|^2`, `K = sqrt(h^4 + delta^4)`
-/// ([`core_denominator`]; exact Biot-Savart `(u x r)/(4 pi r (r - u.r))` when `delta = 0`).
+/// `v = (u x r)(r + u.r) / (4 pi r K)`, `h^2 = |u x r|^2`, `K` the cored `h^2`
+/// ([`Core::denominator`]; exact Biot-Savart `(u x r)/(4 pi r (r - u.r))` without a core).
 #[inline]
-fn leg_velocity(r: V3, u: V3, delta2: f64) -> V3 {
+fn leg_velocity(r: V3, u: V3, core: Core) -> V3 {
     let rn = r.norm();
     if rn < 1e-14 {
         return V3::zeros();
     }
     let c = u.cross(&r);
     let h2 = c.norm_squared();
-    if delta2 == 0.0 && h2 <= 1e-20 * rn * rn {
+    if core.is_exact() && h2 <= 1e-20 * rn * rn {
         // On the filament's line: zero upstream, principal value (zero) on it.
         return V3::zeros();
     }
     let a = u.dot(&r);
     // r + a without cancellation when a < 0.
     let rpa = if a >= 0.0 { rn + a } else { h2 / (rn - a) };
-    c * (rpa / (4.0 * PI * rn * core_denominator(h2, delta2)))
+    c * (rpa / (4.0 * PI * rn * core.denominator(h2)))
 }
 
 /// Straight vortex segment of unit strength from A to B, induced velocity at P with
 /// `r1 = P - A`, `r2 = P - B` [1/ft]:
 /// `v = (r1 + r2)(r1 r2 - r1.r2)(r1 x r2) / (4 pi r1 r2 |B - A|^2 K)`, `K` the cored `h^2`
-/// ([`core_denominator`]) of the distance `h = |r1 x r2| / |B - A|` from the segment's line,
-/// which is Phillips' `(r1 + r2)(r1 x r2)/(4 pi r1 r2 (r1 r2 + r1.r2))` when `delta = 0`.
+/// ([`Core::denominator`]) of the distance `h = |r1 x r2| / |B - A|` from the segment's line,
+/// which is Phillips' `(r1 + r2)(r1 x r2)/(4 pi r1 r2 (r1 r2 + r1.r2))` without a core.
 #[inline]
-fn segment_velocity(r1: V3, r2: V3, delta2: f64) -> V3 {
+fn segment_velocity(r1: V3, r2: V3, core: Core) -> V3 {
     let n1 = r1.norm();
     let n2 = r2.norm();
     if n1 < 1e-14 || n2 < 1e-14 {
@@ -615,7 +675,7 @@ fn segment_velocity(r1: V3, r2: V3, delta2: f64) -> V3 {
     let c = r1.cross(&r2);
     let c2 = c.norm_squared();
     let p = n1 * n2;
-    if delta2 == 0.0 && c2 <= 1e-20 * p * p {
+    if core.is_exact() && c2 <= 1e-20 * p * p {
         return V3::zeros();
     }
     let d = r1.dot(&r2);
@@ -626,13 +686,7 @@ fn segment_velocity(r1: V3, r2: V3, delta2: f64) -> V3 {
         // the formula would be 0/0.
         return V3::zeros();
     }
-    // |B - A|^2 K(h^2) with h^2 = c2 / l2, without the division.
-    let core = if delta2 == 0.0 {
-        c2
-    } else {
-        (c2 * c2 + (delta2 * l2) * (delta2 * l2)).sqrt()
-    };
-    c * ((n1 + n2) * pm / (4.0 * PI * p * core))
+    c * ((n1 + n2) * pm / (4.0 * PI * p * core.segment_denominator(c2, l2)))
 }
 
 /// Checks a flight condition; returns the air velocity relative to the aircraft `v_air`, the
@@ -672,26 +726,25 @@ fn check_condition(c: &FlightCondition) -> Result<(V3, V3, V3), LiftingLineError
 
 /// Derivative of [`leg_velocity`] along changes `du[k]` of the leg's direction `u`:
 /// `dv = (du x r) f + (u x r) (du.r / (4 pi r K) - f 2 (u x r).(du x r) (dK/dh^2) / K)`,
-/// `f = (r + u.r) / (4 pi r K)`, `K` [`core_denominator`], `dK/dh^2 = h^2 / K` (1 when
-/// `delta = 0`; zero where the kernel is).
+/// `f = (r + u.r) / (4 pi r K)`, `K` [`Core::denominator`], `f (dK/dh^2) / K`
+/// [`Core::times_slope_over_denominator`] (zero where the kernel is).
 #[inline]
-fn leg_velocity_derivative(r: V3, u: V3, delta2: f64, du: &[V3; 3]) -> [V3; 3] {
+fn leg_velocity_derivative(r: V3, u: V3, core: Core, du: &[V3; 3]) -> [V3; 3] {
     let rn = r.norm();
     if rn < 1e-14 {
         return [V3::zeros(); 3];
     }
     let c = u.cross(&r);
     let h2 = c.norm_squared();
-    if delta2 == 0.0 && h2 <= 1e-20 * rn * rn {
+    if core.is_exact() && h2 <= 1e-20 * rn * rn {
         return [V3::zeros(); 3];
     }
     let a = u.dot(&r);
     let rpa = if a >= 0.0 { rn + a } else { h2 / (rn - a) };
-    let k = core_denominator(h2, delta2);
+    let k = core.denominator(h2);
     let den = 1.0 / (4.0 * PI * rn * k);
     let f = rpa * den;
-    // f (dK/dh^2) / K: dK/dh^2 = h^2 / K, which is 1 at delta = 0 (K = h^2).
-    let g = f * h2 / (k * k);
+    let g = core.times_slope_over_denominator(f, h2, k);
     du.map(|d| {
         let dc = d.cross(&r);
         dc * f + c * (d.dot(&r) * den - 2.0 * g * c.dot(&dc))
@@ -817,11 +870,11 @@ fn make_element(
 
 /// Velocity at `p` of the fixed part of a chain (joint segment `j0 -> p0`, bound `p0 -> p1`
 /// unless `skip_bound`, joint segment `p1 -> j1`), unit strength.
-fn chain_fixed_velocity(p: V3, c: &Chain, skip_bound: bool, delta2: f64) -> V3 {
+fn chain_fixed_velocity(p: V3, c: &Chain, skip_bound: bool, core: Core) -> V3 {
     let mut v =
-        segment_velocity(p - c.j0, p - c.p0, delta2) + segment_velocity(p - c.p1, p - c.j1, delta2);
+        segment_velocity(p - c.j0, p - c.p0, core) + segment_velocity(p - c.p1, p - c.j1, core);
     if !skip_bound {
-        v += segment_velocity(p - c.p0, p - c.p1, delta2);
+        v += segment_velocity(p - c.p0, p - c.p1, core);
     }
     v
 }
@@ -963,17 +1016,17 @@ fn mirror_about(x: V3, plane: (V3, V3)) -> V3 {
 /// Unit-strength fixed segments and legs along `u` of a fan (its sub-legs leaving the lifting
 /// line at `places`, `k` of them) against its node's single joint segment and leg, at `p`:
 /// `1/k sum_m (n -> X_m + X_m -> X_m + (J - n) + leg_m) - (n -> J) - leg`.
-fn fan_places_excess(p: V3, f: &Fan, places: &[V3], u: V3, d2: f64) -> V3 {
+fn fan_places_excess(p: V3, f: &Fan, places: &[V3], u: V3, core: Core) -> V3 {
     let mut v = V3::zeros();
     for &x in places {
         let joint = f.sub_joint(x);
-        v += segment_velocity(p - f.node, p - x, d2)
-            + segment_velocity(p - x, p - joint, d2)
-            + leg_velocity(p - joint, u, d2);
+        v += segment_velocity(p - f.node, p - x, core)
+            + segment_velocity(p - x, p - joint, core)
+            + leg_velocity(p - joint, u, core);
     }
     v / places.len() as f64
-        - segment_velocity(p - f.node, p - f.joint, d2)
-        - leg_velocity(p - f.joint, u, d2)
+        - segment_velocity(p - f.node, p - f.joint, core)
+        - leg_velocity(p - f.joint, u, core)
 }
 
 /// The fan's two rules with their weights: its `SPREAD` places at `fine`, its Gauss pair at
@@ -986,9 +1039,9 @@ fn fan_rules(f: &Fan, fine: f64) -> impl Iterator<Item = (&[V3], f64)> {
 
 /// [`fan_places_excess`] of the fan as `w` weighs it between its fine and its coarse places
 /// (the spread share `w.spread` not applied).
-fn fan_excess(p: V3, f: &Fan, w: NearWeight, u: V3, d2: f64) -> V3 {
+fn fan_excess(p: V3, f: &Fan, w: NearWeight, u: V3, core: Core) -> V3 {
     fan_rules(f, w.fine).fold(V3::zeros(), |v, (places, t)| {
-        v + fan_places_excess(p, f, places, u, d2) * t
+        v + fan_places_excess(p, f, places, u, core) * t
     })
 }
 
@@ -998,18 +1051,18 @@ fn fan_leg_excess_derivative(
     f: &Fan,
     w: NearWeight,
     u: V3,
-    d2: f64,
+    core: Core,
     du: &[V3; 3],
 ) -> [V3; 3] {
     let of = |places: &[V3]| -> [V3; 3] {
         let mut v = [V3::zeros(); 3];
         for &x in places {
-            let d = leg_velocity_derivative(p - f.sub_joint(x), u, d2, du);
+            let d = leg_velocity_derivative(p - f.sub_joint(x), u, core, du);
             for k in 0..3 {
                 v[k] += d[k] / places.len() as f64;
             }
         }
-        let d = leg_velocity_derivative(p - f.joint, u, d2, du);
+        let d = leg_velocity_derivative(p - f.joint, u, core, du);
         std::array::from_fn(|k| v[k] - d[k])
     };
     fan_rules(f, w.fine).fold([V3::zeros(); 3], |v, (places, t)| {
@@ -1051,7 +1104,7 @@ impl LiftingLine {
             ));
         }
         let mut geometry = Vec::new();
-        let mut core2 = Vec::new();
+        let mut cores = Vec::new();
         for (si, surface) in surfaces.iter().enumerate() {
             let n_el = options.semispan_elements(si, surface);
             if n_el == 0 {
@@ -1068,7 +1121,10 @@ impl LiftingLine {
                 .iter()
                 .fold((0.0, 0.0), |(s, a), g| (s + g.length, a + g.area));
             let delta = options.core_fraction * area / span;
-            core2.push(delta * delta);
+            cores.push(Core {
+                delta2: delta * delta,
+                kernel: options.core_kernel,
+            });
         }
         let elements: Vec<Element> = geometry
             .iter()
@@ -1122,7 +1178,7 @@ impl LiftingLine {
             effective,
             eff_start,
             own_pos,
-            core2,
+            cores,
             fans,
             near,
             options,
@@ -1144,9 +1200,9 @@ impl LiftingLine {
         fill_columns_parallel(&mut bound, computed, |range, out| {
             for j in range.filter(|&j| computed(j)) {
                 for i in 0..ne {
-                    let (chain, d2) = ll.chain_seen(i, j);
+                    let (chain, core) = ll.chain_seen(i, j);
                     let p = ll.elements[i].control_point;
-                    out.set(i, j, chain_fixed_velocity(p, &chain, i == j, d2));
+                    out.set(i, j, chain_fixed_velocity(p, &chain, i == j, core));
                 }
             }
         });
@@ -1174,12 +1230,15 @@ impl LiftingLine {
 
     /// Chain of element j as control point i sees it (effective on its own surface, actual on
     /// another), and the core radius squared between them (zero within a surface).
-    fn chain_seen(&self, i: usize, j: usize) -> (Chain, f64) {
+    fn chain_seen(&self, i: usize, j: usize) -> (Chain, Core) {
         let (si, sj) = (self.geometry[i].surface, self.geometry[j].surface);
         if si == sj {
-            (self.effective[self.eff_start[i] + self.own_pos[j]], 0.0)
+            (
+                self.effective[self.eff_start[i] + self.own_pos[j]],
+                Core::EXACT,
+            )
         } else {
-            (self.geometry[j].chain, self.core2[sj])
+            (self.geometry[j].chain, self.cores[sj])
         }
     }
 
@@ -1223,16 +1282,16 @@ impl LiftingLine {
         (u0, u1): LegDirs,
         f: &mut impl FnMut(usize, V3),
     ) {
-        let d2 = self.core2[self.geometry[j].surface];
+        let core = self.cores[self.geometry[j].surface];
         for (i, p, s0, s1) in self.near_pairs(j, dirs0) {
             let [f0, f1] = &self.fans[j];
             let mut v = V3::zeros();
             // The chain runs j0 -> p0 -> p1 -> j1: out of the lifting line at p1, into it at p0.
             if s1.spread > 0.0 {
-                v += s1.spread * fan_excess(p, f1, s1, u1, d2);
+                v += s1.spread * fan_excess(p, f1, s1, u1, core);
             }
             if s0.spread > 0.0 {
-                v -= s0.spread * fan_excess(p, f0, s0, u0, d2);
+                v -= s0.spread * fan_excess(p, f0, s0, u0, core);
             }
             f(i, v);
         }
@@ -1326,19 +1385,19 @@ impl LiftingLine {
         for i in 0..ne {
             let p = self.elements[i].control_point;
             let same = self.geometry[i].surface == sj;
-            let d2 = if same { 0.0 } else { self.core2[sj] };
+            let core = if same { Core::EXACT } else { self.cores[sj] };
             let mut vij = if same {
                 let (chain, _) = self.chain_seen(i, j);
-                leg_velocity(p - chain.j1, u1, d2) - leg_velocity(p - chain.j0, u0, d2)
+                leg_velocity(p - chain.j1, u1, core) - leg_velocity(p - chain.j0, u0, core)
             } else {
                 let [l0, l1] = carry.legs(i, shared, |end| {
                     let (joint, u) = if end == 0 { (c.j0, u0) } else { (c.j1, u1) };
-                    leg_velocity(p - joint, u, d2)
+                    leg_velocity(p - joint, u, core)
                 });
                 l1 - l0
             };
             if let Some(plane) = image {
-                vij -= self.image_velocity(p, &self.geometry[j].chain, dirs[j], plane, d2);
+                vij -= self.image_velocity(p, &self.geometry[j].chain, dirs[j], plane, core);
             }
             let b = &self.bound;
             out.set(
@@ -1352,7 +1411,7 @@ impl LiftingLine {
 
     /// Velocity at p of the ground image (mirror `plane = (origin, normal)`) of a chain, with
     /// the same circulation sense as the chain itself (the caller subtracts it).
-    fn image_velocity(&self, p: V3, c: &Chain, dirs: LegDirs, plane: (V3, V3), d2: f64) -> V3 {
+    fn image_velocity(&self, p: V3, c: &Chain, dirs: LegDirs, plane: (V3, V3), core: Core) -> V3 {
         let m = |x: V3| mirror_about(x, plane);
         let n = plane.1;
         let mc = Chain {
@@ -1365,8 +1424,8 @@ impl LiftingLine {
             dirs.0 - 2.0 * dirs.0.dot(&n) * n,
             dirs.1 - 2.0 * dirs.1.dot(&n) * n,
         );
-        chain_fixed_velocity(p, &mc, false, d2) + leg_velocity(p - mc.j1, u1, d2)
-            - leg_velocity(p - mc.j0, u0, d2)
+        chain_fixed_velocity(p, &mc, false, core) + leg_velocity(p - mc.j1, u1, core)
+            - leg_velocity(p - mc.j0, u0, core)
     }
 
     fn influence_index(
@@ -1697,29 +1756,29 @@ impl LiftingLine {
             for i in 0..ne {
                 let p = self.elements[i].control_point;
                 let [b, a] = if self.geometry[i].surface == sj {
-                    let (chain, d2) = self.chain_seen(i, j);
+                    let (chain, core) = self.chain_seen(i, j);
                     [
-                        leg_velocity_derivative(p - chain.j0, u0, d2, &du0),
-                        leg_velocity_derivative(p - chain.j1, u1, d2, &du1),
+                        leg_velocity_derivative(p - chain.j0, u0, core, &du0),
+                        leg_velocity_derivative(p - chain.j1, u1, core, &du1),
                     ]
                 } else {
-                    let d2 = self.core2[sj];
+                    let core = self.cores[sj];
                     carry.legs(i, shared, |end| {
                         let (joint, u, du) = if end == 0 {
                             (c.j0, u0, &du0)
                         } else {
                             (c.j1, u1, &du1)
                         };
-                        leg_velocity_derivative(p - joint, u, d2, du)
+                        leg_velocity_derivative(p - joint, u, core, du)
                     })
                 };
                 sink(i, j, &std::array::from_fn(|k| a[k] - b[k]));
             }
-            let d2 = self.core2[self.geometry[j].surface];
+            let core = self.cores[self.geometry[j].surface];
             for (i, p, s0, s1) in self.near_pairs(j, dirs0) {
                 let [f0, f1] = &self.fans[j];
-                let a = fan_leg_excess_derivative(p, f1, s1, u1, d2, &du1);
-                let b = fan_leg_excess_derivative(p, f0, s0, u0, d2, &du0);
+                let a = fan_leg_excess_derivative(p, f1, s1, u1, core, &du1);
+                let b = fan_leg_excess_derivative(p, f0, s0, u0, core, &du0);
                 sink(
                     i,
                     j,
@@ -2210,8 +2269,8 @@ mod tests {
         for (places, points) in [(&f.places[..], near), (&f.coarse[..], far)] {
             for (y, z) in points {
                 let p = V3::new(-1e5, y, z);
-                let single = leg_velocity(p - f.joint, u, 0.0);
-                let spread = fan_places_excess(p, &f, places, u, 0.0) + single;
+                let single = leg_velocity(p - f.joint, u, Core::EXACT);
+                let spread = fan_places_excess(p, &f, places, u, Core::EXACT) + single;
                 let vy = (((y - a) / z).atan() - ((y - b) / z).atan()) / (2.0 * PI * w);
                 let vz =
                     -(((y - a).powi(2) + z * z) / ((y - b).powi(2) + z * z)).ln() / (4.0 * PI * w);
@@ -2485,8 +2544,8 @@ mod tests {
         let mut direct = ll.bound.clone();
         for j in 0..ne {
             for i in 0..ne {
-                let (chain, d2) = ll.chain_seen(i, j);
-                let v = chain_fixed_velocity(ll.elements[i].control_point, &chain, i == j, d2);
+                let (chain, core) = ll.chain_seen(i, j);
+                let v = chain_fixed_velocity(ll.elements[i].control_point, &chain, i == j, core);
                 for c in 0..3 {
                     direct[c][(i, j)] = v[c];
                 }

@@ -45,8 +45,8 @@ pub use file::{design_from_value, design_json, load_design, parse_design, Design
 pub use geometry::{Airfoil, AirfoilData, Section, Side, Surface};
 pub use input::{file_kind, load_any, load_design_any, parse_input, FileKind, Input};
 pub use lifting_line::{
-    FlightCondition, Ground, LiftingLine, LiftingLineError, LiftingLineOptions, Reference,
-    SectionModel, WakeModel,
+    CoreKernel, FlightCondition, Ground, LiftingLine, LiftingLineError, LiftingLineOptions,
+    Reference, SectionModel, WakeModel,
 };
 pub use machupx::{design_from_machupx, export_machupx, machupx_airplane, machupx_scene};
 pub use mass::{aircraft_mass_properties, AircraftMass, Ballast, MassError, Materials, Part, Tube};

@@ -11,7 +11,7 @@ use serde::Serialize;
 
 use crate::design::derive::{derive_with, DerivativeSet, DesignReport};
 use crate::design::file::Design;
-use crate::design::lifting_line::{LiftingLineOptions, SectionModel, WakeModel};
+use crate::design::lifting_line::{CoreKernel, LiftingLineOptions, SectionModel, WakeModel};
 use crate::error::Result;
 
 /// One modelling choice: a name and the options that make it, from a base.
@@ -27,7 +27,8 @@ pub struct ModelChoice {
 ///   follow the sideslip on a flat surface),
 /// - leg direction without the rotation term (MachUpX `match_machup_pro`),
 /// - streamwise sections (no swept-section model),
-/// - a core of 0.03 or 0.3 mean chord between surfaces (the default is 0.08).
+/// - a core of 0.03 or 0.3 mean chord between surfaces (the default is 0.08),
+/// - Scully's core of 0.05 chord instead of Vatistas' (the default before it).
 pub fn model_choices(base: &LiftingLineOptions) -> Vec<ModelChoice> {
     let with = |f: &dyn Fn(&mut LiftingLineOptions)| {
         let mut o = base.clone();
@@ -58,6 +59,13 @@ pub fn model_choices(base: &LiftingLineOptions) -> Vec<ModelChoice> {
         ModelChoice {
             name: "core 0.3 chord between surfaces",
             options: with(&|o| o.core_fraction = 0.3),
+        },
+        ModelChoice {
+            name: "Scully's core of 0.05 chord",
+            options: with(&|o| {
+                o.core_kernel = CoreKernel::Scully;
+                o.core_fraction = 0.05;
+            }),
         },
     ]
 }

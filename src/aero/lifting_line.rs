@@ -294,7 +294,7 @@ impl Default for LiftingLineOptions {
             blending_distance: 1.0,
             swept_element_width: DEFAULT_SWEPT_ELEMENT_WIDTH,
             core_fraction: DEFAULT_CORE_FRACTION,
-            core_kernel: CoreKernel::Vatistas,
+            core_kernel: CoreKernel::default(),
             near_wake_spread: true,
             mirror_symmetry: true,
             airfoil_override: None,

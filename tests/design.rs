@@ -398,18 +398,16 @@ fn the_balanced_ballast_gives_its_static_margin_when_derived() {
 /// override list's first entry, when the tail was solved alone).
 #[test]
 fn explicit_counts_equal_to_the_rule_give_the_default_derivation() {
-    use glidersim::aero::lifting_line::{DEFAULT_ELEMENTS, DEFAULT_TAIL_SHARE};
+    use glidersim::aero::lifting_line::DEFAULT_ELEMENTS;
     let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
     let default = glidersim::design::derive(&d).unwrap().derivatives;
     let n = DEFAULT_ELEMENTS;
+    let tail =
+        glidersim::design::LiftingLineOptions::default().semispan_elements(1, &d.surfaces[1]);
     let explicit = glidersim::design::derive_with(
         &d,
         glidersim::design::LiftingLineOptions {
-            surface_elements: vec![
-                Some(n),
-                Some((DEFAULT_TAIL_SHARE * n as f64).round() as usize),
-                Some(n),
-            ],
+            surface_elements: vec![Some(n), Some(tail), Some(n)],
             ..Default::default()
         },
     )

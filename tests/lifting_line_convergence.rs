@@ -222,6 +222,8 @@ fn variant_geometries_are_grid_converged() {
         .collect();
     if only.is_empty() {
         assert_eq!(terms, KNOWN, "{failures:?}");
+    } else {
+        assert!(terms.iter().all(|t| KNOWN.contains(t)), "{failures:?}");
     }
 }
 

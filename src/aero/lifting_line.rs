@@ -233,7 +233,7 @@ pub const DEFAULT_SWEPT_ELEMENT_WIDTH: f64 = 0.2;
 
 /// Default [`LiftingLineOptions::tail_share`]: a horizontal tail at 0.65 of the count (26 of
 /// 40 a half) keeps every term within the grid study's tolerance; at 0.5 a tail in a swept
-/// wing's wake plane left CD_L2qbar at 0.5% (README, grid convergence).
+/// wing's wake plane left CD_L2qbar at 0.48% (README, grid convergence).
 pub const DEFAULT_TAIL_SHARE: f64 = 0.65;
 
 /// Default [`LiftingLineOptions::core_fraction`]. Where a control point sits in another
@@ -1229,7 +1229,7 @@ impl LiftingLine {
     }
 
     /// Chain of element j as control point i sees it (effective on its own surface, actual on
-    /// another), and the core radius squared between them (zero within a surface).
+    /// another), and the core between them ([`Core::EXACT`] within a surface).
     fn chain_seen(&self, i: usize, j: usize) -> (Chain, Core) {
         let (si, sj) = (self.geometry[i].surface, self.geometry[j].surface);
         if si == sj {
@@ -2342,8 +2342,8 @@ mod tests {
         let unswept = surface("wing", Side::Both, [0.0; 3], &[(6.0, 0.0, 0.0)]);
         assert_eq!(widest(&unswept).0, DEFAULT_ELEMENTS);
         let tail = surface("tail", Side::Both, [-2.0, 0.0, 0.0], &[(6.0, 0.3, 0.0)]);
-        let tail_count = (DEFAULT_TAIL_SHARE * DEFAULT_ELEMENTS as f64).round() as usize;
-        assert_eq!(widest(&tail).0, tail_count);
+        let span_rule = LiftingLineOptions::default().semispan_elements(0, &tail);
+        assert_eq!(widest(&tail).0, span_rule);
         let hostile = surface("wing", Side::Both, [0.0; 3], &[(600.0, 0.3, 0.0)]);
         assert_eq!(
             widest(&hostile).0,

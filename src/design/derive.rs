@@ -119,6 +119,15 @@ pub struct DesignReport {
     pub course: CourseFile,
 }
 
+impl DesignReport {
+    /// The same report for the design at launch energy `e` [ft-lbf]: the energy is no input
+    /// of the derivation, only of the course file's aircraft block.
+    pub fn with_launch_energy(mut self, e: Option<f64>) -> Self {
+        self.course.aircraft.launch_kinetic_energy = e;
+        self
+    }
+}
+
 /// Mass properties of one part, in the course's units and sign convention.
 #[derive(Debug, Clone, Serialize)]
 pub struct PartReport {

@@ -650,10 +650,6 @@ impl GliderProblem {
         }
     }
 
-    fn search_grid(&self) -> LiftingLineOptions {
-        self.grid(Grid::Search)
-    }
-
     /// The design of a point with its washer slid along the tube to its static margin
     /// ([`balance_for_margin`] on `grid`; unchanged where the lifting line fails, which the
     /// assessment then reports). The written optimum is balanced on the final grid, so that
@@ -862,7 +858,7 @@ impl GliderProblem {
     /// fails: `encode` then takes the middle).
     fn share_of_margin(&self, d: &Design) -> f64 {
         let st = &self.options.stability;
-        margin_line(d, &self.search_grid())
+        margin_line(d, &self.grid(Grid::Search))
             .map(|l| {
                 (l.static_margin - st.static_margin_min)
                     / (st.static_margin_max - st.static_margin_min)
@@ -1156,7 +1152,9 @@ impl Problem for GliderProblem {
             .map(|m| check_rules(&d, &m).iter().all(|r| r.passed))
             .unwrap_or(false);
         let derived = rules_pass
-            .then(|| derive_balanced(&d, self.margin_of_share(share), &self.search_grid()).ok())
+            .then(|| {
+                derive_balanced(&d, self.margin_of_share(share), &self.grid(Grid::Search)).ok()
+            })
             .flatten();
         let a = match derived {
             Some((d, report)) => self.assess(&d, Grid::Search, Some(report)),
@@ -1320,8 +1318,13 @@ fn modes_of(g: &Glider) -> Vec<ModeSummary> {
 /// Assess a design for the report at the full element count: the search's objective, and
 /// the range at the best energy below the cliff with the default integrator.
 pub fn evaluate_for_report(problem: &GliderProblem, d: &Design) -> Evaluated {
+    evaluate_with(problem, d, &problem.assess_design(d, Grid::Final))
+}
+
+/// [`evaluate_for_report`] given the design's assessment on the final grid (`full`; its
+/// launch energy may differ from `d`'s: the flights here take theirs explicitly).
+fn evaluate_with(problem: &GliderProblem, d: &Design, full: &Assessment) -> Evaluated {
     let search = problem.assess_design(d, Grid::Search);
-    let full = problem.assess_design(d, Grid::Final);
     let best_energy = full
         .glider
         .as_ref()
@@ -1358,7 +1361,7 @@ pub fn evaluate_for_report(problem: &GliderProblem, d: &Design) -> Evaluated {
             .map(|r| r.derivatives.static_margin)
             .unwrap_or(f64::NAN),
         modes: full.glider.as_ref().map(modes_of).unwrap_or_default(),
-        error: full.error.or(search.error),
+        error: full.error.clone().or(search.error),
     }
 }
 
@@ -1574,8 +1577,12 @@ pub fn optimize(
                     .map(|c| c.energy_ft_lbf);
         }
     }
-    let report = derive_with(&design, problem.grid(Grid::Final))?;
-    let optimum = evaluate_for_report(&problem, &design);
+    // The final derivation is `full`'s: the launch energy only fills the course file.
+    let report = match &full.report {
+        Some(r) => r.clone().with_launch_energy(design.launch_energy),
+        None => derive_with(&design, problem.grid(Grid::Final))?,
+    };
+    let optimum = evaluate_with(&problem, &design, &full);
     let baseline = evaluate_for_report(&problem, template);
     let variables = problem.variables();
     let active = active_set(&variables, &best_x, &optimum);

@@ -70,7 +70,7 @@ fn a_sweep_stops_at_its_evaluation_budget_with_an_error_that_says_so() {
         "{err}"
     );
     // The default budget leaves the baseline's sweep alone.
-    assert!(tools::SWEEP_EVALUATION_BUDGET > 10_000_000);
+    const { assert!(tools::SWEEP_EVALUATION_BUDGET > 10_000_000) };
 }
 
 #[test]

@@ -262,6 +262,54 @@ const KNOWN_DISAGREEMENTS: [&str; 4] = [
 /// Terms of the polar: compared with an absolute floor of 1e-4 instead of 0.002.
 const DRAG_TERMS: [&str; 4] = ["CD0", "CD_L0", "CD_L", "CD_L2"];
 
+/// Every term of `case` (in the folder `dir`) where MachUpX is grid-converged (its 2x -> 4x
+/// change below 0.5% of the value, floor as in [`agrees_with_machupx`]), printed as a README
+/// table row: returns (terms compared, the terms outside the tolerance), or None without a
+/// reference.
+fn compare_case(dir: &Path, case: &str) -> Option<(usize, Vec<String>)> {
+    let path = dir.join(case).join("reference.json");
+    if !path.exists() {
+        return None;
+    }
+    let r = read_json(&path);
+    let grids = r["grids"].as_array().unwrap();
+    let (fine, prev) = (
+        &grids[grids.len() - 1]["values"],
+        &grids[grids.len() - 2]["values"],
+    );
+    let d = load_design(&dir.join(case).join("design.json")).unwrap();
+    let (mut compared, mut failures) = (0, Vec::new());
+    for (k, ours) in derivative_set(&d, LiftingLineOptions::default()) {
+        let (m, p) = match (fine[k].as_f64(), prev[k].as_f64()) {
+            (Some(m), Some(p)) => (m, p),
+            _ => {
+                println!("| {case} | {k} | {ours:.5} | MachUpX failed | |");
+                continue;
+            }
+        };
+        let floor = if DRAG_TERMS.contains(&k) { 1e-4 } else { 0.002 };
+        let (tol, conv) = if k == "trim_alpha_deg" {
+            (0.05, 0.025)
+        } else {
+            (0.01 * m.abs().max(floor), 0.005 * m.abs().max(floor))
+        };
+        let diff = ours - m;
+        if (m - p).abs() > conv {
+            println!("| {case} | {k} | {ours:.5} | {m:.5} (x2: {p:.5}) | MachUpX not converged |");
+            continue;
+        }
+        println!(
+            "| {case} | {k} | {ours:.5} | {m:.5} | {:+.2}% |",
+            100.0 * diff / m.abs().max(floor)
+        );
+        if diff.abs() > tol {
+            failures.push(format!("{case} {k}"));
+        }
+        compared += 1;
+    }
+    Some((compared, failures))
+}
+
 /// Agreement with MachUpX 2.7.2 at its finest grid (4 x 20 elements per semispan), on every
 /// term where MachUpX is grid-converged (its 2x -> 4x change below 0.5% of the value, floor as
 /// below): within 1% (absolute floor 0.002; 1e-4 for the polar terms), trim alpha within
@@ -270,51 +318,13 @@ const DRAG_TERMS: [&str; 4] = ["CD0", "CD_L0", "CD_L", "CD_L2"];
 /// 0.32% of it). Prints the README table.
 #[test]
 fn agrees_with_machupx() {
-    let mut compared = 0;
-    let mut cases = 0;
-    let mut failures: Vec<String> = Vec::new();
+    let dir = common::repo().join("tests/data/machupx");
+    let (mut compared, mut cases, mut failures) = (0, 0, Vec::new());
     for case in CASES {
-        let path = case_dir(case).join("reference.json");
-        if !path.exists() {
-            continue;
-        }
-        cases += 1;
-        let r = read_json(&path);
-        let grids = r["grids"].as_array().unwrap();
-        let (fine, prev) = (
-            &grids[grids.len() - 1]["values"],
-            &grids[grids.len() - 2]["values"],
-        );
-        let d = load_design(&case_dir(case).join("design.json")).unwrap();
-        for (k, ours) in derivative_set(&d, LiftingLineOptions::default()) {
-            let (m, p) = match (fine[k].as_f64(), prev[k].as_f64()) {
-                (Some(m), Some(p)) => (m, p),
-                _ => {
-                    println!("| {case} | {k} | {ours:.5} | MachUpX failed | |");
-                    continue;
-                }
-            };
-            let floor = if DRAG_TERMS.contains(&k) { 1e-4 } else { 0.002 };
-            let (tol, conv) = if k == "trim_alpha_deg" {
-                (0.05, 0.025)
-            } else {
-                (0.01 * m.abs().max(floor), 0.005 * m.abs().max(floor))
-            };
-            let diff = ours - m;
-            if (m - p).abs() > conv {
-                println!(
-                    "| {case} | {k} | {ours:.5} | {m:.5} (x2: {p:.5}) | MachUpX not converged |"
-                );
-                continue;
-            }
-            println!(
-                "| {case} | {k} | {ours:.5} | {m:.5} | {:+.2}% |",
-                100.0 * diff / m.abs().max(floor)
-            );
-            if diff.abs() > tol {
-                failures.push(format!("{case} {k}"));
-            }
-            compared += 1;
+        if let Some((n, f)) = compare_case(&dir, case) {
+            cases += 1;
+            compared += n;
+            failures.extend(f);
         }
     }
     println!("{compared} terms compared on {cases} cases; outside the tolerance: {failures:?}");
@@ -324,4 +334,36 @@ fn agrees_with_machupx() {
         cases >= 4 && compared >= 60,
         "{cases} cases, {compared} terms"
     );
+}
+
+/// The comparison of [`agrees_with_machupx`] on other geometries (a held-out check): every
+/// case folder in `MACHUPX_DIR` (each with `design.json` and the `reference.json` of
+/// `tools/machupx/reference.py`), or those `CASES` names. Prints the table and the terms
+/// outside the tolerance; fails if any.
+#[test]
+#[ignore]
+fn print_machupx_comparison() {
+    let dir = std::path::PathBuf::from(std::env::var("MACHUPX_DIR").expect("MACHUPX_DIR"));
+    let mut names: Vec<String> = match std::env::var("CASES") {
+        Ok(list) => list.split(',').map(str::to_string).collect(),
+        Err(_) => std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.path().join("reference.json").exists())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect(),
+    };
+    names.sort();
+    let (mut compared, mut failures) = (0, Vec::new());
+    for case in &names {
+        if let Some((n, f)) = compare_case(&dir, case) {
+            compared += n;
+            failures.extend(f);
+        }
+    }
+    println!(
+        "{compared} terms compared on {} cases; outside the tolerance: {failures:?}",
+        names.len()
+    );
+    assert!(failures.is_empty(), "{failures:?}");
 }

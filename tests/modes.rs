@@ -109,7 +109,7 @@ fn eigenvalues_agree_with_the_schur_eigenvalues_of_b_inverse_a() {
     }
 }
 
-fn mode<'a>(a: &'a ModalAnalysis, name: ModeName) -> &'a linear::ModeReport {
+fn mode(a: &ModalAnalysis, name: ModeName) -> &linear::ModeReport {
     a.longitudinal
         .mode(name)
         .or_else(|| a.lateral.mode(name))

@@ -28,8 +28,7 @@ pub fn check_outputs(
         // reported for it), else the output in a folder that failed.
         let all = || outputs.iter().chain(owned);
         let role = all()
-            .filter(|(_, p)| *p == file.as_path())
-            .last()
+            .rfind(|(_, p)| *p == file.as_path())
             .or_else(|| all().find(|(_, p)| p.starts_with(file)));
         match role {
             Some((role, _)) => Error::Output {

@@ -13,6 +13,7 @@
 //!   `CD0`, `CD1`, `CD2`, `CL_max`);
 //! - `CG`, `weight` and the `reference` (area, `longitudinal_length` c = S/b,
 //!   `lateral_length` b) from glidersim; the scene's state is the design point (alpha = 0).
+//!
 //! MachUpX ignores keys it does not know; the airplane file carries the rest of the design
 //! (tube, ballast, design point, atmosphere) under `glidersim`, which the reader needs.
 

@@ -137,7 +137,7 @@ pub fn from_course(course: &CourseFile, file: &Path) -> Result<Glider> {
     let validator = Validator {
         file: file.to_path_buf(),
     };
-    validator.build(&course, GliderSource::Course(Box::new(course.clone())))
+    validator.build(course, GliderSource::Course(Box::new(course.clone())))
 }
 
 /// "an array", "a number", ...: what a JSON value is, for messages.

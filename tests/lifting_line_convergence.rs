@@ -186,13 +186,13 @@ fn all_geometries_are_grid_converged() {
 
 /// Nine variants of those geometries, each moving one part into or near another surface's legs
 /// (`tests/data/grid-variants/`; they took part in choosing the core and the tail's count, so
-/// they are a wider test set, not a held-out one): the baseline's tail raised 0.05 ft; the flat wing with a tall
+/// they are a wider test set, not a held-out one): the baseline's tail lowered 0.05 ft (body z down); the flat wing with a tall
 /// fin with its fin 1.0 ft tall, 2.0 ft tall and swept 20 deg, its fin root 0.2 ft aft of the
-/// tail's quarter chord (over the tail's root legs just behind their joints), its tail raised
+/// tail's quarter chord (over the tail's root legs just behind their joints), its tail lowered
 /// 0.02 ft (into the wing's legs' core), its wing tapered to 0.6 and swept 10 deg; the swept
 /// wing swept 25 deg, its tail 0.3 ft further aft; the two-section swept wing's tail with 8 deg
 /// of dihedral. One term exceeds the 0.5%, and the test holds it to that: the flat wing's
-/// CS_Lpbar (0.0018, below the 0.002 floor) with its tail 0.02 ft above the wing's wake plane,
+/// CS_Lpbar (0.0018, below the 0.002 floor) with its tail 0.02 ft below the wing's wake plane,
 /// 0.73% of the floor (1.5e-5), set by the wing's count (80 per semispan: 0.17%). At the
 /// previous default (Scully's core at 0.05 chord, the tail at half the count) the fin over the
 /// tail's legs was 1.34% and the tapered swept wing's CD_L2qbar 0.55% (README).

@@ -14,7 +14,7 @@ use std::path::Path;
 use glidersim::aero::lifting_line::{FlightCondition, LiftingLine, LiftingLineOptions, Reference};
 use glidersim::design::machupx::{design_airspeed, machupx_airplane, machupx_scene};
 use glidersim::design::{design_from_machupx, load_design, mass_properties, Design};
-use serde_json::Value;
+use serde_json::{json, Value};
 
 const CASES: [&str; 9] = [
     "baseline",
@@ -366,4 +366,139 @@ fn print_machupx_comparison() {
         names.len()
     );
     assert!(failures.is_empty(), "{failures:?}");
+}
+
+/// A MachUpX airplane that asks for what glidersim's surfaces or lifting line cannot be is
+/// refused, naming the field and the value, instead of being read as another glider: other
+/// units, offsets at a tip joint, a `y_offset`, model settings of the grid off MachUpX's
+/// defaults, keys that move the lifting line, IDs MachUpX itself refuses. Each mutation of the
+/// committed two-section export: (what, JSON pointer to change, new value or None to remove,
+/// the field path the error must name, text it must contain).
+#[test]
+fn machupx_reader_refuses_what_it_cannot_represent() {
+    let path = case_dir("two-section-swept").join("airplane.json");
+    let base = read_json(&path);
+    let cases: [(&str, &str, Option<Value>, &str, &str); 14] = [
+        ("SI units", "/units", Some(json!("SI")), "units", "\"SI\""),
+        (
+            "an offset at a tip joint",
+            "/wings/main wing section 2/connect_to/dx",
+            Some(json!(0.5)),
+            "wings.main wing section 2.connect_to.dx",
+            "0.5",
+        ),
+        (
+            "a y_offset",
+            "/wings/main wing/connect_to/y_offset",
+            Some(json!(0.3)),
+            "wings.main wing.connect_to.y_offset",
+            "0.3",
+        ),
+        (
+            "another joint length",
+            "/wings/main wing/grid/joint_length",
+            Some(json!(0.4)),
+            "wings.main wing.grid.joint_length",
+            "0.15",
+        ),
+        (
+            "no Reid corrections",
+            "/wings/main wing/grid/reid_corrections",
+            Some(json!(false)),
+            "wings.main wing.grid.reid_corrections",
+            "false",
+        ),
+        (
+            "a lifting-line offset",
+            "/wings/main wing/ll_offset",
+            Some(json!(0.2)),
+            "wings.main wing.ll_offset",
+            "not read",
+        ),
+        (
+            "quarter-chord points",
+            "/wings/main wing/quarter_chord_locs",
+            Some(json!([[0.0, 4.0, 0.0]])),
+            "wings.main wing.quarter_chord_locs",
+            "not read",
+        ),
+        (
+            "ID 0",
+            "/wings/main wing/ID",
+            Some(json!(0)),
+            "wings.main wing.ID",
+            "0",
+        ),
+        (
+            "a repeated ID",
+            "/wings/main wing/ID",
+            Some(json!(3)),
+            "wings.main wing.ID",
+            "horizontal tail",
+        ),
+        (
+            "an airfoil distribution",
+            "/wings/main wing/airfoil",
+            Some(json!([[0.0, "NACA_2412"], [1.0, "NACA_0012"]])),
+            "wings.main wing.airfoil",
+            "one airfoil",
+        ),
+        (
+            "no airfoil",
+            "/wings/main wing/airfoil",
+            None,
+            "wings.main wing.airfoil",
+            "required",
+        ),
+        (
+            "a continuation on another side",
+            "/wings/main wing section 2/side",
+            Some(json!("right")),
+            "wings.main wing section 2.side",
+            "side",
+        ),
+        (
+            "a chord distribution",
+            "/wings/main wing/chord",
+            Some(json!([[0.0, 0.8], [0.5, 0.7], [1.0, 0.5]])),
+            "wings.main wing.chord",
+            "[[0, root], [1, tip]]",
+        ),
+        (
+            "a root connected at a root",
+            "/wings/main wing section 2/connect_to/location",
+            Some(json!("root")),
+            "wings.main wing section 2.connect_to.location",
+            "tip",
+        ),
+    ];
+    for (what, pointer, value, field, text) in cases {
+        let mut v = base.clone();
+        let (parent, key) = pointer.rsplit_once('/').unwrap();
+        let obj = v.pointer_mut(parent).unwrap().as_object_mut().unwrap();
+        match value {
+            Some(x) => obj.insert(key.to_string(), x),
+            None => obj.remove(key),
+        };
+        match design_from_machupx(&v.to_string(), &path) {
+            Err(glidersim::Error::Field {
+                path: p, reason, ..
+            }) => {
+                assert_eq!(p, field, "{what}: {reason}");
+                assert!(reason.contains(text), "{what}: `{reason}` lacks `{text}`");
+            }
+            other => panic!("{what}: expected a field error, got {other:?}"),
+        }
+    }
+    // What MachUpX defaults or ignores reads as before: no `side` (MachUpX's "both" on the
+    // wing and tail), English units named, an undeflected control surface.
+    let mut v = base.clone();
+    for name in ["main wing", "main wing section 2", "horizontal tail"] {
+        v["wings"][name].as_object_mut().unwrap().remove("side");
+    }
+    v["units"] = json!("English");
+    v["wings"]["main wing"]["control_surface"] = json!({ "root_span": 0.5 });
+    let a = design_from_machupx(&base.to_string(), &path).unwrap();
+    let b = design_from_machupx(&v.to_string(), &path).unwrap();
+    assert_eq!(format!("{:?}", a.surfaces), format!("{:?}", b.surfaces));
 }

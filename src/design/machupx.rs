@@ -274,7 +274,25 @@ fn section_json(w: &Value, airfoil: &str, mount: f64, file: &Path, at: &str) -> 
 
 /// The airfoil of a segment, mapped back to the two the rules allow by its name.
 fn rules_airfoil(w: &Value, file: &Path, at: &str) -> Result<&'static str> {
-    let name = w.get("airfoil").and_then(Value::as_str).unwrap_or("");
+    let name = match w.get("airfoil") {
+        Some(Value::String(x)) => x.as_str(),
+        None => {
+            return Err(bad(
+                file,
+                &format!("{at}.airfoil"),
+                "is required: NACA 2412 or NACA 0012 (MachUpX's default, the first of `airfoils`, is not read)",
+            ))
+        }
+        Some(other) => {
+            return Err(bad(
+                file,
+                &format!("{at}.airfoil"),
+                format!(
+                    "{other}: must name one airfoil (NACA 2412 or NACA 0012) for the whole segment"
+                ),
+            ))
+        }
+    };
     match name
         .to_ascii_uppercase()
         .replace([' ', '-', '_'], "")
@@ -288,6 +306,231 @@ fn rules_airfoil(w: &Value, file: &Path, at: &str) -> Result<&'static str> {
             format!("`{name}`: the rules allow NACA 2412 and NACA 0012 only (name the airfoil so)"),
         )),
     }
+}
+
+/// Keys of a MachUpX wing segment the reader accepts: those it reads, and those that cannot
+/// change the lifting line at the design state (the grid, which glidersim sets itself; CAD
+/// export options; a control surface, undeflected here). `quarter_chord_locs`, `ll_offset` and
+/// any other key would change the geometry or the model without glidersim reading it.
+const SEGMENT_KEYS: [&str; 14] = [
+    "ID",
+    "is_main",
+    "side",
+    "connect_to",
+    "semispan",
+    "twist",
+    "dihedral",
+    "sweep",
+    "chord",
+    "airfoil",
+    "grid",
+    "CAD_options",
+    "shear_dihedral",
+    "control_surface",
+];
+
+/// Keys of a segment's `grid` that only place MachUpX's nodes (glidersim places its own).
+const GRID_KEYS: [&str; 4] = ["N", "distribution", "flap_edge_cluster", "cluster_points"];
+
+/// The model settings of a segment's `grid` glidersim shares with MachUpX's defaults: a file
+/// that sets one to another value asks for a model glidersim does not run.
+const GRID_MODEL: [(&str, f64); 2] = [("joint_length", 0.15), ("blending_distance", 1.0)];
+
+/// Refuses a top-level `units` other than English (glidersim reads ft, slugs and lbf).
+fn check_units(v: &Value, file: &Path) -> Result<()> {
+    match v.get("units") {
+        None => Ok(()),
+        Some(Value::String(u)) if u == "English" => Ok(()),
+        Some(u) => Err(bad(
+            file,
+            "units",
+            format!(
+                "{u}: glidersim reads MachUpX files in \"English\" units only (ft, slugs, lbf)"
+            ),
+        )),
+    }
+}
+
+/// Refuses the keys of segment `w` (at `at`) that glidersim does not read and that would
+/// change the lifting line ([`SEGMENT_KEYS`], [`GRID_KEYS`], [`GRID_MODEL`]).
+fn check_segment_keys(w: &Value, file: &Path, at: &str) -> Result<()> {
+    let obj = w
+        .as_object()
+        .ok_or_else(|| bad(file, at, "a wing segment must be an object"))?;
+    if let Some(k) = obj.keys().find(|k| !SEGMENT_KEYS.contains(&k.as_str())) {
+        return Err(bad(
+            file,
+            &format!("{at}.{k}"),
+            format!(
+                "is not read by glidersim and would change the geometry or the model; a segment may have {}",
+                SEGMENT_KEYS.join(", ")
+            ),
+        ));
+    }
+    let Some(grid) = w.get("grid") else {
+        return Ok(());
+    };
+    let grid = grid
+        .as_object()
+        .ok_or_else(|| bad(file, &format!("{at}.grid"), "must be an object"))?;
+    for (k, x) in grid {
+        let model = GRID_MODEL.iter().find(|(m, _)| m == k);
+        let fine = match (k.as_str(), model) {
+            (_, Some((_, d))) => x.as_f64() == Some(*d),
+            ("reid_corrections", _) => x.as_bool() == Some(true),
+            (k, _) => GRID_KEYS.contains(&k),
+        };
+        if !fine {
+            let allowed = match (k.as_str(), model) {
+                (_, Some((_, d))) => {
+                    format!("glidersim's lifting line uses {d} (MachUpX's default)")
+                }
+                ("reid_corrections", _) => {
+                    "glidersim always applies Reid's corrections (true)".into()
+                }
+                _ => format!(
+                    "a grid may have {}, reid_corrections, joint_length, blending_distance",
+                    GRID_KEYS.join(", ")
+                ),
+            };
+            return Err(bad(
+                file,
+                &format!("{at}.grid.{k}"),
+                format!("{x} is not supported: {allowed}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a `connect_to` that glidersim's surfaces cannot represent: unknown keys, a
+/// `y_offset` (it would part the halves of a two-sided surface), and for a segment that
+/// continues another (`child`) any offset from the parent's tip.
+fn check_connect(connect: &Value, child: bool, file: &Path, at: &str) -> Result<()> {
+    let obj = connect
+        .as_object()
+        .ok_or_else(|| bad(file, &format!("{at}.connect_to"), "must be an object"))?;
+    for (k, x) in obj {
+        let at = format!("{at}.connect_to.{k}");
+        let zero = x.as_f64() == Some(0.0);
+        match k.as_str() {
+            "ID" | "location" => {}
+            "dx" | "dy" | "dz" if !child => {
+                if x.as_f64().is_none() {
+                    return Err(bad(file, &at, format!("{x}: must be a plain number [ft]")));
+                }
+            }
+            "dx" | "dy" | "dz" | "y_offset" if zero => {}
+            "dx" | "dy" | "dz" => {
+                return Err(bad(
+                    file,
+                    &at,
+                    format!("{x}: a segment continuing another joins it at its tip without an offset in glidersim (0 only)"),
+                ))
+            }
+            "y_offset" => {
+                return Err(bad(
+                    file,
+                    &at,
+                    format!("{x}: glidersim's surfaces start at their root quarter chord (0 only)"),
+                ))
+            }
+            _ => {
+                return Err(bad(
+                    file,
+                    &at,
+                    "is not a MachUpX connect_to key (ID, location, dx, dy, dz, y_offset)",
+                ))
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The segments of `wings` by ID (positive integers, each once, as MachUpX requires), sorted.
+fn segments_by_id<'a>(
+    wings: &'a Map<String, Value>,
+    file: &Path,
+) -> Result<Vec<(u64, &'a String, &'a Value)>> {
+    let mut by_id = Vec::new();
+    for (name, w) in wings {
+        let at = format!("wings.{name}");
+        check_segment_keys(w, file, &at)?;
+        let id = match w.get("ID") {
+            None => return Err(bad(file, &format!("{at}.ID"), "is required")),
+            Some(x) => x.as_u64().filter(|&i| i > 0).ok_or_else(|| {
+                bad(
+                    file,
+                    &format!("{at}.ID"),
+                    format!("{x}: must be a positive integer (0 is the origin)"),
+                )
+            })?,
+        };
+        if let Some((_, other, _)) = by_id.iter().find(|(i, _, _)| *i == id) {
+            return Err(bad(
+                file,
+                &format!("{at}.ID"),
+                format!("{id} is also the ID of `{other}`: each segment needs its own"),
+            ));
+        }
+        by_id.push((id, name, w));
+    }
+    by_id.sort_by_key(|x| x.0);
+    Ok(by_id)
+}
+
+/// A segment's `side` as a design file's: `both` (MachUpX's default), `right` a one-sided
+/// surface.
+fn side_of(w: &Value, file: &Path, at: &str) -> Result<&'static str> {
+    match w.get("side") {
+        None => Ok("both"),
+        Some(Value::String(x)) if x == "both" => Ok("both"),
+        Some(Value::String(x)) if x == "right" => Ok("one"),
+        Some(other) => Err(bad(
+            file,
+            &format!("{at}.side"),
+            format!("{other}: `both`, or `right` for a one-sided surface"),
+        )),
+    }
+}
+
+/// The design-file surface that segment `w` (connected to the origin) starts, and its mounting
+/// angle (the root twist) [deg].
+fn root_surface(
+    name: &str,
+    w: &Value,
+    connect: &Value,
+    side: &str,
+    airfoil: &str,
+    file: &Path,
+    at: &str,
+) -> Result<(Map<String, Value>, f64)> {
+    let (t0, _) = linear(w.get("twist"), 0.0, file, &format!("{at}.twist"))?;
+    let d = |k: &str| connect.get(k).and_then(Value::as_f64).unwrap_or(0.0);
+    let main = match w.get("is_main") {
+        None => false,
+        Some(x) => x.as_bool().ok_or_else(|| {
+            bad(
+                file,
+                &format!("{at}.is_main"),
+                format!("{x}: must be true or false"),
+            )
+        })?,
+    };
+    let mut s = Map::new();
+    s.insert("name".into(), json!(name));
+    s.insert("main".into(), json!(main));
+    s.insert("side".into(), json!(side));
+    s.insert(
+        "root_quarter_chord[ft]".into(),
+        json!([d("dx"), d("dy"), d("dz")]),
+    );
+    s.insert("mounting_angle[deg]".into(), json!(t0));
+    s.insert(
+        "sections".into(),
+        json!([section_json(w, airfoil, t0, file, at)?]),
+    );
+    Ok((s, t0))
 }
 
 /// Reads a MachUpX airplane file (the subset [`machupx_airplane`] writes: linear chord and
@@ -312,88 +555,69 @@ pub fn design_from_machupx(text: &str, file: &Path) -> Result<Design> {
             `glidersim design --export-machupx` has them in a `glidersim` object",
             )
         })?;
+    check_units(&v, file)?;
     // Surfaces in file order; a segment continues the surface of its parent's ID.
     let mut surfaces: Vec<Map<String, Value>> = Vec::new();
-    let mut surface_of_id: Vec<(i64, usize, f64)> = Vec::new();
+    let mut surface_of_id: Vec<(u64, usize, f64)> = Vec::new();
     // By ID: the export numbers the segments in surface order, parents first (JSON objects
     // need not keep their key order).
-    let mut by_id = Vec::new();
-    for (name, w) in wings {
-        let id = w.get("ID").and_then(Value::as_i64);
-        by_id.push((
-            id.ok_or_else(|| bad(file, &format!("wings.{name}.ID"), "is required"))?,
-            name,
-            w,
-        ));
-    }
-    by_id.sort_by_key(|x| x.0);
+    let by_id = segments_by_id(wings, file)?;
     for (id, name, w) in by_id {
         let at = format!("wings.{name}");
         let connect = w.get("connect_to").cloned().unwrap_or(json!({}));
-        let parent = connect.get("ID").and_then(Value::as_i64).unwrap_or(0);
-        let airfoil = rules_airfoil(w, file, &at)?;
-        if parent == 0 {
-            let (t0, _) = linear(w.get("twist"), 0.0, file, &format!("{at}.twist"))?;
-            let side = match w.get("side").and_then(Value::as_str) {
-                Some("both") => "both",
-                Some("right") => "one",
-                other => {
-                    return Err(bad(
-                        file,
-                        &format!("{at}.side"),
-                        format!("{other:?}: `both`, or `right` for a one-sided surface"),
-                    ))
-                }
-            };
-            let d = |k: &str| connect.get(k).and_then(Value::as_f64).unwrap_or(0.0);
-            let mut s = Map::new();
-            s.insert("name".into(), json!(name));
-            s.insert(
-                "main".into(),
-                json!(w.get("is_main").and_then(Value::as_bool).unwrap_or(false)),
-            );
-            s.insert("side".into(), json!(side));
-            s.insert(
-                "root_quarter_chord[ft]".into(),
-                json!([d("dx"), d("dy"), d("dz")]),
-            );
-            s.insert("mounting_angle[deg]".into(), json!(t0));
-            s.insert(
-                "sections".into(),
-                json!([section_json(w, airfoil, t0, file, &at)?]),
-            );
-            surface_of_id.push((id, surfaces.len(), t0));
-            surfaces.push(s);
-        } else {
-            let &(_, si, mount) =
-                surface_of_id
-                    .iter()
-                    .find(|x| x.0 == parent)
-                    .ok_or_else(|| {
-                        bad(
-                            file,
-                            &format!("{at}.connect_to.ID"),
-                            "must name an earlier segment",
-                        )
-                    })?;
-            if connect
-                .get("location")
-                .and_then(Value::as_str)
-                .unwrap_or("tip")
-                != "tip"
-            {
-                return Err(bad(
+        let parent = match connect.get("ID") {
+            None => 0,
+            Some(x) => x.as_u64().ok_or_else(|| {
+                bad(
                     file,
-                    &format!("{at}.connect_to.location"),
-                    "only `tip` continues a surface",
-                ));
-            }
-            let sec = section_json(w, airfoil, mount, file, &at)?;
-            if let Some(Value::Array(list)) = surfaces[si].get_mut("sections") {
-                list.push(sec);
-            }
-            surface_of_id.push((id, si, mount));
+                    &format!("{at}.connect_to.ID"),
+                    format!("{x}: must be an ID (a non-negative integer)"),
+                )
+            })?,
+        };
+        check_connect(&connect, parent != 0, file, &at)?;
+        let airfoil = rules_airfoil(w, file, &at)?;
+        let side = side_of(w, file, &at)?;
+        if parent == 0 {
+            let (s, mount) = root_surface(name, w, &connect, side, airfoil, file, &at)?;
+            surface_of_id.push((id, surfaces.len(), mount));
+            surfaces.push(s);
+            continue;
         }
+        let &(_, si, mount) = surface_of_id
+            .iter()
+            .find(|x| x.0 == parent)
+            .ok_or_else(|| {
+                bad(
+                    file,
+                    &format!("{at}.connect_to.ID"),
+                    format!("{parent}: must name a segment with a smaller ID that starts at the origin or continues one"),
+                )
+            })?;
+        if connect
+            .get("location")
+            .and_then(Value::as_str)
+            .unwrap_or("tip")
+            != "tip"
+        {
+            return Err(bad(
+                file,
+                &format!("{at}.connect_to.location"),
+                "only `tip` continues a surface",
+            ));
+        }
+        if surfaces[si].get("side") != Some(&json!(side)) {
+            return Err(bad(
+                file,
+                &format!("{at}.side"),
+                "must be the side of the segment it continues",
+            ));
+        }
+        let sec = section_json(w, airfoil, mount, file, &at)?;
+        if let Some(Value::Array(list)) = surfaces[si].get_mut("sections") {
+            list.push(sec);
+        }
+        surface_of_id.push((id, si, mount));
     }
     block.insert(
         "surfaces".into(),

@@ -490,6 +490,21 @@ fn machupx_reader_refuses_what_it_cannot_represent() {
             other => panic!("{what}: expected a field error, got {other:?}"),
         }
     }
+    // More segments than any design holds: refused before the pairing, whatever they are.
+    let mut v = base.clone();
+    let seg = v["wings"]["main wing section 2"].clone();
+    for k in 0..300 {
+        v["wings"][format!("extra {k}")] = seg.clone();
+    }
+    match design_from_machupx(&v.to_string(), &path) {
+        Err(glidersim::Error::Field {
+            path: p, reason, ..
+        }) => {
+            assert_eq!(p, "wings");
+            assert!(reason.contains("304 segments"), "{reason}");
+        }
+        other => panic!("300 extra segments: expected a field error, got {other:?}"),
+    }
     // What MachUpX defaults or ignores reads as before: no `side` (MachUpX's "both" on the
     // wing and tail), English units named, an undeflected control surface.
     let mut v = base.clone();

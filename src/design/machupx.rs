@@ -22,6 +22,7 @@ use std::path::{Path, PathBuf};
 use serde_json::{json, Map, Value};
 
 use crate::design::derive::mass_properties;
+use crate::design::domains::{MAX_SECTIONS, MAX_SURFACES};
 use crate::design::file::{design_from_value, Design, DesignPoint};
 use crate::design::geometry::{Airfoil, AirfoilData, Side, Surface};
 use crate::error::{Error, Result};
@@ -452,6 +453,18 @@ fn segments_by_id<'a>(
     wings: &'a Map<String, Value>,
     file: &Path,
 ) -> Result<Vec<(u64, &'a String, &'a Value)>> {
+    // Bounded before the pairing (quadratic in the count): no design has more segments.
+    let most = MAX_SURFACES * MAX_SECTIONS;
+    if wings.len() > most {
+        return Err(bad(
+            file,
+            "wings",
+            format!(
+                "{} segments; a design has at most {most} ({MAX_SURFACES} surfaces of {MAX_SECTIONS} sections)",
+                wings.len()
+            ),
+        ));
+    }
     let mut by_id = Vec::new();
     for (name, w) in wings {
         let at = format!("wings.{name}");

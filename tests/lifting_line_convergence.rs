@@ -463,3 +463,46 @@ fn near_wake_spread_vanishes_with_refinement() {
         "CL_alpha_hat at 20: {spread} (near wake), {discrete} (discrete legs), at 160: {reference}"
     );
 }
+
+/// Eight geometries held out when first checked (made after the model was chosen, by someone
+/// who had not seen the tuning; `tools/machupx/cases.py`): a flat-ish wing (1 deg) with its tail
+/// and fin up 0.12 ft, a cranked wing with a swept, dihedral outer panel, a swept wing of
+/// aspect ratio 32, a forward-swept inner panel, the baseline with tail dihedral and its fin
+/// aft, three of them with the tail and fin out of the wing's wake plane. Worst term 0.18%.
+#[test]
+fn held_out_geometries_are_grid_converged() {
+    assert_converged(&[
+        "dihedral1-tail-up",
+        "cranked-dihedral",
+        "high-aspect-swept-lite",
+        "forward-swept-inner",
+        "tail-dihedral-aft-fin",
+        "cranked-dihedral-tail-up",
+        "forward-swept-inner-tail-up",
+        "high-aspect-swept-lite-tail-up",
+    ]);
+}
+
+/// Item 3 on other geometries (a held-out check): every design file `*.json` in the folder
+/// `DESIGNS_DIR`, default grid against 8x, as the tests above. Prints the table; fails on any
+/// term over the tolerance. `DESIGNS_DIR=dir cargo test --release --test
+/// lifting_line_convergence -- --ignored --nocapture other_geometries_are_grid_converged`.
+#[test]
+#[ignore]
+fn other_geometries_are_grid_converged() {
+    let dir = std::path::PathBuf::from(std::env::var("DESIGNS_DIR").expect("DESIGNS_DIR"));
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    files.sort();
+    let failures: Vec<String> = files
+        .iter()
+        .flat_map(|p| {
+            let name = p.file_stem().unwrap().to_string_lossy().into_owned();
+            check_design(&name, &load_design(p).unwrap(), 8)
+        })
+        .collect();
+    assert!(failures.is_empty(), "{failures:?}");
+}

@@ -16,7 +16,7 @@ use glidersim::design::machupx::{design_airspeed, machupx_airplane, machupx_scen
 use glidersim::design::{design_from_machupx, load_design, mass_properties, Design};
 use serde_json::{json, Value};
 
-const CASES: [&str; 9] = [
+const CASES: [&str; 17] = [
     "baseline",
     "baseline-tail-lowered",
     "tapered-twisted",
@@ -26,6 +26,16 @@ const CASES: [&str; 9] = [
     "flat-tall-fin",
     "high-aspect",
     "optimized",
+    // Held out when checked (made after the model was chosen, by someone who had not seen
+    // the tuning; `tools/machupx/cases.py`), then committed.
+    "dihedral1-tail-up",
+    "cranked-dihedral",
+    "high-aspect-swept-lite",
+    "forward-swept-inner",
+    "tail-dihedral-aft-fin",
+    "cranked-dihedral-tail-up",
+    "forward-swept-inner-tail-up",
+    "high-aspect-swept-lite-tail-up",
 ];
 /// Elements per semispan of the committed export (MachUpX's grid factor 1).
 const EXPORT_ELEMENTS: usize = 20;

@@ -62,6 +62,39 @@ cases["flat-tall-fin"] = glider("flat, tall fin", [sec(4.5, 0.75, 0.75)], tail,
                                 sec(1.5, 0.7, 0.5, dih=90.0, foil=t0012))
 cases["high-aspect"] = glider("high aspect ratio", [sec(6.0, 0.6, 0.45, dih=4.0, t1=-1.5)],
                               sec(1.2, 0.5, 0.35, foil=t0012), fin, tail_x=-2.8, fin_x=-3.2)
+# Held out when checked (designed after the lifting line's model was chosen, by a second
+# person who had not seen the tuning; README "The lifting line", item 4): then committed.
+cases["dihedral1-tail-up"] = glider("dihedral 1 deg, tail and fin up 0.12 ft, fin at x -3.1",
+                                    [sec(4.5, 0.75, 0.75, dih=1.0)], tail,
+                                    sec(1.5, 0.7, 0.5, dih=90.0, foil=t0012), fin_x=-3.1,
+                                    tail_z=-0.12)
+cases["cranked-dihedral"] = glider("cranked dihedral", [sec(2.0, 0.8, 0.8),
+                                   sec(3.0, 0.8, 0.45, sweep=20.0, dih=5.0, t1=-2.0)],
+                                   tail, fin, tail_x=-3.0, fin_x=-3.4)
+cases["high-aspect-swept-lite"] = glider("high aspect swept lite",
+                                         [sec(6.0, 0.45, 0.3, sweep=10.0, dih=2.0)],
+                                         sec(1.2, 0.5, 0.35, foil=t0012), fin, tail_x=-3.2,
+                                         fin_x=-3.5)
+cases["forward-swept-inner"] = glider("forward-swept inner",
+                                      [sec(1.5, 0.9, 0.6, sweep=-5.0, dih=3.0),
+                                       sec(3.0, 0.6, 0.35, sweep=15.0, dih=3.0)],
+                                      tail, fin, tail_x=-2.8, fin_x=-3.2)
+aft = copy.deepcopy(base)
+aft["name"] = "baseline, tail dihedral 10 deg, fin 0.3 ft aft"
+aft["surfaces"][1]["sections"][0]["dihedral[deg]"] = 10.0
+aft["surfaces"][2]["root_quarter_chord[ft]"][0] -= 0.3
+aft["tube"]["aft_end_x[ft]"] = aft["surfaces"][2]["root_quarter_chord[ft]"][0]
+cases["tail-dihedral-aft-fin"] = aft
+# Three of them with the tail and fin 0.12 ft up, out of the wing's wake plane, where MachUpX
+# converges on every term (in it, it does not on most lateral and rate terms).
+for name, fin_x in [("cranked-dihedral", -3.65), ("forward-swept-inner", -3.45),
+                    ("high-aspect-swept-lite", -3.75)]:
+    up = copy.deepcopy(cases[name])
+    up["name"] = f"{up['name']}, tail and fin up 0.12 ft, fin at x {fin_x}"
+    up["surfaces"][1]["root_quarter_chord[ft]"][2] = -0.12
+    up["surfaces"][2]["root_quarter_chord[ft]"] = [fin_x, 0.0, -0.12]
+    up["tube"]["aft_end_x[ft]"] = fin_x
+    cases[name + "-tail-up"] = up
 opt_path = os.path.join(root, "scenarios/optimized-design.json")
 if os.path.exists(opt_path):
     with open(opt_path) as fh:

@@ -471,16 +471,7 @@ fn near_wake_spread_vanishes_with_refinement() {
 /// aft, three of them with the tail and fin out of the wing's wake plane. Worst term 0.18%.
 #[test]
 fn held_out_geometries_are_grid_converged() {
-    assert_converged(&[
-        "dihedral1-tail-up",
-        "cranked-dihedral",
-        "high-aspect-swept-lite",
-        "forward-swept-inner",
-        "tail-dihedral-aft-fin",
-        "cranked-dihedral-tail-up",
-        "forward-swept-inner-tail-up",
-        "high-aspect-swept-lite-tail-up",
-    ]);
+    assert_converged(&common::HELD_OUT_CASES);
 }
 
 /// Item 3 on other geometries (a held-out check): every design file `*.json` in the folder

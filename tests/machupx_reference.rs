@@ -16,7 +16,7 @@ use glidersim::design::machupx::{design_airspeed, machupx_airplane, machupx_scen
 use glidersim::design::{design_from_machupx, load_design, mass_properties, Design};
 use serde_json::{json, Value};
 
-const CASES: [&str; 17] = [
+const CASES: [&str; 9] = [
     "baseline",
     "baseline-tail-lowered",
     "tapered-twisted",
@@ -26,17 +26,12 @@ const CASES: [&str; 17] = [
     "flat-tall-fin",
     "high-aspect",
     "optimized",
-    // Held out when checked (made after the model was chosen, by someone who had not seen
-    // the tuning; `tools/machupx/cases.py`), then committed.
-    "dihedral1-tail-up",
-    "cranked-dihedral",
-    "high-aspect-swept-lite",
-    "forward-swept-inner",
-    "tail-dihedral-aft-fin",
-    "cranked-dihedral-tail-up",
-    "forward-swept-inner-tail-up",
-    "high-aspect-swept-lite-tail-up",
 ];
+
+/// The committed cases and the eight held out when first checked.
+fn all_cases() -> impl Iterator<Item = &'static str> {
+    CASES.iter().chain(&common::HELD_OUT_CASES).copied()
+}
 /// Elements per semispan of the committed export (MachUpX's grid factor 1).
 const EXPORT_ELEMENTS: usize = 20;
 const ANGLE: f64 = 0.5 * std::f64::consts::PI / 180.0;
@@ -130,7 +125,7 @@ pub fn derivative_set(d: &Design, options: LiftingLineOptions) -> Vec<(&'static 
 #[test]
 #[ignore]
 fn write_machupx_exports() {
-    for case in CASES {
+    for case in all_cases() {
         let d = load_design(&case_dir(case).join("design.json")).unwrap();
         glidersim::design::export_machupx(&d, &case_dir(case), EXPORT_ELEMENTS).unwrap();
     }
@@ -169,7 +164,7 @@ fn assert_json_close(a: &Value, b: &Value, at: &str) {
 /// export of each case's design.
 #[test]
 fn committed_exports_are_current() {
-    for case in CASES {
+    for case in all_cases() {
         let dir = case_dir(case);
         let d = load_design(&dir.join("design.json")).unwrap();
         let plane = machupx_airplane(&d, EXPORT_ELEMENTS).unwrap();
@@ -237,7 +232,7 @@ fn machupx_round_trip() {
 #[test]
 #[ignore]
 fn print_grid_study() {
-    let list = std::env::var("CASES").unwrap_or_else(|_| CASES.join(","));
+    let list = std::env::var("CASES").unwrap_or_else(|_| all_cases().collect::<Vec<_>>().join(","));
     let core: f64 = std::env::var("CORE")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -330,7 +325,7 @@ fn compare_case(dir: &Path, case: &str) -> Option<(usize, Vec<String>)> {
 fn agrees_with_machupx() {
     let dir = common::repo().join("tests/data/machupx");
     let (mut compared, mut cases, mut failures) = (0, 0, Vec::new());
-    for case in CASES {
+    for case in all_cases() {
         if let Some((n, f)) = compare_case(&dir, case) {
             cases += 1;
             compared += n;

@@ -94,3 +94,17 @@ pub fn column(header: &[String], name: &str) -> usize {
         .position(|h| h == name)
         .unwrap_or_else(|| panic!("no column {name}"))
 }
+
+/// The eight MachUpX cases held out when first checked (made after the lifting line's model
+/// was chosen, by someone who had not seen the tuning; `tools/machupx/cases.py`), committed
+/// since: `tests/data/machupx/<case>/`.
+pub const HELD_OUT_CASES: [&str; 8] = [
+    "dihedral1-tail-up",
+    "cranked-dihedral",
+    "high-aspect-swept-lite",
+    "forward-swept-inner",
+    "tail-dihedral-aft-fin",
+    "cranked-dihedral-tail-up",
+    "forward-swept-inner-tail-up",
+    "high-aspect-swept-lite-tail-up",
+];

@@ -19,8 +19,8 @@ fn baseline() -> glidersim::design::Design {
 }
 
 /// Everything `glidersim design` computes: mass properties, rules, about 30 lifting-line
-/// solves (the default grid: 40 elements per half of the wing and on the fin, 20 per half of the
-/// tail, 160 in all), fits, and the course JSON.
+/// solves (the default grid: 40 elements per half of the wing, 26 per half of the tail, 56 on
+/// the fin, 188 in all), fits, and the course JSON.
 #[divan::bench]
 fn derivative_set(b: divan::Bencher) {
     let d = baseline();
@@ -35,8 +35,8 @@ fn derivative_set_with(b: divan::Bencher, change: impl Fn(&mut LiftingLineOption
     b.bench(|| derive_with(divan::black_box(&d), options.clone()).unwrap());
 }
 
-/// The same at other element counts per semispan of the wing and fin (the tail at 0.65 of it;
-/// 20 and 80: 86 and 344 in all).
+/// The same at other element counts per semispan of the wing (the tail at 0.65 of it, the fin
+/// at 1.4; 20 and 80: 94 and 376 in all).
 #[divan::bench(args = [20, 80])]
 fn derivative_set_elements(b: divan::Bencher, n: usize) {
     derivative_set_with(b, |o| o.elements_per_semispan = n);
@@ -49,6 +49,7 @@ fn derivative_set_former_grid(b: divan::Bencher) {
     derivative_set_with(b, |o| {
         o.elements_per_semispan = 20;
         o.tail_share = 1.0;
+        o.fin_share = 1.0;
     });
 }
 

@@ -392,8 +392,8 @@ fn the_balanced_ballast_gives_its_static_margin_when_derived() {
     }
 }
 
-/// Per-surface element counts equal to the default rule's (the wing and fin at the default,
-/// the tail at its share) reproduce the default derivation exactly, the downwash-lag pair included:
+/// Per-surface element counts equal to the default rule's (the wing at the default, the tail
+/// and fin at their shares) reproduce the default derivation exactly, the downwash-lag pair included:
 /// the tail-alone solve behind it takes the tail's own override (it took the wing's, the
 /// override list's first entry, when the tail was solved alone).
 #[test]
@@ -402,12 +402,15 @@ fn explicit_counts_equal_to_the_rule_give_the_default_derivation() {
     let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
     let default = glidersim::design::derive(&d).unwrap().derivatives;
     let n = DEFAULT_ELEMENTS;
-    let tail =
-        glidersim::design::LiftingLineOptions::default().semispan_elements(1, &d.surfaces[1]);
+    let rule = glidersim::design::LiftingLineOptions::default();
+    let (tail, fin) = (
+        rule.semispan_elements(1, &d.surfaces[1]),
+        rule.semispan_elements(2, &d.surfaces[2]),
+    );
     let explicit = glidersim::design::derive_with(
         &d,
         glidersim::design::LiftingLineOptions {
-            surface_elements: vec![Some(n), Some(tail), Some(n)],
+            surface_elements: vec![Some(n), Some(tail), Some(fin)],
             ..Default::default()
         },
     )

@@ -291,32 +291,40 @@ fn element_counts_are_bounded_with_a_typed_error() {
         ..Default::default()
     };
     elements_error(check_elements(&d.surfaces, &o).unwrap_err(), "0");
-    // 200 per semispan on the baseline (wing halves and fin 200 each, the tail's halves 130 at
-    // its share of 0.65) is 860 in all, and with every surface at 200 it is 1,000: allowed.
-    check_elements(&d.surfaces, &opts(200)).unwrap();
+    // 142 per semispan on the baseline (wing halves 142 each, the tail's 92 at its share of
+    // 0.65, the fin 199 at its 1.4) is 667 in all: allowed; 150 gives the fin 210 a half,
+    // refused naming it; with every surface at 200 it is 1,000: allowed.
+    check_elements(&d.surfaces, &opts(142)).unwrap();
+    let e = check_elements(&d.surfaces, &opts(150)).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("210 elements per half of `vertical tail`"),
+        "{e}"
+    );
+    elements_error(e, "150");
     let every = LiftingLineOptions {
         surface_elements: vec![Some(200); 3],
         ..opts(200)
     };
     check_elements(&d.surfaces, &every).unwrap();
-    // Five more tails at 130 per half make 2,160: refused by the total.
+    // Five more tails at 92 per half make 1,587: refused by the total.
     let mut many = d.surfaces.clone();
     for k in 0..5 {
         let mut t = d.surfaces[1].clone();
         t.name = format!("extra {k}");
         many.push(t);
     }
-    let e = check_elements(&many, &opts(200)).unwrap_err();
-    assert!(e.to_string().contains("2160 lifting-line elements"), "{e}");
+    let e = check_elements(&many, &opts(142)).unwrap_err();
+    assert!(e.to_string().contains("1587 lifting-line elements"), "{e}");
     // A high-aspect swept wing at 100 per semispan: the swept floor's share is named (its two
-    // panels 120 + 307 a half against 50 + 63 by the span rule: 628 of the 1,084, the tail's
-    // halves 65 each and the fin 100).
+    // panels 120 + 307 a half against 50 + 63 by the span rule: 628 of the 1,124, the tail's
+    // halves 65 each and the fin 140).
     let swept = load_design(&common::repo().join("scenarios/best-known-design.json")).unwrap();
     let e = check_elements(&swept.surfaces, &opts(100)).unwrap_err();
     let text = e.to_string();
     elements_error(e, "100");
     assert!(
-        text.contains("1084 lifting-line elements")
+        text.contains("1124 lifting-line elements")
             && text.contains("628 of them from the main wing's swept sections"),
         "{text}"
     );

@@ -193,7 +193,8 @@ fn all_geometries_are_grid_converged() {
 /// wing swept 25 deg, its tail 0.3 ft further aft; the two-section swept wing's tail with 8 deg
 /// of dihedral. One term exceeds the 0.5%, and the test holds it to that: the flat wing's
 /// CS_Lpbar (0.0018, below the 0.002 floor) with its tail 0.02 ft below the wing's wake plane,
-/// 0.73% of the floor (1.5e-5), set by the wing's count (80 per semispan: 0.17%). At the
+/// 0.71% of the floor (1.4e-5), set by the wing's count (80 per semispan: 0.17%); that tail
+/// breaks the join rule (off the tube axis). At the
 /// previous default (Scully's core at 0.05 chord, the tail at half the count) the fin over the
 /// tail's legs was 1.34% and the tapered swept wing's CD_L2qbar 0.55% (README).
 #[test]
@@ -468,7 +469,7 @@ fn near_wake_spread_vanishes_with_refinement() {
 /// who had not seen the tuning; `tools/machupx/cases.py`): a flat-ish wing (1 deg) with its tail
 /// and fin up 0.12 ft, a cranked wing with a swept, dihedral outer panel, a swept wing of
 /// aspect ratio 32, a forward-swept inner panel, the baseline with tail dihedral and its fin
-/// aft, three of them with the tail and fin out of the wing's wake plane. Worst term 0.18%.
+/// aft, three of them with the tail and fin out of the wing's wake plane. Worst term 0.21%.
 #[test]
 fn held_out_geometries_are_grid_converged() {
     assert_converged(&common::HELD_OUT_CASES);

@@ -1194,8 +1194,8 @@ fn glider_from_json(py: Python<'_>, doc: &Value, label: &str) -> PyResult<Py<Gli
 ///
 /// Args:
 ///     design: a design-file Glider, or a path or dict of a design file.
-///     elements: lifting-line elements per semispan of the main wing and the fin (a
-///         horizontal tail gets 0.65 of it; a swept main-wing section at least enough that none
+///     elements: lifting-line elements per semispan of the main wing (a horizontal tail
+///         gets 0.65 of it, a fin 1.4; a swept main-wing section at least enough that none
 ///         is wider than 0.2 of its chord), default 40.
 ///     steps: place and trim the surfaces by the handout's design steps A4-A13 first.
 ///     target_margin: static margin target of step A8, default 0.20.

@@ -164,14 +164,18 @@ impl Reference {
 /// Options of [`LiftingLine::new`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiftingLineOptions {
-    /// Horseshoe vortices per half of the main wing and of a one-sided surface (a fin), shared
-    /// among its sections in proportion to their span, each section of a multi-section surface
+    /// Horseshoe vortices per half of the main wing (the other surfaces get their shares of it,
+    /// [`LiftingLineOptions::tail_share`] and [`LiftingLineOptions::fin_share`]), shared among
+    /// its sections in proportion to their span, each section of a multi-section surface
     /// getting at least half of them (see [`LiftingLineOptions::semispan_elements`] and the
     /// README's grid-convergence table for the default).
     pub elements_per_semispan: usize,
     /// Share of `elements_per_semispan` per half of a two-sided surface other than the main
     /// wing (a horizontal tail): rounded, at least 2. Default [`DEFAULT_TAIL_SHARE`].
     pub tail_share: f64,
+    /// Share of `elements_per_semispan` on a one-sided surface (a fin): rounded, at least 2.
+    /// Default [`DEFAULT_FIN_SHARE`].
+    pub fin_share: f64,
     /// Per-surface override of the count of [`LiftingLineOptions::semispan_elements`], indexed
     /// like the surface slice (missing or `None` entries use the rule).
     pub surface_elements: Vec<Option<usize>>,
@@ -220,9 +224,8 @@ pub struct LiftingLineOptions {
     pub cache_size: usize,
 }
 
-/// Default elements per semispan of the main wing and the fin (see the README's
-/// grid-convergence table: every course-file term within 0.5% of its value at 8x the count on
-/// nine geometries).
+/// Default elements per semispan of the main wing (see the README's grid-convergence table:
+/// every course-file term within 0.5% of its value at 8x the count on eighteen geometries).
 pub const DEFAULT_ELEMENTS: usize = 40;
 
 /// Default [`LiftingLineOptions::swept_element_width`]: the widest element of a swept main-wing
@@ -236,6 +239,13 @@ pub const DEFAULT_SWEPT_ELEMENT_WIDTH: f64 = 0.2;
 /// wing's wake plane left CD_L2qbar at 0.48% (README, grid convergence).
 pub const DEFAULT_TAIL_SHARE: f64 = 0.65;
 
+/// Default [`LiftingLineOptions::fin_share`]: a fin at 1.4 times the wing's count (56 at 40).
+/// A fin whose root sits over the tail's chord behind its quarter chord, on a flat wing, had
+/// its CS_Lpbar (0.0020, near-cancelling parts) 0.5-0.7% of the floor from 8x at the wing's
+/// count, set by the fin's own count (0.41-0.49% at 1.2, 0.35-0.45% at 1.4; README, grid
+/// convergence); the derivative set costs about 1.2x.
+pub const DEFAULT_FIN_SHARE: f64 = 1.4;
+
 /// Default [`LiftingLineOptions::core_fraction`]. Where a control point sits in another
 /// surface's trailing legs (a fin root in the tail's and the wing's root legs, which cross it
 /// in sideslip) the exact kernel makes the lateral terms jump with the grid (3-5%); a core
@@ -248,8 +258,8 @@ pub const DEFAULT_CORE_FRACTION: f64 = 0.08;
 
 impl LiftingLineOptions {
     /// Elements per half of surface `index`: its `surface_elements` entry if set, else
-    /// `elements_per_semispan` on the main wing and on one-sided surfaces (a fin, whose root
-    /// sits in the other surfaces' root legs and needs the wing's resolution), else (a
+    /// `elements_per_semispan` on the main wing, `round(fin_share * elements_per_semispan)` on
+    /// a one-sided surface (a fin, whose root sits in the other surfaces' root legs), else (a
     /// horizontal tail) `round(tail_share * elements_per_semispan)`, at least 2. The sections
     /// then share them ([`section_counts`]).
     pub fn semispan_elements(&self, index: usize, surface: &Surface) -> usize {
@@ -257,10 +267,13 @@ impl LiftingLineOptions {
             return n;
         }
         let n = self.elements_per_semispan;
-        if surface.is_main || surface.side != Side::Both {
+        let share = |k: f64| ((k * n as f64).round() as usize).max(2);
+        if surface.is_main {
             n
+        } else if surface.side != Side::Both {
+            share(self.fin_share)
         } else {
-            ((self.tail_share * n as f64).round() as usize).max(2)
+            share(self.tail_share)
         }
     }
 
@@ -286,6 +299,7 @@ impl Default for LiftingLineOptions {
         LiftingLineOptions {
             elements_per_semispan: DEFAULT_ELEMENTS,
             tail_share: DEFAULT_TAIL_SHARE,
+            fin_share: DEFAULT_FIN_SHARE,
             surface_elements: Vec::new(),
             wake: WakeModel::Freestream,
             wake_rotation: true,
@@ -1096,6 +1110,12 @@ impl LiftingLine {
             return Err(LiftingLineError::Input(format!(
                 "tail_share {} must be in (0, 1]",
                 options.tail_share
+            )));
+        }
+        if !(options.fin_share > 0.0 && options.fin_share <= 4.0) {
+            return Err(LiftingLineError::Input(format!(
+                "fin_share {} must be in (0, 4]",
+                options.fin_share
             )));
         }
         if options.tolerance.is_nan() || options.tolerance <= 0.0 || options.max_iterations == 0 {

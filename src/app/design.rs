@@ -12,8 +12,8 @@ use crate::error::{OutputRole, Result};
 pub struct DesignRequest {
     /// The design file.
     pub file: PathBuf,
-    /// Lifting-line elements per semispan of the main wing and the fin (a horizontal tail gets
-    /// half: `LiftingLineOptions::semispan_elements`).
+    /// Lifting-line elements per semispan of the main wing (a horizontal tail gets 0.65 of it,
+    /// a fin 1.4: `LiftingLineOptions::semispan_elements`).
     pub elements: usize,
     /// Place and trim the surfaces by the handout's design steps A4-A13 first.
     pub steps: Option<StepTargets>,

@@ -208,7 +208,19 @@ pub fn check_elements(surfaces: &[Surface], options: &LiftingLineOptions) -> Res
     per(options.elements_per_semispan)?;
     let mut total = 0usize;
     for (i, s) in surfaces.iter().enumerate() {
-        per(options.semispan_elements(i, s))?;
+        let k = options.semispan_elements(i, s);
+        if k > MAX_ELEMENTS_PER_SEMISPAN {
+            // A fin's share is above 1: name the surface, not only the count asked for.
+            return Err(Error::out_of_range(
+                Parameter::Elements,
+                options.elements_per_semispan,
+                format!(
+                    "gives {k} elements per half of `{}` (a fin gets {} of the count); 1..={MAX_ELEMENTS_PER_SEMISPAN} per half of any surface",
+                    s.name, options.fin_share
+                ),
+            ));
+        }
+        per(k)?;
         total = total.saturating_add(options.surface_element_total(i, s));
     }
     if total > MAX_TOTAL_ELEMENTS {

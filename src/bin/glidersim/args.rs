@@ -282,8 +282,8 @@ pub enum Command {
         /// Write the course JSON here.
         #[arg(short = 'o', long)]
         output: Option<PathBuf>,
-        /// Lifting-line elements per semispan of the main wing and the fin (a horizontal tail
-        /// gets 0.65 of it; a short section of a multi-section surface at least half; a swept
+        /// Lifting-line elements per semispan of the main wing (a horizontal tail gets 0.65 of
+        /// it, a fin 1.4; a short section of a multi-section surface at least half; a swept
         /// section of the main wing at least enough that none is wider than 0.2 of its chord).
         #[arg(long, default_value_t = DesignRequest::default().elements)]
         elements: usize,

@@ -184,9 +184,11 @@ fn all_geometries_are_grid_converged() {
     ]);
 }
 
-/// Nine variants of those geometries, each moving one part into or near another surface's legs
-/// (`tests/data/grid-variants/`; they took part in choosing the core and the tail's count, so
-/// they are a wider test set, not a held-out one): the baseline's tail lowered 0.05 ft (body z down); the flat wing with a tall
+/// Eleven variants of those geometries, each moving one part into or near another surface's
+/// legs (`tests/data/grid-variants/`; they took part in choosing the core, the tail's count
+/// and the fin's, so they are a wider test set, not a held-out one): the flat wing and one of
+/// 1 deg dihedral with the fin root at x = -2.7 ft over the tail's chord (the fin's share:
+/// 0.64-0.67% of the floor with the fin at the wing's count); the baseline's tail lowered 0.05 ft (body z down); the flat wing with a tall
 /// fin with its fin 1.0 ft tall, 2.0 ft tall and swept 20 deg, its fin root 0.2 ft aft of the
 /// tail's quarter chord (over the tail's root legs just behind their joints), its tail lowered
 /// 0.02 ft (into the wing's legs' core), its wing tapered to 0.6 and swept 10 deg; the swept
@@ -207,7 +209,7 @@ fn variant_geometries_are_grid_converged() {
         .filter_map(|f| f.strip_suffix(".json").map(str::to_string))
         .collect();
     names.sort();
-    assert_eq!(names.len(), 9, "{names:?}");
+    assert_eq!(names.len(), 11, "{names:?}");
     let only = std::env::var("CASES").unwrap_or_default();
     let mut failures: Vec<String> = Vec::new();
     for name in names

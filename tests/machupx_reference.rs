@@ -510,6 +510,20 @@ fn machupx_reader_refuses_what_it_cannot_represent() {
         }
         other => panic!("300 extra segments: expected a field error, got {other:?}"),
     }
+    // Two segments at the same tip would branch the surface.
+    let mut v = base.clone();
+    let mut branch = v["wings"]["main wing section 2"].clone();
+    branch["ID"] = json!(9);
+    v["wings"]["branch"] = branch;
+    match design_from_machupx(&v.to_string(), &path) {
+        Err(glidersim::Error::Field {
+            path: p, reason, ..
+        }) => {
+            assert_eq!(p, "wings.branch.connect_to.ID");
+            assert!(reason.contains("already continues it"), "{reason}");
+        }
+        other => panic!("a branch: expected a field error, got {other:?}"),
+    }
     // What MachUpX defaults or ignores reads as before: no `side` (MachUpX's "both" on the
     // wing and tail), English units named, an undeflected control surface.
     let mut v = base.clone();

@@ -607,6 +607,16 @@ pub fn design_from_machupx(text: &str, file: &Path) -> Result<Design> {
                     format!("{parent}: must name a segment with a smaller ID that starts at the origin or continues one"),
                 )
             })?;
+        // A surface is a chain: a second segment at the same tip would branch it.
+        if let Some(&(last, _, _)) = surface_of_id.iter().rev().find(|x| x.1 == si) {
+            if last != parent {
+                return Err(bad(
+                    file,
+                    &format!("{at}.connect_to.ID"),
+                    format!("{parent}: segment {last} already continues it; a surface is one chain of segments, each at the tip of the one before"),
+                ));
+            }
+        }
         if connect
             .get("location")
             .and_then(Value::as_str)

@@ -373,6 +373,20 @@ fn print_machupx_comparison() {
     assert!(failures.is_empty(), "{failures:?}");
 }
 
+/// Reading the airplane `v` (as the file `path`) fails on the field `field` with `text` in its
+/// reason (`what` names the case).
+fn assert_field_error(v: &Value, path: &Path, what: &str, field: &str, text: &str) {
+    match design_from_machupx(&v.to_string(), path) {
+        Err(glidersim::Error::Field {
+            path: p, reason, ..
+        }) => {
+            assert_eq!(p, field, "{what}: {reason}");
+            assert!(reason.contains(text), "{what}: `{reason}` lacks `{text}`");
+        }
+        other => panic!("{what}: expected a field error, got {other:?}"),
+    }
+}
+
 /// A MachUpX airplane that asks for what glidersim's surfaces or lifting line cannot be is
 /// refused, naming the field and the value, instead of being read as another glider: other
 /// units, offsets at a tip joint, a `y_offset`, model settings of the grid off MachUpX's
@@ -485,15 +499,7 @@ fn machupx_reader_refuses_what_it_cannot_represent() {
             Some(x) => obj.insert(key.to_string(), x),
             None => obj.remove(key),
         };
-        match design_from_machupx(&v.to_string(), &path) {
-            Err(glidersim::Error::Field {
-                path: p, reason, ..
-            }) => {
-                assert_eq!(p, field, "{what}: {reason}");
-                assert!(reason.contains(text), "{what}: `{reason}` lacks `{text}`");
-            }
-            other => panic!("{what}: expected a field error, got {other:?}"),
-        }
+        assert_field_error(&v, &path, what, field, text);
     }
     // More segments than any design holds: refused before the pairing, whatever they are.
     let mut v = base.clone();
@@ -501,29 +507,19 @@ fn machupx_reader_refuses_what_it_cannot_represent() {
     for k in 0..300 {
         v["wings"][format!("extra {k}")] = seg.clone();
     }
-    match design_from_machupx(&v.to_string(), &path) {
-        Err(glidersim::Error::Field {
-            path: p, reason, ..
-        }) => {
-            assert_eq!(p, "wings");
-            assert!(reason.contains("304 segments"), "{reason}");
-        }
-        other => panic!("300 extra segments: expected a field error, got {other:?}"),
-    }
+    assert_field_error(&v, &path, "300 extra segments", "wings", "304 segments");
     // Two segments at the same tip would branch the surface.
     let mut v = base.clone();
     let mut branch = v["wings"]["main wing section 2"].clone();
     branch["ID"] = json!(9);
     v["wings"]["branch"] = branch;
-    match design_from_machupx(&v.to_string(), &path) {
-        Err(glidersim::Error::Field {
-            path: p, reason, ..
-        }) => {
-            assert_eq!(p, "wings.branch.connect_to.ID");
-            assert!(reason.contains("already continues it"), "{reason}");
-        }
-        other => panic!("a branch: expected a field error, got {other:?}"),
-    }
+    assert_field_error(
+        &v,
+        &path,
+        "a branch",
+        "wings.branch.connect_to.ID",
+        "already continues it",
+    );
     // What MachUpX defaults or ignores reads as before: no `side` (MachUpX's "both" on the
     // wing and tail), English units named, an undeflected control surface.
     let mut v = base.clone();

@@ -242,7 +242,7 @@ pub const DEFAULT_TAIL_SHARE: f64 = 0.65;
 /// Default [`LiftingLineOptions::fin_share`]: a fin at 1.4 times the wing's count (56 at 40).
 /// A fin whose root sits over the tail's chord behind its quarter chord, on a flat wing, had
 /// its CS_Lpbar (0.0020, near-cancelling parts) 0.5-0.7% of the floor from 8x at the wing's
-/// count, set by the fin's own count (0.41-0.49% at 1.2, 0.35-0.45% at 1.4; README, grid
+/// count, set by the fin's own count (0.41-0.49% at 1.2, 0.37-0.45% at 1.4; README, grid
 /// convergence); the derivative set costs about 1.2x.
 pub const DEFAULT_FIN_SHARE: f64 = 1.4;
 

@@ -615,30 +615,31 @@ impl Core {
         self.delta2 == 0.0
     }
 
-    /// The cored `h^2` [ft^2], `K(h^2)` ([`CoreKernel`]); `h^2` itself without a core.
+    /// The kernel's `K` of `h2` with the core radius squared `d2`: `sqrt(h2^2 + d2^2)`
+    /// (Vatistas) or `h2 + d2` (Scully); `h2` itself without a core.
     #[inline]
-    fn denominator(self, h2: f64) -> f64 {
+    fn cored(self, h2: f64, d2: f64) -> f64 {
         if self.is_exact() {
             return h2;
         }
         match self.kernel {
-            CoreKernel::Vatistas => (h2 * h2 + self.delta2 * self.delta2).sqrt(),
-            CoreKernel::Scully => h2 + self.delta2,
+            CoreKernel::Vatistas => (h2 * h2 + d2 * d2).sqrt(),
+            CoreKernel::Scully => h2 + d2,
         }
     }
 
+    /// The cored `h^2` [ft^2], `K(h^2)` ([`CoreKernel`]); `h^2` itself without a core.
+    #[inline]
+    fn denominator(self, h2: f64) -> f64 {
+        self.cored(h2, self.delta2)
+    }
+
     /// `L^2 K(c2 / L^2)` [ft^4] for a segment of length squared `l2` and `c2 = |r1 x r2|^2`,
-    /// without the division.
+    /// without the division: both kernels are homogeneous of degree 1 in `(h^2, delta^2)`, so
+    /// it is `K` of `c2` with the radius squared `delta^2 L^2`.
     #[inline]
     fn segment_denominator(self, c2: f64, l2: f64) -> f64 {
-        if self.is_exact() {
-            return c2;
-        }
-        let d = self.delta2 * l2;
-        match self.kernel {
-            CoreKernel::Vatistas => (c2 * c2 + d * d).sqrt(),
-            CoreKernel::Scully => c2 + d,
-        }
+        self.cored(c2, self.delta2 * l2)
     }
 
     /// `f (dK/dh^2) / K` at `h2`, given `k = K(h2)`: `f h^2 / K^2` for Vatistas' kernel and

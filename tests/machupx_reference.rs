@@ -446,7 +446,7 @@ fn machupx_reader_refuses_what_it_cannot_represent() {
             "/wings/main wing/ID",
             Some(json!(0)),
             "wings.main wing.ID",
-            "0",
+            "0: must be a positive integer",
         ),
         (
             "a repeated ID",
@@ -474,7 +474,7 @@ fn machupx_reader_refuses_what_it_cannot_represent() {
             "/wings/main wing section 2/side",
             Some(json!("right")),
             "wings.main wing section 2.side",
-            "side",
+            "the side of the segment it continues",
         ),
         (
             "a chord distribution",

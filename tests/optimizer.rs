@@ -508,6 +508,78 @@ fn the_time_limit_ends_the_search_early() {
     assert!(r.history.last().unwrap().elapsed_s >= 0.0);
 }
 
+/// An ill-conditioned ellipsoid turned off the axes: maximize -sum 10^(4 i / (n - 1)) y_i^2,
+/// y = Q (x - c), Q two Householder reflections (no axis of it along a variable), on
+/// [-3, 3]^8; optimum x = c, value 0. Its valleys run diagonally at an axis ratio of 100,
+/// which a search along one variable at a time crawls along and CMA-ES learns.
+struct TurnedEllipsoid;
+
+impl TurnedEllipsoid {
+    const N: usize = 8;
+    fn centre(i: usize) -> f64 {
+        0.3 * i as f64 - 1.1
+    }
+}
+
+impl Problem for TurnedEllipsoid {
+    type Detail = ();
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(-3.0, 3.0); Self::N]
+    }
+    fn evaluate(&self, x: &[f64]) -> Scored<()> {
+        let n = Self::N;
+        let mut y: Vec<f64> = (0..n).map(|i| x[i] - Self::centre(i)).collect();
+        for v in [
+            (0..n).map(|i| 1.0 + i as f64).collect::<Vec<f64>>(),
+            (0..n)
+                .map(|i| if i % 2 == 0 { 1.0 } else { -0.5 })
+                .collect(),
+        ] {
+            let vv: f64 = v.iter().map(|a| a * a).sum();
+            let vy: f64 = v.iter().zip(&y).map(|(a, b)| a * b).sum();
+            for (yi, vi) in y.iter_mut().zip(&v) {
+                *yi -= 2.0 * vy / vv * vi;
+            }
+        }
+        let f: f64 = (0..n)
+            .map(|i| 10f64.powf(4.0 * i as f64 / (n - 1) as f64) * y[i] * y[i])
+            .sum();
+        Scored {
+            objective: -f,
+            violation: 0.0,
+            detail: (),
+        }
+    }
+}
+
+#[test]
+fn the_local_stage_follows_a_turned_ill_conditioned_valley_to_its_optimum() {
+    let opts = DeOptions {
+        population: 20,
+        generations: 150,
+        seed: 2,
+        ..Default::default()
+    };
+    let r = differential_evolution(&TurnedEllipsoid, &opts, &|| {}).unwrap();
+    // f < 1e-6 puts |y| = |x - c| within 1e-3 (every weight at least 1, Q orthogonal). The
+    // evolution alone on the same 3,020 evaluations (polish 0) reaches f = 0.022, |x - c| up
+    // to 0.066; the local stage 6.5e-8.
+    assert!(
+        r.best.objective > -1e-6,
+        "{:?} {:?}",
+        r.best.objective,
+        r.best_x
+    );
+    for (i, x) in r.best_x.iter().enumerate() {
+        assert!(
+            (x - TurnedEllipsoid::centre(i)).abs() < 1e-3,
+            "{:?}",
+            r.best_x
+        );
+    }
+    assert!(r.evaluations <= opts.budget());
+}
+
 #[test]
 fn the_polish_converges_onto_an_active_bound_and_the_population_shrinks() {
     // Maximize -(x - 2)^2 - (y - 0.3)^2 on [-1, 1]^2: the optimum x = 1 is on the bound, y

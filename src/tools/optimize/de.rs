@@ -1,19 +1,21 @@
 //! Differential evolution of our own: L-SHADE (success-history adaptation of F and CR, an
 //! archive of replaced parents, linear population size reduction) on current-to-pbest/1/bin,
-//! Deb's feasibility rules, then a pattern-search polish of the best point; a cancellation
-//! token and a wall-time budget checked between evaluations.
+//! Deb's feasibility rules, then a local stage about the best point (CMA-ES, [`super::cma`]); a
+//! cancellation token and a wall-time budget checked between evaluations.
 //!
 //! Why differential evolution: selection only compares candidates, so the stall cliff of range
 //! against energy (a drop from ~1,400 to ~110 ft) and failed or infeasible candidates cost
 //! nothing but their rank; the constraints enter by Deb's rules (feasible beats infeasible,
 //! less violation beats more, then the objective), with no penalty weights to tune; a
-//! generation is one batch of independent evaluations, parallel with rayon; and it needs no
-//! covariance matrix (the `cmaes` crate would bring a second nalgebra, and CMA-ES's ranking of
-//! a batch with Deb's rules is no simpler).
+//! generation is one batch of independent evaluations, parallel with rayon. Its population
+//! finds a basin; inside one, CMA-ES (ours, on the nalgebra the crate has: the `cmaes` crate
+//! would bring a second) learns the correlated directions that a coordinate search crawled
+//! along: on the glider, the last 90% of the budget as CMA-ES gave 87-98% of the best known
+//! design on five seeds where the former 15% of pattern search gave 78-89% (README).
 //!
 //! Reproducibility: every random number of candidate i in generation g comes from its own
 //! SplitMix64 stream seeded by (seed, g, i), evaluations are collected in candidate order and
-//! every reduction (memory update, archive, population reduction, polish move) is serial, so a
+//! every reduction (memory update, archive, population reduction, the local stage's update) is serial, so a
 //! seed gives the same result on any thread count. A search stopped early (the token, the time
 //! limit) depends on when it stopped.
 
@@ -43,6 +45,11 @@ pub trait Problem: Sync {
     fn bounds(&self) -> Vec<(f64, f64)>;
     /// Score one point (inside the bounds).
     fn evaluate(&self, x: &[f64]) -> Scored<Self::Detail>;
+    /// Score one point near one already scored (its parent): a problem may start an inner
+    /// search of its own from what that one found. The default is [`Problem::evaluate`].
+    fn evaluate_near(&self, x: &[f64], _near: &Scored<Self::Detail>) -> Scored<Self::Detail> {
+        self.evaluate(x)
+    }
 }
 
 /// Deb's rules: is `a` better than `b`?
@@ -71,7 +78,7 @@ pub struct DeOptions {
     /// Candidates of the initial population (at least 4).
     pub population: usize,
     /// The budget, in generations of the initial population: population x (generations + 1)
-    /// evaluations in all, the polish's included.
+    /// evaluations in all, the local stage's included.
     pub generations: usize,
     /// Initial mutation factor F and crossover rate CR of every memory slot.
     pub f: f64,
@@ -83,7 +90,7 @@ pub struct DeOptions {
     /// Population at the end of the evolution (linear reduction from `population`; equal to
     /// `population`: no reduction).
     pub final_population: usize,
-    /// Share of the budget left to the pattern-search polish of the best point.
+    /// Share of the budget left to the local stage (CMA-ES about the evolution's best point).
     pub polish: f64,
     pub seed: u64,
     /// Points placed in the initial population (clamped to the bounds), e.g. a baseline or a
@@ -105,7 +112,7 @@ impl Default for DeOptions {
             memory: 6,
             p_best: 0.15,
             final_population: 8,
-            polish: 0.15,
+            polish: 0.9,
             seed: 1,
             initial: Vec::new(),
             time_limit_s: None,
@@ -153,7 +160,7 @@ pub struct DeResult<D> {
 }
 
 /// The random stream of candidate `i` in generation `g`.
-fn stream(seed: u64, g: usize, i: usize) -> SplitMix64 {
+pub(super) fn stream(seed: u64, g: usize, i: usize) -> SplitMix64 {
     let mut h = SplitMix64::new(seed ^ 0x6A09_E667_F3BC_C908);
     let a = h.next_u64() ^ (g as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     let mut h = SplitMix64::new(a);
@@ -177,7 +184,7 @@ fn publish<D>(control: &Control, s: &Scored<D>) {
 }
 
 /// Order of indices, best first by Deb's rules, ties by index.
-fn ranking<D>(scores: &[Scored<D>]) -> Vec<usize> {
+pub(super) fn ranking<D>(scores: &[Scored<D>]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..scores.len()).collect();
     order.sort_by(|&a, &b| {
         if better(&scores[a], &scores[b]) {
@@ -203,7 +210,7 @@ fn best_index<D>(scores: &[Scored<D>]) -> usize {
 }
 
 /// The evaluation of a batch with the stop checks: `None` for a point not evaluated.
-struct Evaluator<'a, P: Problem> {
+pub(super) struct Evaluator<'a, P: Problem> {
     problem: &'a P,
     control: &'a Control,
     deadline: Option<Instant>,
@@ -211,7 +218,7 @@ struct Evaluator<'a, P: Problem> {
 }
 
 impl<P: Problem> Evaluator<'_, P> {
-    fn halted(&self) -> Option<StopReason> {
+    pub(super) fn halted(&self) -> Option<StopReason> {
         if self.control.is_stopped() {
             Some(StopReason::Cancelled)
         } else if self.deadline.is_some_and(|d| Instant::now() >= d) {
@@ -220,13 +227,22 @@ impl<P: Problem> Evaluator<'_, P> {
             None
         }
     }
-    fn eval(&self, xs: &[Vec<f64>]) -> Vec<Option<Scored<P::Detail>>> {
+    /// Score a batch, point k near `near[k]` where there is one ([`Problem::evaluate_near`]).
+    pub(super) fn eval(
+        &self,
+        xs: &[Vec<f64>],
+        near: &[&Scored<P::Detail>],
+    ) -> Vec<Option<Scored<P::Detail>>> {
         xs.par_iter()
-            .map(|x| {
+            .enumerate()
+            .map(|(k, x)| {
                 if self.halted().is_some() {
                     return None;
                 }
-                let s = self.problem.evaluate(x);
+                let s = match near.get(k) {
+                    Some(n) => self.problem.evaluate_near(x, n),
+                    None => self.problem.evaluate(x),
+                };
                 (self.progress)();
                 Some(s)
             })
@@ -234,7 +250,7 @@ impl<P: Problem> Evaluator<'_, P> {
     }
 }
 
-/// Maximize a [`Problem`]: L-SHADE on current-to-pbest/1/bin, then a polish.
+/// Maximize a [`Problem`]: L-SHADE on current-to-pbest/1/bin, then CMA-ES about its best.
 ///
 /// Each trial: v = x_i + F (x_pbest - x_i) + F (x_r1 - x_r2), x_pbest drawn from the best
 /// `p_best` share, x_r2 from the population and the archive of replaced parents, each variable
@@ -244,10 +260,10 @@ impl<P: Problem> Evaluator<'_, P> {
 /// generation takes the improvement-weighted Lehmer means of the successful values. The trial
 /// replaces x_i unless x_i is better (Deb's rules). The population shrinks linearly with the
 /// evaluations from `population` to `final_population` (the worst leave). The last `polish`
-/// share of the budget is a pattern search about the best point: each step tries +-h along
-/// every variable (h a share of its range, from 1/20, halved when no point is better), and
-/// moves to the best point found. `progress` is called once per evaluation, from worker
-/// threads.
+/// share of the budget is CMA-ES started at the best point, its initial spread per variable
+/// the last population's ([`super::cma::polish`]). A trial is scored near its parent and a
+/// local sample near the best point ([`Problem::evaluate_near`]). `progress` is called once
+/// per evaluation, from worker threads.
 pub fn differential_evolution<P: Problem>(
     problem: &P,
     opts: &DeOptions,
@@ -272,7 +288,8 @@ pub fn differential_evolution<P: Problem>(
     }
     let np_min = opts.final_population.clamp(4, np0);
     let budget = opts.budget();
-    // The polish's share, if it allows one step (2 n points); else the evolution uses it.
+    // The local stage's share, if it allows a few generations (2 n points); else the
+    // evolution uses it.
     let polish_budget = Some(
         ((opts.polish.clamp(0.0, 1.0) * budget as f64) as usize).min(budget.saturating_sub(np0)),
     )
@@ -309,7 +326,7 @@ pub fn differential_evolution<P: Problem>(
         pop[k] = x.clone();
         clamp(&mut pop[k]);
     }
-    let first = ev.eval(&pop);
+    let first = ev.eval(&pop, &[]);
     let mut scores = Vec::with_capacity(np0);
     let mut kept = Vec::with_capacity(np0);
     for (x, s) in pop.into_iter().zip(first) {
@@ -414,7 +431,8 @@ pub fn differential_evolution<P: Problem>(
                     .collect()
             })
             .collect();
-        let trial_scores = ev.eval(&trials);
+        let parents: Vec<&Scored<P::Detail>> = scores.iter().take(trials.len()).collect();
+        let trial_scores = ev.eval(&trials, &parents);
         let mut success: Vec<(f64, f64, f64)> = Vec::new();
         let mut arch_rng = stream(opts.seed, g, usize::MAX);
         for (i, (t, s)) in trials.into_iter().zip(trial_scores).enumerate() {
@@ -478,47 +496,35 @@ pub fn differential_evolution<P: Problem>(
         history.push(record(g, evaluations, pop.len(), &scores[b], &scores));
         stopped = ev.halted();
     }
-    // Polish: pattern search about the best member.
+    // The local stage: CMA-ES about the best member, its initial spread the population's.
     let b = best_index(&scores);
     let mut best_x = pop[b].clone();
     let mut best = scores[b].clone();
-    let mut step = 0.05;
-    while stopped.is_none() && evaluations + 2 * n <= budget && step > 1e-5 {
-        g += 1;
-        let points: Vec<Vec<f64>> = (0..2 * n)
-            .map(|k| {
-                let (j, sign) = (k / 2, if k % 2 == 0 { 1.0 } else { -1.0 });
-                let mut x = best_x.clone();
-                let (lo, hi) = bounds[j];
-                x[j] = (x[j] + sign * step * (hi - lo)).clamp(lo, hi);
-                x
-            })
-            .collect();
-        let s = ev.eval(&points);
-        let mut moved = false;
-        for (x, s) in points.into_iter().zip(s) {
-            let Some(s) = s else {
-                continue;
-            };
-            evaluations += 1;
-            if better(&s, &best) {
-                best = s;
-                best_x = x;
-                moved = true;
-            }
-        }
-        if !moved {
-            step *= 0.5;
-        }
-        publish(&opts.control, &best);
-        history.push(record(
+    if stopped.is_none() && evaluations < budget {
+        let local = super::cma::polish(
+            &ev,
+            &bounds,
+            best_x.clone(),
+            best.clone(),
+            &spread(&pop, &bounds),
+            budget - evaluations,
+            opts.seed,
             g,
-            evaluations,
-            1,
-            &best,
-            std::slice::from_ref(&best),
-        ));
-        stopped = ev.halted();
+            &mut |s, gen, evals| {
+                publish(&opts.control, s);
+                history.push(record(
+                    gen,
+                    evaluations + evals,
+                    1,
+                    s,
+                    std::slice::from_ref(s),
+                ));
+            },
+        );
+        evaluations += local.evaluations;
+        best_x = local.x;
+        best = local.score;
+        stopped = local.stopped;
     }
     // The last population, best first, with the polished point in front.
     let order = ranking(&scores);
@@ -532,4 +538,23 @@ pub fn differential_evolution<P: Problem>(
         population,
         stopped,
     })
+}
+
+/// The standard deviation of each variable over a population, as a share of its range (0 for
+/// a fixed variable).
+fn spread(pop: &[Vec<f64>], bounds: &[(f64, f64)]) -> Vec<f64> {
+    let m = pop.len().max(1) as f64;
+    bounds
+        .iter()
+        .enumerate()
+        .map(|(j, (lo, hi))| {
+            let w = hi - lo;
+            if w <= 0.0 {
+                return 0.0;
+            }
+            let mean = pop.iter().map(|x| x[j]).sum::<f64>() / m;
+            let var = pop.iter().map(|x| (x[j] - mean).powi(2)).sum::<f64>() / m;
+            var.sqrt() / w
+        })
+        .collect()
 }

@@ -83,7 +83,7 @@ fn search_below_cliff(
         cliff_ft_lbf: hi,
         flights,
     };
-    let (flying, hi, probes) = probed_cliff(launches, tol)?;
+    let (flying, hi, probes) = probed_cliff(launches, tol, None)?;
     let mut seen = Seen::new();
     if flying.is_finite() {
         if let Some(best) = best_below(launches, top(flying), true, &mut seen)? {
@@ -103,17 +103,22 @@ fn search_below_cliff(
     Ok(c)
 }
 
-/// [`cliff`] asked of launch probes ([`PROBE_HORIZON_S`]): the highest energy that flies, the
-/// lowest that stalls above it, and the probes flown.
-fn probed_cliff(launches: &mut impl Launches, tol: f64) -> Result<(f64, f64, usize)> {
+/// [`cliff`] (or [`cliff_near`] a finite `near`) asked of launch probes ([`PROBE_HORIZON_S`]):
+/// the highest energy that flies, the lowest that stalls above it, and the probes flown.
+fn probed_cliff(
+    launches: &mut impl Launches,
+    tol: f64,
+    near: Option<f64>,
+) -> Result<(f64, f64, usize)> {
     let mut probes = 0;
-    let (flying, hi) = cliff(
-        &mut |e| {
-            probes += 1;
-            launches.probe_stalls(e)
-        },
-        tol,
-    )?;
+    let mut stalls = |e| {
+        probes += 1;
+        launches.probe_stalls(e)
+    };
+    let (flying, hi) = match near.filter(|e| e.is_finite()) {
+        Some(e) => cliff_near(&mut stalls, tol, e)?,
+        None => cliff(&mut stalls, tol)?,
+    };
     Ok((flying, hi, probes))
 }
 
@@ -211,6 +216,73 @@ fn cliff(stalls: &mut Stalls<'_>, tol: f64) -> Result<(f64, f64)> {
     }
 }
 
+/// The step of the energies [`cliff`] probes to `tol`: 2 / 2^k, the first not above `tol`
+/// (every energy it probes, from 20 down by 2, then 1, and their bisections, is a multiple of
+/// it; at most 2^-30 for a `tol` at or below zero).
+fn cliff_grid(tol: f64) -> f64 {
+    let mut q = 2.0;
+    for _ in 0..30 {
+        if q <= tol {
+            break;
+        }
+        q *= 0.5;
+    }
+    q
+}
+
+/// [`cliff`] started at `near` [ft-lbf] (floored onto [`cliff_grid`] within [1, 20]): from a
+/// clean start up in steps of q, 2q, 4q ... to the first that stalls (20 flying: `(20, 20)`),
+/// from a stalled one down the same way to the first that flies (none down to
+/// [`MIN_SEARCH_ENERGY`]: a NaN first), then bisection on the grid to adjacent points. Where the
+/// clean energies are one band `[a, cliff)` with `a` at or below `near`'s floor, this is the
+/// largest grid point that flies, as [`cliff`] finds.
+fn cliff_near(stalls: &mut Stalls<'_>, tol: f64, near: f64) -> Result<(f64, f64)> {
+    let q = cliff_grid(tol);
+    let (lo_e, hi_e) = (MIN_SEARCH_ENERGY, MAX_LAUNCH_ENERGY);
+    let start = ((near / q).floor() * q).clamp(lo_e, hi_e);
+    let (mut lo, mut hi);
+    let mut step = q;
+    if !stalls(start)? {
+        lo = start;
+        loop {
+            if lo >= hi_e {
+                return Ok((hi_e, hi_e));
+            }
+            let e = (lo + step).min(hi_e);
+            if stalls(e)? {
+                hi = e;
+                break;
+            }
+            lo = e;
+            step *= 2.0;
+        }
+    } else {
+        hi = start;
+        loop {
+            if hi <= lo_e {
+                return Ok((f64::NAN, hi));
+            }
+            let e = (hi - step).max(lo_e);
+            if !stalls(e)? {
+                lo = e;
+                break;
+            }
+            hi = e;
+            step *= 2.0;
+        }
+    }
+    // Bisection on the grid: a midpoint floored to a multiple of q from lo.
+    while hi - lo > 1.5 * q {
+        let mid = lo + ((hi - lo) / (2.0 * q)).floor() * q;
+        if stalls(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok((lo, hi))
+}
+
 /// Tolerance of [`highest_clean_energy`] in the `range` objective [ft-lbf]: near 20 ft-lbf
 /// range grows by 32-37 ft per ft-lbf (the best known design's sweep), so the objective is
 /// within about 4 ft (0.1%) of the range at the cliff's edge.
@@ -239,12 +311,31 @@ pub fn highest_clean_energy(
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
-    highest_clean_on(&mut GliderLaunches { glider, opts }, tol)
+    highest_clean_on(&mut GliderLaunches { glider, opts }, tol, None)
 }
 
-/// [`highest_clean_energy`] on any [`Launches`].
-fn highest_clean_on(launches: &mut impl Launches, tol: f64) -> Result<EnergyChoice> {
-    let (flying, hi, mut probes) = probed_cliff(launches, tol)?;
+/// [`highest_clean_energy`] with the cliff's probes started at `near` [ft-lbf] (a parent's
+/// clean energy: a child's cliff is close to it), walking up or down from it in doubling steps
+/// and bisecting, on the grid the search from the top probes (multiples of 2 / 2^k, the first
+/// not above `tol`). Where the clean energies form one band below the cliff the answer is the
+/// search from the top's, in 2-4 probes where that one takes 10-15 ([`cliff_near`]); where
+/// there are two bands it is the top of the band `near` lies in or below.
+pub fn highest_clean_energy_near(
+    glider: &Glider,
+    tol: f64,
+    opts: &FlightOptions,
+    near: f64,
+) -> Result<EnergyChoice> {
+    highest_clean_on(&mut GliderLaunches { glider, opts }, tol, Some(near))
+}
+
+/// [`highest_clean_energy`] on any [`Launches`], from the top or `near` an energy.
+fn highest_clean_on(
+    launches: &mut impl Launches,
+    tol: f64,
+    near: Option<f64>,
+) -> Result<EnergyChoice> {
+    let (flying, hi, mut probes) = probed_cliff(launches, tol, near)?;
     if flying.is_finite() {
         let (range, stalled) = launches.flight(flying)?;
         if !stalled {
@@ -339,7 +430,7 @@ mod tests {
             assert_eq!(c.flights, g.asked);
         }
         let mut g = glider(12.0, 8.0);
-        let c = highest_clean_on(&mut g, 0.01).unwrap();
+        let c = highest_clean_on(&mut g, 0.01, None).unwrap();
         assert!(
             !c.stalled && c.energy_ft_lbf <= 8.0 && c.energy_ft_lbf >= 7.99,
             "{c:?}"
@@ -361,7 +452,7 @@ mod tests {
         );
         assert_eq!((c.range_ft, c.flights), (range(c.energy_ft_lbf), g.asked));
         let mut g = glider(16.0, 16.0);
-        let c = highest_clean_on(&mut g, 0.01).unwrap();
+        let c = highest_clean_on(&mut g, 0.01, None).unwrap();
         assert!(c.energy_ft_lbf <= 16.0 && c.energy_ft_lbf >= 15.99, "{c:?}");
         assert_eq!(c.flights, g.asked);
     }
@@ -378,6 +469,69 @@ mod tests {
             assert_eq!(c.cliff_ft_lbf, MIN_SEARCH_ENERGY);
             assert!((MIN_SEARCH_ENERGY..=MAX_LAUNCH_ENERGY).contains(&c.energy_ft_lbf));
             assert_eq!(c.flights, g.asked);
+        }
+    }
+
+    /// From any start, clean energies that are all those below the cliff give the cliff of
+    /// the search from the top (the second method) exactly, on cliffs at and between grid
+    /// points and at the ends, for both tolerances the optimizer uses; a start a grid step
+    /// from the cliff takes 2-3 probes, fewer than the search from the top (7-15 on these
+    /// cliffs). A band that stalls below 1.3 ft-lbf too: started inside it, the band's top (the
+    /// largest grid point below its cliff), which the search from the top misses where the
+    /// band holds none of its 2 ft-lbf steps.
+    #[test]
+    fn the_cliff_from_a_start_is_the_cliff_from_the_top() {
+        for tol in [0.1, 0.05] {
+            let q = cliff_grid(tol);
+            assert!(q <= tol && 2.0 * q > tol);
+            for k in 0..=200 {
+                let edge = 0.9 + 0.1 * k as f64;
+                let mut top = 0;
+                let want = cliff(
+                    &mut |e| {
+                        top += 1;
+                        Ok(e > edge)
+                    },
+                    tol,
+                )
+                .unwrap();
+                let starts = [
+                    1.0,
+                    2.0,
+                    edge - 3.0,
+                    edge - 0.07,
+                    edge,
+                    edge + 0.05,
+                    edge + 4.0,
+                ];
+                for near in starts.map(|e| e.clamp(1.0, 20.0)) {
+                    let mut asked = 0;
+                    let got = cliff_near(
+                        &mut |e| {
+                            asked += 1;
+                            Ok(e > edge)
+                        },
+                        tol,
+                        near,
+                    )
+                    .unwrap();
+                    let same =
+                        (got.0 == want.0 || (got.0.is_nan() && want.0.is_nan())) && got.1 == want.1;
+                    assert!(
+                        same,
+                        "tol {tol}, cliff {edge}, from {near}: {got:?} against {want:?}"
+                    );
+                    if (near - edge).abs() <= q && edge > 1.0 && edge < 20.0 {
+                        assert!(asked <= 3 && asked < top, "{asked} against {top} probes");
+                    }
+                }
+                if edge > 1.4 && edge < 20.0 {
+                    let band = |e: f64| e > edge || e < 1.3;
+                    let got = cliff_near(&mut |e| Ok(band(e)), tol, 1.35).unwrap();
+                    let want = (edge / q).floor() * q;
+                    assert_eq!(got, (want, want + q), "band [1.3, {edge}], tol {tol}");
+                }
+            }
         }
     }
 }

@@ -11,6 +11,7 @@
 //! then a bound too. A search meets those rules at a bound, where the midpoint repair of the
 //! evolution converges, instead of on a constraint surface it can only approach.
 
+mod cma;
 pub mod de;
 pub mod energy;
 
@@ -19,8 +20,8 @@ pub use de::{
     StopReason,
 };
 pub use energy::{
-    energy_search, highest_clean_energy, EnergyChoice, CLIFF_TOLERANCE, MIN_SEARCH_ENERGY,
-    PROBE_HORIZON_S,
+    energy_search, highest_clean_energy, highest_clean_energy_near, EnergyChoice, CLIFF_TOLERANCE,
+    MIN_SEARCH_ENERGY, PROBE_HORIZON_S,
 };
 
 use serde::Serialize;
@@ -350,7 +351,12 @@ pub enum Grid {
     /// The search's: [`OptimizeOptions::elements`] per semispan by the span rule alone (no
     /// floor for swept sections: a candidate costs what a 40-element derivation costs, and the
     /// best range of the shipped optimum and of the best known design moves by +0.17% and
-    /// -0.77% to the final grid; README).
+    /// -0.77% to the final grid; README), and the fin at the tail's share of the count, not
+    /// its own 1.4: in the calm, symmetric competition flight the fin carries no load, so the
+    /// range is the same to 1e-6 (the fin's count moves only the lateral terms: Cn_beta 0.02%
+    /// on the baseline, less on the optima, against 0.5% between the counts of issue 22's grid
+    /// convergence), and a derivation costs a third less (24 against 16 ms on the best known
+    /// design). The stability constraints are checked again on the final grid.
     Search,
     /// The written optimum's: [`OptimizeOptions::final_elements`] and the default grid of
     /// `design` (swept main-wing sections resolved to 0.2 chord).
@@ -638,11 +644,15 @@ impl GliderProblem {
     /// The lifting-line options of `grid`.
     pub fn grid(&self, grid: Grid) -> LiftingLineOptions {
         match grid {
-            Grid::Search => LiftingLineOptions {
-                elements_per_semispan: self.options.elements,
-                swept_element_width: 0.0,
-                ..Default::default()
-            },
+            Grid::Search => {
+                let d = LiftingLineOptions::default();
+                LiftingLineOptions {
+                    elements_per_semispan: self.options.elements,
+                    swept_element_width: 0.0,
+                    fin_share: d.tail_share,
+                    ..d
+                }
+            }
             Grid::Final => LiftingLineOptions {
                 elements_per_semispan: self.options.final_elements,
                 ..Default::default()
@@ -939,11 +949,19 @@ impl GliderProblem {
 
     /// Rules, derivatives, stability and the objective of a design on `grid`.
     pub fn assess_design(&self, d: &Design, grid: Grid) -> Assessment {
-        self.assess(d, grid, None)
+        self.assess(d, grid, None, None)
     }
 
     /// [`Self::assess_design`], with the derivation given when it was made already.
-    fn assess(&self, d: &Design, grid: Grid, derived: Option<DesignReport>) -> Assessment {
+    /// `near_energy`: a parent's clean energy [ft-lbf], where the `range` objective's cliff
+    /// search starts ([`highest_clean_energy_near`]).
+    fn assess(
+        &self,
+        d: &Design,
+        grid: Grid,
+        derived: Option<DesignReport>,
+        near_energy: Option<f64>,
+    ) -> Assessment {
         let mut a = Assessment {
             stage: Stage::Rules,
             objective: f64::NAN,
@@ -1077,9 +1095,11 @@ impl GliderProblem {
         a.stage = Stage::Flight;
         let opts = self.flight_options();
         let result: Result<(f64, EnergyChoice)> = match self.options.objective {
-            Objective::Range => {
-                highest_clean_energy(&glider, CLIFF_TOLERANCE, &opts).map(|c| (c.range_ft, c))
+            Objective::Range => match near_energy {
+                Some(e) => highest_clean_energy_near(&glider, CLIFF_TOLERANCE, &opts, e),
+                None => highest_clean_energy(&glider, CLIFF_TOLERANCE, &opts),
             }
+            .map(|c| (c.range_ft, c)),
             Objective::Backoff { backoff_ft_lbf } => {
                 energy_search(&glider, backoff_ft_lbf, 0.05, &opts).map(|c| (c.range_ft, c))
             }
@@ -1145,6 +1165,22 @@ impl Problem for GliderProblem {
             .collect()
     }
     fn evaluate(&self, x: &[f64]) -> Scored<Outcome> {
+        self.evaluate_from(x, None)
+    }
+    /// The parent's clean energy starts the cliff search (2-4 probes where the search from 20
+    /// ft-lbf takes 7-15).
+    fn evaluate_near(&self, x: &[f64], near: &Scored<Outcome>) -> Scored<Outcome> {
+        let e = near.detail.energy_ft_lbf;
+        self.evaluate_from(
+            x,
+            (e.is_finite() && near.detail.stage == Stage::Flown).then_some(e),
+        )
+    }
+}
+
+impl GliderProblem {
+    /// [`Problem::evaluate`], the cliff search started at `near_energy` where one is given.
+    fn evaluate_from(&self, x: &[f64], near_energy: Option<f64>) -> Scored<Outcome> {
         // Balanced and derived on one lifting line, once the rules pass (they do not depend
         // on where the washer sits in the tube): a design that breaks one costs no solve.
         let (d, share) = self.unbalanced(x);
@@ -1157,7 +1193,7 @@ impl Problem for GliderProblem {
             })
             .flatten();
         let a = match derived {
-            Some((d, report)) => self.assess(&d, Grid::Search, Some(report)),
+            Some((d, report)) => self.assess(&d, Grid::Search, Some(report), near_energy),
             None => self.assess_design(&d, Grid::Search),
         };
         self.tally(&a);

@@ -505,7 +505,7 @@ pub fn design_steps(r: &glidersim::design::StepsReport) {
 pub fn optimize(r: &glidersim::tools::OptimizeReport) {
     let o = &r.options;
     outln!(
-        "glidersim optimize: {} candidates of a budget of {} (population {} shrinking to {}, polish {:.0}%), seed {}, objective {:?}, {:.1} s",
+        "glidersim optimize: {} candidates of a budget of {} (evolution: population {} shrinking to {}; CMA-ES about its best: the last {:.0}%), seed {}, objective {:?}, {:.1} s",
         r.evaluations,
         o.de.budget(),
         o.de.population,

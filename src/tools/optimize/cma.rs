@@ -108,6 +108,15 @@ pub(crate) fn polish<P: Problem>(
     record: &mut Record<'_, P::Detail>,
 ) -> Local<P::Detail> {
     let n = bounds.len();
+    let mut out = Local {
+        x: x0,
+        score: s0,
+        evaluations: 0,
+        stopped: None,
+    };
+    if n == 0 {
+        return out;
+    }
     let width: Vec<f64> = bounds.iter().map(|(a, b)| b - a).collect();
     let to_unit = |x: &[f64]| -> DVector<f64> {
         DVector::from_iterator(
@@ -136,12 +145,6 @@ pub(crate) fn polish<P: Problem>(
             }
         })
         .collect();
-    let mut out = Local {
-        x: x0,
-        score: s0,
-        evaluations: 0,
-        stopped: None,
-    };
     let mut lambda = 4 + (3.0 * (n as f64).ln()).floor() as usize;
     let mut g = first_generation;
     'restarts: while out.stopped.is_none() && out.evaluations + lambda <= budget {

@@ -126,6 +126,8 @@ const fn var(
 }
 
 const SEARCH: &str = "search range, not a rule (wider than any design found near it)";
+const FIN_CHORD_FLOOR: &str = "search range, not a rule: no structural rule applies to the fin \
+     (Eq. 1 is the wing's and the tail's), and the shipped optimum sits on it";
 const NO_INVERSE_TAPER: &str = "search range, not a rule: no inverse taper";
 const AIRFOILS: &str = "NACA 2412 or 0012 only (I.B): the variable picks one";
 const TAIL_X_AFT: &str =
@@ -218,7 +220,12 @@ pub const VARIABLES: [Variable; 27] = [
         (1.0, AIRFOILS),
     ),
     var("fin span", "ft", (0.2, SEARCH), (2.0, SEARCH)),
-    var("fin root chord", "ft", (0.15, SEARCH), (1.0, SEARCH)),
+    var(
+        "fin root chord",
+        "ft",
+        (0.15, FIN_CHORD_FLOOR),
+        (1.0, SEARCH),
+    ),
     var(
         "fin taper ratio",
         "",

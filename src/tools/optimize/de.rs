@@ -10,8 +10,9 @@
 //! generation is one batch of independent evaluations, parallel with rayon. Its population
 //! finds a basin; inside one, CMA-ES (ours, on the nalgebra the crate has: the `cmaes` crate
 //! would bring a second) learns the correlated directions that a coordinate search crawled
-//! along: on the glider, the last 90% of the budget as CMA-ES gave 87-98% of the best known
-//! design on five seeds where the former 15% of pattern search gave 78-89% (README).
+//! along: on the glider, the last 90% of the budget as CMA-ES gave 82.5-98.3% (mean 89.3%) of
+//! the best known design on the bench's five seeds, where the former 15% of pattern search gave
+//! 77.8-89.0% (mean 84.0%; README).
 //!
 //! Reproducibility: every random number of candidate i in generation g comes from its own
 //! SplitMix64 stream seeded by (seed, g, i), evaluations are collected in candidate order and

@@ -17,9 +17,10 @@ use crate::model::SplitMix64;
 
 /// Smallest and largest initial spread of a variable (shares of its range): the evolution's
 /// population can have collapsed along a variable; a uniform one spreads 0.29, and the local
-/// stage starts within a basin of its best. On the glider (five seeds, 90% of the budget
-/// local): a ceiling of 0.2 gave a mean of 91.6% of the best known design, 0.3 (97% local)
-/// 85.1%, 0.1 (75% local) 89.8% (README).
+/// stage starts within a basin of its best. On the glider, five seeds each (README; the
+/// ceiling and the local share were varied together, on this stage's first version, before
+/// its weights for odd lambda and the cap on projected steps were corrected): 0.2 with 90% of the budget local gave a
+/// mean of 91.6% of the best known design, 0.3 with 97% 85.1%, 0.1 with 75% 89.8%.
 const SPREAD_FLOOR: f64 = 0.005;
 const SPREAD_CEILING: f64 = 0.2;
 
@@ -44,6 +45,11 @@ fn normal(rng: &mut SplitMix64) -> f64 {
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.uniform()).cos()
 }
 
+/// Hansen's default population for `n` variables, 4 + floor(3 ln n) (13 for 27).
+pub(crate) fn population(n: usize) -> usize {
+    4 + (3.0 * (n.max(1) as f64).ln()).floor() as usize
+}
+
 /// The strategy's constants for `n` variables and `lambda` samples (Hansen's defaults).
 struct Constants {
     mu: usize,
@@ -63,7 +69,7 @@ impl Constants {
         let nf = n as f64;
         let mu = lambda / 2;
         let raw: Vec<f64> = (0..mu)
-            .map(|i| (mu as f64 + 0.5).ln() - ((i + 1) as f64).ln())
+            .map(|i| (0.5 * (lambda as f64 + 1.0)).ln() - ((i + 1) as f64).ln())
             .collect();
         let sum: f64 = raw.iter().sum();
         let weights: Vec<f64> = raw.iter().map(|w| w / sum).collect();
@@ -92,8 +98,9 @@ impl Constants {
 /// CMA-ES from the point `x0` (scored `s0`) with an initial spread per variable (`spread`,
 /// shares of its range, clamped to [`SPREAD_FLOOR`], [`SPREAD_CEILING`]) for at most `budget`
 /// evaluations. A sample outside the box is evaluated and recombined at its projection onto
-/// the box, so that a run settles onto an active bound. `record(best, generation)` is called
-/// after every generation; the generations are numbered on from `first_generation`, and the
+/// the box (its step capped to the Mahalanobis length sqrt(n) + 2n/(n + 2)), so that a run
+/// settles onto an active bound. `record(best, generation, evaluations)` is called after every
+/// generation; the generations are numbered on from `first_generation`, and the
 /// random numbers of sample i of generation g come from the stream of (seed, g, i).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn polish<P: Problem>(
@@ -145,7 +152,7 @@ pub(crate) fn polish<P: Problem>(
             }
         })
         .collect();
-    let mut lambda = 4 + (3.0 * (n as f64).ln()).floor() as usize;
+    let mut lambda = population(n);
     let mut g = first_generation;
     'restarts: while out.stopped.is_none() && out.evaluations + lambda <= budget {
         let k = Constants::new(n, lambda);
@@ -193,15 +200,31 @@ pub(crate) fn polish<P: Problem>(
             }
             let scores: Vec<Scored<P::Detail>> = kept.iter().map(|(_, s)| s.clone()).collect();
             let order = ranking(&scores);
-            let old = mean.clone();
-            mean = DVector::zeros(n);
-            for (w, &i) in k.weights.iter().zip(&order[..k.mu]) {
-                mean += *w * &kept[i].0;
-            }
-            let step = (&mean - &old) / sigma;
-            // C^(-1/2) step = B diag(1/d) B^T step (axes of zero length contribute nothing).
+            // C^(-1/2) y = B diag(1/d) B^T y (axes of zero length contribute nothing).
             let inv_d = d.map(|v| if v > 0.0 { 1.0 / v } else { 0.0 });
-            let whitened = &b * inv_d.component_mul(&(b.transpose() * &step));
+            let whiten = |y: &DVector<f64>| &b * inv_d.component_mul(&(b.transpose() * y));
+            // The selected steps y = (u - m) / sigma of the projected samples, each capped to
+            // the Mahalanobis length c_y (Hansen's handling of repaired samples): a projection
+            // along a short axis of C would otherwise read as a long step and inflate sigma.
+            let c_y = (n as f64).sqrt() + 2.0 * n as f64 / (n as f64 + 2.0);
+            let ys: Vec<DVector<f64>> = order[..k.mu]
+                .iter()
+                .map(|&i| {
+                    let y = (&kept[i].0 - &mean) / sigma;
+                    let length = whiten(&y).norm();
+                    if length > c_y {
+                        y * (c_y / length)
+                    } else {
+                        y
+                    }
+                })
+                .collect();
+            let mut step = DVector::zeros(n);
+            for (w, y) in k.weights.iter().zip(&ys) {
+                step += *w * y;
+            }
+            mean += sigma * &step;
+            let whitened = whiten(&step);
             p_sigma = (1.0 - k.c_sigma) * &p_sigma
                 + (k.c_sigma * (2.0 - k.c_sigma) * k.mu_eff).sqrt() * whitened;
             let norm_ps = p_sigma.norm();
@@ -210,9 +233,8 @@ pub(crate) fn polish<P: Problem>(
             let h = if h_sigma { 1.0 } else { 0.0 };
             p_c = (1.0 - k.c_c) * &p_c + h * (k.c_c * (2.0 - k.c_c) * k.mu_eff).sqrt() * &step;
             let mut rank_mu = DMatrix::zeros(n, n);
-            for (w, &i) in k.weights.iter().zip(&order[..k.mu]) {
-                let y = (&kept[i].0 - &old) / sigma;
-                rank_mu += *w * &y * y.transpose();
+            for (w, y) in k.weights.iter().zip(&ys) {
+                rank_mu += *w * y * y.transpose();
             }
             c = (1.0 - k.c_1 - k.c_mu) * &c
                 + k.c_1 * (&p_c * p_c.transpose() + (1.0 - h) * k.c_c * (2.0 - k.c_c) * &c)

@@ -10,7 +10,7 @@
 //! generation is one batch of independent evaluations, parallel with rayon. Its population
 //! finds a basin; inside one, CMA-ES (ours, on the nalgebra the crate has: the `cmaes` crate
 //! would bring a second) learns the correlated directions that a coordinate search crawled
-//! along: on the glider, the last 90% of the budget as CMA-ES gave 82.5-98.3% (mean 89.3%) of
+//! along: on the glider, the last 90% of the budget as CMA-ES gave 83.8-97.6% (mean 91.7%) of
 //! the best known design on the bench's five seeds, where the former 15% of pattern search gave
 //! 77.8-89.0% (mean 84.0%; README).
 //!
@@ -54,12 +54,18 @@ pub trait Problem: Sync {
 }
 
 /// Deb's rules: is `a` better than `b`?
+///
+/// A NaN objective ranks below every number and a NaN violation above every number, so that
+/// the order stays total (a sort with an intransitive order may panic).
 pub fn better<D>(a: &Scored<D>, b: &Scored<D>) -> bool {
-    let (va, vb) = (a.violation, b.violation);
+    let low = |x: f64| if x.is_nan() { f64::NEG_INFINITY } else { x };
+    let high = |x: f64| if x.is_nan() { f64::INFINITY } else { x };
+    let (va, vb) = (high(a.violation), high(b.violation));
+    let (oa, ob) = (low(a.objective), low(b.objective));
     if va > 0.0 || vb > 0.0 {
-        va < vb || (va == vb && a.objective > b.objective)
+        va < vb || (va == vb && oa > ob)
     } else {
-        a.objective > b.objective
+        oa > ob
     }
 }
 
@@ -289,12 +295,12 @@ pub fn differential_evolution<P: Problem>(
     }
     let np_min = opts.final_population.clamp(4, np0);
     let budget = opts.budget();
-    // The local stage's share, if it allows a few generations (2 n points); else the
-    // evolution uses it.
+    // The local stage's share, if it allows a few generations (2 n points, at least one
+    // population of it); else the evolution uses it.
     let polish_budget = Some(
         ((opts.polish.clamp(0.0, 1.0) * budget as f64) as usize).min(budget.saturating_sub(np0)),
     )
-    .filter(|&b| n > 0 && b >= 2 * n)
+    .filter(|&b| n > 0 && b >= (2 * n).max(super::cma::population(n)))
     .unwrap_or(0);
     let de_budget = budget - polish_budget;
     let ev = Evaluator {

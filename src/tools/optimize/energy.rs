@@ -42,6 +42,7 @@ pub fn energy_search(
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
     check_backoff(backoff)?;
+    check_tolerance(tol)?;
     search_below_cliff(&mut GliderLaunches { glider, opts }, backoff, tol)
 }
 
@@ -218,7 +219,7 @@ fn cliff(stalls: &mut Stalls<'_>, tol: f64) -> Result<(f64, f64)> {
 
 /// The step of the energies [`cliff`] probes to `tol`: 2 / 2^k, the first not above `tol`
 /// (every energy it probes, from 20 down by 2, then 1, and their bisections, is a multiple of
-/// it; at most 2^-30 for a `tol` at or below zero).
+/// it; at most 2^-29 for a `tol` at or below zero).
 fn cliff_grid(tol: f64) -> f64 {
     let mut q = 2.0;
     for _ in 0..30 {
@@ -311,21 +312,40 @@ pub fn highest_clean_energy(
     tol: f64,
     opts: &FlightOptions,
 ) -> Result<EnergyChoice> {
+    check_tolerance(tol)?;
     highest_clean_on(&mut GliderLaunches { glider, opts }, tol, None)
+}
+
+/// The cliff's tolerance [ft-lbf]: in [1e-6, 1] (the searches bisect to it from 2 ft-lbf steps;
+/// at or below zero they would not end, above 1 the grid of [`cliff_near`] leaves the steps').
+fn check_tolerance(tol: f64) -> Result<()> {
+    if tol.is_finite() && (1e-6..=1.0).contains(&tol) {
+        Ok(())
+    } else {
+        Err(crate::error::Error::Invalid(format!(
+            "the stall cliff's tolerance must be in [1e-6, 1] ft-lbf, got {tol}"
+        )))
+    }
 }
 
 /// [`highest_clean_energy`] with the cliff's probes started at `near` [ft-lbf] (a parent's
 /// clean energy: a child's cliff is close to it), walking up or down from it in doubling steps
 /// and bisecting, on the grid the search from the top probes (multiples of 2 / 2^k, the first
 /// not above `tol`). Where the clean energies form one band below the cliff the answer is the
-/// search from the top's, in 2-4 probes where that one takes 10-15 ([`cliff_near`]); where
-/// there are two bands it is the top of the band `near` lies in or below.
+/// search from the top's, in 2-4 probes where that one takes 7-15 ([`cliff_near`]). Where
+/// there are several bands it is the top of one near `near` (the walk up can step over a
+/// stalled gap into a band above; from a stalled start it is the next band below), which can
+/// be lower than the search from the top's: a child with a higher band than its parent's is
+/// then rated at its parent's band. (The search from the top misses a band that holds none of
+/// its 2 ft-lbf steps.) Over two whole default searches (6,641 flown candidates scored both
+/// ways) the two differed on 2, this one higher both times (README).
 pub fn highest_clean_energy_near(
     glider: &Glider,
     tol: f64,
     opts: &FlightOptions,
     near: f64,
 ) -> Result<EnergyChoice> {
+    check_tolerance(tol)?;
     highest_clean_on(&mut GliderLaunches { glider, opts }, tol, Some(near))
 }
 

@@ -125,9 +125,9 @@ const fn var(
     }
 }
 
-const SEARCH: &str = "search range, not a rule (wider than any design found near it)";
+const SEARCH: &str = "search range, not a rule (`active` reports a design that ends on it)";
 const FIN_CHORD_FLOOR: &str = "search range, not a rule: no structural rule applies to the fin \
-     (Eq. 1 is the wing's and the tail's), and the shipped optimum sits on it";
+     (Eq. 1 is the wing's and the tail's), and searches have ended on it";
 const NO_INVERSE_TAPER: &str = "search range, not a rule: no inverse taper";
 const AIRFOILS: &str = "NACA 2412 or 0012 only (I.B): the variable picks one";
 const TAIL_X_AFT: &str =

@@ -19,9 +19,9 @@ pub use competition::{
 pub(crate) use competition::{check_threads, MONTECARLO_TOLERANCE};
 pub use optimize::{
     active_set, better, check_objective, check_search, differential_evolution, energy_search,
-    evaluate_for_report, highest_clean_energy, history_csv, optimize, parse_population,
-    population_json, Active, Assessment, ConstraintMargin, Control, DeOptions, DeResult,
-    EnergyChoice, Evaluated, Generation, GliderProblem, Grid, ModeSummary, Objective,
+    evaluate_for_report, highest_clean_energy, highest_clean_energy_near, history_csv, optimize,
+    parse_population, population_json, Active, Assessment, ConstraintMargin, Control, DeOptions,
+    DeResult, EnergyChoice, Evaluated, Generation, GliderProblem, Grid, ModeSummary, Objective,
     OptimizeOptions, OptimizeReport, Outcome, Problem, Robustness, Scored, Stability, Stage,
     StopReason, Variable, CLIFF_TOLERANCE, ENERGY_VARIABLE, MAX_EVALUATIONS, MAX_GENERATIONS,
     MAX_GUST_RUNS, MAX_POPULATION, MIN_SEARCH_ENERGY, PROBE_HORIZON_S, REPORT_GUST_RUNS, VARIABLES,

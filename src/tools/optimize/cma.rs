@@ -12,8 +12,7 @@
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
-use super::de::{better, ranking, stream, Evaluator, Problem, Scored, StopReason};
-use crate::model::SplitMix64;
+use super::de::{better, normal, ranking, stream, Evaluator, Problem, Scored, StopReason};
 
 /// Smallest and largest initial spread of a variable (shares of its range): the evolution's
 /// population can have collapsed along a variable; a uniform one spreads 0.29, and the local
@@ -38,11 +37,6 @@ pub(crate) struct Local<D> {
     pub score: Scored<D>,
     pub evaluations: usize,
     pub stopped: Option<StopReason>,
-}
-
-fn normal(rng: &mut SplitMix64) -> f64 {
-    let u = 1.0 - rng.uniform();
-    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.uniform()).cos()
 }
 
 /// Hansen's default population for `n` variables, 4 + floor(3 ln n) (13 for 27).
@@ -181,7 +175,7 @@ pub(crate) fn polish<P: Problem>(
             let points: Vec<Vec<f64>> = samples.iter().map(&from_unit).collect();
             let near = vec![&out.score; points.len()];
             let scores = ev.eval(&points, &near);
-            let mut kept = Vec::with_capacity(lambda);
+            let (mut kept, mut kept_scores) = (Vec::with_capacity(lambda), Vec::new());
             for ((u, x), s) in samples.into_iter().zip(points).zip(scores) {
                 let Some(s) = s else {
                     continue;
@@ -191,15 +185,15 @@ pub(crate) fn polish<P: Problem>(
                     out.score = s.clone();
                     out.x = x;
                 }
-                kept.push((u, s));
+                kept.push(u);
+                kept_scores.push(s);
             }
             record(&out.score, g, out.evaluations);
             out.stopped = ev.halted();
             if kept.len() < lambda {
                 break 'restarts;
             }
-            let scores: Vec<Scored<P::Detail>> = kept.iter().map(|(_, s)| s.clone()).collect();
-            let order = ranking(&scores);
+            let order = ranking(&kept_scores);
             // C^(-1/2) y = B diag(1/d) B^T y (axes of zero length contribute nothing).
             let inv_d = d.map(|v| if v > 0.0 { 1.0 / v } else { 0.0 });
             let whiten = |y: &DVector<f64>| &b * inv_d.component_mul(&(b.transpose() * y));
@@ -210,7 +204,7 @@ pub(crate) fn polish<P: Problem>(
             let ys: Vec<DVector<f64>> = order[..k.mu]
                 .iter()
                 .map(|&i| {
-                    let y = (&kept[i].0 - &mean) / sigma;
+                    let y = (&kept[i] - &mean) / sigma;
                     let length = whiten(&y).norm();
                     if length > c_y {
                         y * (c_y / length)

@@ -178,7 +178,7 @@ fn index_below(rng: &mut SplitMix64, n: usize) -> usize {
     ((rng.uniform() * n as f64) as usize).min(n - 1)
 }
 
-fn normal(rng: &mut SplitMix64) -> f64 {
+pub(super) fn normal(rng: &mut SplitMix64) -> f64 {
     let u = 1.0 - rng.uniform();
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.uniform()).cos()
 }

@@ -499,6 +499,17 @@ mod tests {
     /// cliffs). A band that stalls below 1.3 ft-lbf too: started inside it, the band's top (the
     /// largest grid point below its cliff), which the search from the top misses where the
     /// band holds none of its 2 ft-lbf steps.
+    /// A "does it stall" question that counts how often it is asked.
+    fn counted<'a>(
+        asked: &'a mut usize,
+        stalls: impl Fn(f64) -> bool + 'a,
+    ) -> impl FnMut(f64) -> Result<bool> + 'a {
+        move |e| {
+            *asked += 1;
+            Ok(stalls(e))
+        }
+    }
+
     #[test]
     fn the_cliff_from_a_start_is_the_cliff_from_the_top() {
         for tol in [0.1, 0.05] {
@@ -507,14 +518,7 @@ mod tests {
             for k in 0..=200 {
                 let edge = 0.9 + 0.1 * k as f64;
                 let mut top = 0;
-                let want = cliff(
-                    &mut |e| {
-                        top += 1;
-                        Ok(e > edge)
-                    },
-                    tol,
-                )
-                .unwrap();
+                let want = cliff(&mut counted(&mut top, |e| e > edge), tol).unwrap();
                 let starts = [
                     1.0,
                     2.0,
@@ -526,15 +530,8 @@ mod tests {
                 ];
                 for near in starts.map(|e| e.clamp(1.0, 20.0)) {
                     let mut asked = 0;
-                    let got = cliff_near(
-                        &mut |e| {
-                            asked += 1;
-                            Ok(e > edge)
-                        },
-                        tol,
-                        near,
-                    )
-                    .unwrap();
+                    let got =
+                        cliff_near(&mut counted(&mut asked, |e| e > edge), tol, near).unwrap();
                     let same =
                         (got.0 == want.0 || (got.0.is_nan() && want.0.is_nan())) && got.1 == want.1;
                     assert!(

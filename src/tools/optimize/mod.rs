@@ -360,10 +360,9 @@ pub enum Grid {
     /// best range of the shipped optimum and of the best known design moves by +0.17% and
     /// -0.77% to the final grid; README), and the fin at the tail's share of the count, not
     /// its own 1.4: in the calm, symmetric competition flight the fin carries no load, so the
-    /// range is the same to 1e-6 (the fin's count moves only the lateral terms: Cn_beta 0.02%
-    /// on the baseline, less on the optima, against 0.5% between the counts of issue 22's grid
-    /// convergence), and a derivation costs a third less (24 against 16 ms on the best known
-    /// design). The stability constraints are checked again on the final grid.
+    /// range moves by at most 4e-5 of itself on five designs (2.5e-7 on the best known design)
+    /// and Cn_beta by at most 2e-6 (0.02% on the baseline; README), and a derivation costs a
+    /// third less (24 against 16 ms on the best known design). The stability constraints are checked again on the final grid.
     Search,
     /// The written optimum's: [`OptimizeOptions::final_elements`] and the default grid of
     /// `design` (swept main-wing sections resolved to 0.2 chord).

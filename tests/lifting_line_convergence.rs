@@ -184,7 +184,7 @@ fn all_geometries_are_grid_converged() {
     ]);
 }
 
-/// Eleven variants of those geometries, each moving one part into or near another surface's
+/// Thirteen variants of those geometries, each moving one part into or near another surface's
 /// legs (`tests/data/grid-variants/`; they took part in choosing the core, the tail's count
 /// and the fin's, so they are a wider test set, not a held-out one): the flat wing and one of
 /// 1 deg dihedral with the fin root at x = -2.7 ft over the tail's chord (the fin's share:
@@ -193,15 +193,23 @@ fn all_geometries_are_grid_converged() {
 /// tail's quarter chord (over the tail's root legs just behind their joints), its tail lowered
 /// 0.02 ft (into the wing's legs' core), its wing tapered to 0.6 and swept 10 deg; the swept
 /// wing swept 25 deg, its tail 0.3 ft further aft; the two-section swept wing's tail with 8 deg
-/// of dihedral. One term exceeds the 0.5%, and the test holds it to that: the flat wing's
-/// CS_Lpbar (0.0018, below the 0.002 floor) with its tail 0.02 ft below the wing's wake plane,
-/// 0.71% of the floor (1.4e-5), set by the wing's count (80 per semispan: 0.17%); that tail
-/// breaks the join rule (off the tube axis). At the
+/// of dihedral; and two more (`flatfin-tail-down05`, `-down15`) with that flat wing's tail 0.05
+/// and 0.15 ft below the wing's wake plane (item 2's diagnostic distance on this glider). One
+/// term exceeds the 0.5%, and the test holds it to that: the flat wing's CS_Lpbar (0.0017-0.0020,
+/// below the 0.002 floor) with its tail 0.02 / 0.05 / 0.15 ft below the wing's wake plane,
+/// 0.71 / 0.99 / 1.25% of the floor (1.4e-5 to 2.5e-5), set mostly by the wing's count in its
+/// inner 0.5 ft, behind which the fin and tail sit (20 more elements there bring the 0.02 ft
+/// case within 0.03%; README, grid convergence); those tails break the join rule (off the tube
+/// axis). At the
 /// previous default (Scully's core at 0.05 chord, the tail at half the count) the fin over the
 /// tail's legs was 1.34% and the tapered swept wing's CD_L2qbar 0.55% (README).
 #[test]
 fn variant_geometries_are_grid_converged() {
-    const KNOWN: [&str; 1] = ["flatfin-tail-near-plane CS_Lpbar"];
+    const KNOWN: [&str; 3] = [
+        "flatfin-tail-down05 CS_Lpbar",
+        "flatfin-tail-down15 CS_Lpbar",
+        "flatfin-tail-near-plane CS_Lpbar",
+    ];
     let dir = common::repo().join("tests/data/grid-variants");
     let mut names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
@@ -209,7 +217,7 @@ fn variant_geometries_are_grid_converged() {
         .filter_map(|f| f.strip_suffix(".json").map(str::to_string))
         .collect();
     names.sort();
-    assert_eq!(names.len(), 11, "{names:?}");
+    assert_eq!(names.len(), 13, "{names:?}");
     let only = std::env::var("CASES").unwrap_or_default();
     let mut failures: Vec<String> = Vec::new();
     for name in names

@@ -552,14 +552,19 @@ impl Problem for TurnedEllipsoid {
     }
 }
 
-#[test]
-fn the_local_stage_follows_a_turned_ill_conditioned_valley_to_its_optimum() {
-    let opts = DeOptions {
+/// The search of the ellipsoid tests: 20 x 150, seed 2 (3,020 evaluations).
+fn ellipsoid_search() -> DeOptions {
+    DeOptions {
         population: 20,
         generations: 150,
         seed: 2,
         ..Default::default()
-    };
+    }
+}
+
+#[test]
+fn the_local_stage_follows_a_turned_ill_conditioned_valley_to_its_optimum() {
+    let opts = ellipsoid_search();
     let r = differential_evolution(&TurnedEllipsoid, &opts, &|| {}).unwrap();
     // f < 1e-6 puts |y| = |x - c| within 1e-3 (every weight at least 1, Q orthogonal). The
     // evolution alone on the same 3,020 evaluations (polish 0) reaches f = 0.022, |x - c| up
@@ -578,6 +583,39 @@ fn the_local_stage_follows_a_turned_ill_conditioned_valley_to_its_optimum() {
         );
     }
     assert!(r.evaluations <= opts.budget());
+}
+
+/// [`TurnedEllipsoid`] with 40 fixed variables (lower == upper) after its eight.
+struct PaddedEllipsoid;
+
+impl Problem for PaddedEllipsoid {
+    type Detail = ();
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        let mut b = TurnedEllipsoid.bounds();
+        b.extend((0..40).map(|i| (0.1 * i as f64, 0.1 * i as f64)));
+        b
+    }
+    fn evaluate(&self, x: &[f64]) -> Scored<()> {
+        TurnedEllipsoid.evaluate(&x[..TurnedEllipsoid::N])
+    }
+}
+
+/// Fixed variables are no dimensions of the local stage: padded with 40 of them, the turned
+/// ellipsoid reaches its optimum as it does without (when the stage sized its constants for all
+/// 48 variables, its covariance learnt at a rate 2 / (n + 1.3)^2 about 28 times slower, and the
+/// same budget ended at f = -2.13 instead), and the stage's generations are Hansen's
+/// population for the eight free variables, 4 + floor(3 ln 8) = 10 (15 for 48).
+#[test]
+fn fixed_variables_do_not_count_in_the_local_stage() {
+    let opts = ellipsoid_search();
+    let r = differential_evolution(&PaddedEllipsoid, &opts, &|| {}).unwrap();
+    assert!(r.best.objective > -1e-6, "{:?}", r.best.objective);
+    // The last generation is the local stage's (IPOP doubles the population at a restart).
+    let last = r.history.last().unwrap().population;
+    assert!(last == 10 || last == 20, "{last}");
+    for (i, x) in r.best_x.iter().enumerate().skip(TurnedEllipsoid::N) {
+        assert_eq!(*x, 0.1 * (i - TurnedEllipsoid::N) as f64);
+    }
 }
 
 #[test]
@@ -610,8 +648,16 @@ fn the_polish_converges_onto_an_active_bound_and_the_population_shrinks() {
     assert!((r.best_x[1] - 0.3).abs() < 1e-4, "{:?}", r.best_x);
     let sizes: Vec<usize> = r.history.iter().map(|h| h.population).collect();
     assert_eq!(sizes[0], 20);
-    assert!(sizes.windows(2).all(|w| w[1] <= w[0]));
-    assert!(sizes.contains(&6));
+    // The evolution shrinks to 6; the local stage's generations are Hansen's population for
+    // two variables (also 6), doubled at each restart.
+    let evolution = sizes.iter().position(|&s| s == 6).expect("shrinks to 6");
+    assert!(sizes[..=evolution].windows(2).all(|w| w[1] <= w[0]));
+    assert!(
+        sizes[evolution..]
+            .iter()
+            .all(|s| [6, 12, 24, 48, 96].contains(s)),
+        "{sizes:?}"
+    );
     assert!(r.evaluations <= opts.budget());
 }
 

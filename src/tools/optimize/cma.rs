@@ -27,9 +27,9 @@ const SPREAD_CEILING: f64 = 0.2;
 /// run has converged and restarts.
 const STEP_FLOOR: f64 = 1e-5;
 
-/// Called after every generation with the best so far, the generation's number and the
-/// evaluations the stage has made.
-pub(crate) type Record<'a, D> = dyn FnMut(&Scored<D>, usize, usize) + 'a;
+/// Called after every generation with the best so far, the generation's scores (its
+/// population), the generation's number and the evaluations the stage has made.
+pub(crate) type Record<'a, D> = dyn FnMut(&Scored<D>, &[Scored<D>], usize, usize) + 'a;
 
 /// What the local stage found and spent.
 pub(crate) struct Local<D> {
@@ -92,10 +92,11 @@ impl Constants {
 /// CMA-ES from the point `x0` (scored `s0`) with an initial spread per variable (`spread`,
 /// shares of its range, clamped to [`SPREAD_FLOOR`], [`SPREAD_CEILING`]) for at most `budget`
 /// evaluations. A sample outside the box is evaluated and recombined at its projection onto
-/// the box (its step capped to the Mahalanobis length sqrt(n) + 2n/(n + 2)), so that a run
-/// settles onto an active bound. `record(best, generation, evaluations)` is called after every
-/// generation; the generations are numbered on from `first_generation`, and the
-/// random numbers of sample i of generation g come from the stream of (seed, g, i).
+/// the box (its step capped to the Mahalanobis length sqrt(n) + 2n/(n + 2), n the free
+/// variables), so that a run settles onto an active bound. `record(best, scores, generation,
+/// evaluations)` is called after every generation; the generations are numbered on from
+/// `first_generation`, and the random numbers of sample i of generation g come from the
+/// stream of (seed, g, i).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn polish<P: Problem>(
     ev: &Evaluator<'_, P>,
@@ -115,10 +116,13 @@ pub(crate) fn polish<P: Problem>(
         evaluations: 0,
         stopped: None,
     };
-    if n == 0 {
+    let width: Vec<f64> = bounds.iter().map(|(a, b)| b - a).collect();
+    // The strategy's constants count the free variables only: a fixed one (lower == upper)
+    // has no axis in C, and counting it would size the step-size path for a space it lacks.
+    let free = width.iter().filter(|w| **w > 0.0).count();
+    if free == 0 {
         return out;
     }
-    let width: Vec<f64> = bounds.iter().map(|(a, b)| b - a).collect();
     let to_unit = |x: &[f64]| -> DVector<f64> {
         DVector::from_iterator(
             n,
@@ -146,10 +150,10 @@ pub(crate) fn polish<P: Problem>(
             }
         })
         .collect();
-    let mut lambda = population(n);
+    let mut lambda = population(free);
     let mut g = first_generation;
     'restarts: while out.stopped.is_none() && out.evaluations + lambda <= budget {
-        let k = Constants::new(n, lambda);
+        let k = Constants::new(free, lambda);
         let mut mean = to_unit(&out.x);
         let mut sigma = 1.0;
         let mut c =
@@ -188,7 +192,7 @@ pub(crate) fn polish<P: Problem>(
                 kept.push(u);
                 kept_scores.push(s);
             }
-            record(&out.score, g, out.evaluations);
+            record(&out.score, &kept_scores, g, out.evaluations);
             out.stopped = ev.halted();
             if kept.len() < lambda {
                 break 'restarts;
@@ -200,7 +204,7 @@ pub(crate) fn polish<P: Problem>(
             // The selected steps y = (u - m) / sigma of the projected samples, each capped to
             // the Mahalanobis length c_y (Hansen's handling of repaired samples): a projection
             // along a short axis of C would otherwise read as a long step and inflate sigma.
-            let c_y = (n as f64).sqrt() + 2.0 * n as f64 / (n as f64 + 2.0);
+            let c_y = (free as f64).sqrt() + 2.0 * free as f64 / (free as f64 + 2.0);
             let ys: Vec<DVector<f64>> = order[..k.mu]
                 .iter()
                 .map(|&i| {
@@ -223,7 +227,7 @@ pub(crate) fn polish<P: Problem>(
                 + (k.c_sigma * (2.0 - k.c_sigma) * k.mu_eff).sqrt() * whitened;
             let norm_ps = p_sigma.norm();
             let decay = 1.0 - (1.0 - k.c_sigma).powi(2 * generations_of_run as i32);
-            let h_sigma = norm_ps / decay.sqrt() < (1.4 + 2.0 / (n as f64 + 1.0)) * k.chi_n;
+            let h_sigma = norm_ps / decay.sqrt() < (1.4 + 2.0 / (free as f64 + 1.0)) * k.chi_n;
             let h = if h_sigma { 1.0 } else { 0.0 };
             p_c = (1.0 - k.c_c) * &p_c + h * (k.c_c * (2.0 - k.c_c) * k.mu_eff).sqrt() * &step;
             let mut rank_mu = DMatrix::zeros(n, n);

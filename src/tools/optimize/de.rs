@@ -136,7 +136,7 @@ impl DeOptions {
     }
 }
 
-/// One generation (or polish step) of the history.
+/// One generation of the history: of the evolution, or of the local stage (its samples).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Generation {
     pub generation: usize,
@@ -517,14 +517,14 @@ pub fn differential_evolution<P: Problem>(
             budget - evaluations,
             opts.seed,
             g,
-            &mut |s, gen, evals| {
+            &mut |s, generation, gen, evals| {
                 publish(&opts.control, s);
                 history.push(record(
                     gen,
                     evaluations + evals,
-                    1,
+                    generation.len(),
                     s,
-                    std::slice::from_ref(s),
+                    generation,
                 ));
             },
         );

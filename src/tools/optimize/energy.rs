@@ -188,7 +188,8 @@ fn longest_stalled(seen: &[(f64, f64, bool)]) -> EnergyChoice {
 /// [`MIN_SEARCH_ENERGY`] does. Slow launches can stall too (alpha rises as the glider sinks),
 /// so it steps down from the top in 2 ft-lbf steps to the first energy that flies (the last
 /// step the lowest energy itself, so a light glider's clean band of 1.0-1.68 ft-lbf is found;
-/// stalled flights end in seconds, so the steps are cheap), then bisects to `tol`.
+/// stalled flights end in seconds, so the steps are cheap), then bisects to `tol`
+/// ([`bisect_on_grid`]).
 fn cliff(stalls: &mut Stalls<'_>, tol: f64) -> Result<(f64, f64)> {
     let mut hi = MAX_LAUNCH_ENERGY;
     if !stalls(MAX_LAUNCH_ENERGY)? {
@@ -198,16 +199,7 @@ fn cliff(stalls: &mut Stalls<'_>, tol: f64) -> Result<(f64, f64)> {
     loop {
         let at = e.max(MIN_SEARCH_ENERGY);
         if !stalls(at)? {
-            let mut lo = at;
-            while hi - lo > tol {
-                let mid = 0.5 * (lo + hi);
-                if stalls(mid)? {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
-            return Ok((lo, hi));
+            return bisect_on_grid(stalls, at, hi, cliff_grid(tol));
         }
         hi = at;
         if at <= MIN_SEARCH_ENERGY {
@@ -272,7 +264,14 @@ fn cliff_near(stalls: &mut Stalls<'_>, tol: f64, near: f64) -> Result<(f64, f64)
             step *= 2.0;
         }
     }
-    // Bisection on the grid: a midpoint floored to a multiple of q from lo.
+    bisect_on_grid(stalls, lo, hi, q)
+}
+
+/// Bisection of the bracket `[lo, hi]` (`lo` flies, `hi` stalls, both on the grid of step `q`
+/// from `lo`) to adjacent grid points: each midpoint floored onto the grid. On [`cliff`]'s
+/// brackets (widths 2 or 1, powers of two times `q`) the midpoints are the halves, so it
+/// stops at width `q`, the first power-of-two width not above `tol`.
+fn bisect_on_grid(stalls: &mut Stalls<'_>, mut lo: f64, mut hi: f64, q: f64) -> Result<(f64, f64)> {
     while hi - lo > 1.5 * q {
         let mid = lo + ((hi - lo) / (2.0 * q)).floor() * q;
         if stalls(mid)? {

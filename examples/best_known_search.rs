@@ -5,6 +5,12 @@
 //! shipped optimum and the previous best known design, re-encoded), and a last one from its
 //! population. About 40,000 candidates, 8 minutes on two cores.
 //!
+//! It found the former best known design (3,983.9 ft, now
+//! `tests/data/former-best-known-design.json`). The present one (4,097.1 ft) came from a scratch
+//! variant of the default search; from it this search ends at 3,800.2 ft, since that design,
+//! balanced on `design`'s grid, fails the static margin floor on the search grid by 5.4e-3 and
+//! the evolution drops it as infeasible (README, "glidersim optimize").
+//!
 //!     cargo run --release --example best_known_search -- OUTPUT.json
 
 use std::path::Path;

@@ -319,7 +319,8 @@ fn element_counts_are_bounded_with_a_typed_error() {
     // A high-aspect swept wing at 100 per semispan: the swept floor's share is named (its two
     // panels 120 + 307 a half against 50 + 63 by the span rule: 628 of the 1,124, the tail's
     // halves 65 each and the fin 140).
-    let swept = load_design(&common::repo().join("scenarios/best-known-design.json")).unwrap();
+    let swept =
+        load_design(&common::repo().join("tests/data/former-best-known-design.json")).unwrap();
     let e = check_elements(&swept.surfaces, &opts(100)).unwrap_err();
     let text = e.to_string();
     elements_error(e, "100");

@@ -19,7 +19,7 @@ use super::de::{better, normal, ranking, stream, Evaluator, Problem, Scored, Sto
 /// stage starts within a basin of its best. On the glider, five seeds each (README; the
 /// ceiling and the local share were varied together, on this stage's first version, before
 /// its weights for odd lambda and the cap on projected steps were corrected): 0.2 with 90% of the budget local gave a
-/// mean of 91.6% of the best known design, 0.3 with 97% 85.1%, 0.1 with 75% 89.8%.
+/// mean of 91.6% of the then best known design, 0.3 with 97% 85.1%, 0.1 with 75% 89.8%.
 const SPREAD_FLOOR: f64 = 0.005;
 const SPREAD_CEILING: f64 = 0.2;
 

@@ -284,8 +284,8 @@ fn bisect_on_grid(stalls: &mut Stalls<'_>, mut lo: f64, mut hi: f64, q: f64) -> 
 }
 
 /// Tolerance of [`highest_clean_energy`] in the `range` objective [ft-lbf]: near 20 ft-lbf
-/// range grows by 32-37 ft per ft-lbf (the best known design's sweep), so the objective is
-/// within about 4 ft (0.1%) of the range at the cliff's edge.
+/// range grows by 32-37 ft per ft-lbf (the former best known design's sweep), so the objective
+/// is within about 4 ft (0.1%) of the range at the cliff's edge.
 pub const CLIFF_TOLERANCE: f64 = 0.1;
 
 /// How long a launch probe of [`highest_clean_energy`] flies [s]. Stalls come in the

@@ -357,12 +357,13 @@ impl Default for OptimizeOptions {
 pub enum Grid {
     /// The search's: [`OptimizeOptions::elements`] per semispan by the span rule alone (no
     /// floor for swept sections: a candidate costs what a 40-element derivation costs, and the
-    /// best range of the shipped optimum and of the best known design moves by +0.17% and
-    /// -0.77% to the final grid; README), and the fin at the tail's share of the count, not
-    /// its own 1.4: in the calm, symmetric competition flight the fin carries no load, so the
-    /// range moves by at most 4e-5 of itself on five designs (2.5e-7 on the best known design)
-    /// and Cn_beta by at most 2e-6 (0.02% on the baseline; README), and a derivation costs a
-    /// third less (24 against 16 ms on the best known design). The stability constraints are checked again on the final grid.
+    /// best range of the shipped optimum and of the former best known design moves by +0.17%
+    /// and -0.77% to the final grid; README), and the fin at the tail's share of the count,
+    /// not its own 1.4: in the calm, symmetric competition flight the fin carries no load, so
+    /// the range moves by at most 4e-5 of itself on five designs (2.5e-7 on the former best
+    /// known design) and Cn_beta by at most 2e-6 (0.02% on the baseline; README), and a
+    /// derivation costs a third less (24 against 16 ms on the former best known design). The
+    /// stability constraints are checked again on the final grid.
     Search,
     /// The written optimum's: [`OptimizeOptions::final_elements`] and the default grid of
     /// `design` (swept main-wing sections resolved to 0.2 chord).

@@ -409,6 +409,41 @@ fn the_wing_variable_is_its_share_of_the_eq1_limit_and_encoding_inverts_the_desi
     }
 }
 
+/// A design balanced onto the static margin floor (its share variable 0, where the best designs
+/// sit) meets the floor: the balance lands within about 1e-8 of its target, on either side, and
+/// with the floor itself as the target 14 of these 24 designs came out below it by 1.4e-16 to
+/// 9.3e-15, infeasible by rounding alone (so was the re-encoded best known design, which a warm
+/// start then dropped). The washer is balanced `MARGIN_INSET` (1e-6) inside.
+#[test]
+fn designs_balanced_onto_the_margin_floor_meet_it() {
+    use glidersim::tools::{Grid, MARGIN_INSET};
+    let d = load_design(&common::repo().join("scenarios/baseline-design.json")).unwrap();
+    let p = GliderProblem::new(d, OptimizeOptions::default()).unwrap();
+    let floor = OptimizeOptions::default().stability.static_margin_min;
+    let bounds = p.bounds();
+    let mut rng = glidersim::model::SplitMix64::new(23);
+    let mut checked = 0;
+    while checked < 24 {
+        let mut x: Vec<f64> = bounds.iter().map(|(a, b)| rng.range(*a, *b)).collect();
+        x[26] = 0.0;
+        let design = p.design_on(&x, Grid::Search);
+        let a = p.assess_design(&design, Grid::Search);
+        let Some(report) = a.report else { continue };
+        let (aft, fore) = (
+            design.tube.aft_end_x,
+            design.tube.aft_end_x + design.tube.length - design.ballast.thickness,
+        );
+        let x_washer = design.ballast.aft_face_x;
+        if x_washer <= aft + 1e-12 || x_washer >= fore - 1e-12 {
+            continue; // the washer stopped at an end of the tube, short of the margin
+        }
+        let sm = report.derivatives.static_margin;
+        assert!(sm >= floor, "static margin {sm} below the floor {floor}");
+        assert!((sm - floor - MARGIN_INSET).abs() < 1e-7, "{sm}");
+        checked += 1;
+    }
+}
+
 /// The Rosenbrock problem, stopping its search through a token after `after` evaluations.
 struct Stopping {
     inner: Rosenbrock,

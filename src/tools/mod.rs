@@ -23,8 +23,9 @@ pub use optimize::{
     parse_population, population_json, Active, Assessment, ConstraintMargin, Control, DeOptions,
     DeResult, EnergyChoice, Evaluated, Generation, GliderProblem, Grid, ModeSummary, Objective,
     OptimizeOptions, OptimizeReport, Outcome, Problem, Robustness, Scored, Stability, Stage,
-    StopReason, Variable, CLIFF_TOLERANCE, ENERGY_VARIABLE, MAX_EVALUATIONS, MAX_GENERATIONS,
-    MAX_GUST_RUNS, MAX_POPULATION, MIN_SEARCH_ENERGY, PROBE_HORIZON_S, REPORT_GUST_RUNS, VARIABLES,
+    StopReason, Variable, CLIFF_TOLERANCE, ENERGY_VARIABLE, MARGIN_INSET, MAX_EVALUATIONS,
+    MAX_GENERATIONS, MAX_GUST_RUNS, MAX_POPULATION, MIN_SEARCH_ENERGY, PROBE_HORIZON_S,
+    REPORT_GUST_RUNS, VARIABLES,
 };
 pub use polar::{
     polar, simulated_range, to_csv, AerodynamicCenter, DragPolar, PolarOptions, PolarReport,

@@ -125,6 +125,14 @@ const fn var(
     }
 }
 
+/// How far inside its limits the washer is balanced [static margin]: the balance meets its
+/// target to about 1e-8 (the lifting line's Newton tolerance; test
+/// `the_balanced_ballast_gives_its_static_margin_when_derived`), so a design balanced onto the
+/// floor itself lands on either side of it by rounding, and the half below it ranked as
+/// infeasible (the best known design re-encoded: 2.9e-15 below the floor, so a warm start from
+/// it was dropped).
+pub const MARGIN_INSET: f64 = 1e-6;
+
 const SEARCH: &str = "search range, not a rule (`active` reports a design that ends on it)";
 const FIN_CHORD_FLOOR: &str = "search range, not a rule: no structural rule applies to the fin \
      (Eq. 1 is the wing's and the tail's), and searches have ended on it";
@@ -676,10 +684,23 @@ impl GliderProblem {
         balance_for_margin(&d, self.margin_of_share(share), &self.grid(grid)).unwrap_or(d)
     }
 
-    /// The static margin of a share of [floor, ceiling].
+    /// The static margin of a share of [floor + inset, ceiling - inset] ([`MARGIN_INSET`]; the
+    /// middle where the two limits are closer than twice it).
     fn margin_of_share(&self, share: f64) -> f64 {
+        let (lo, hi) = self.balanced_margins();
+        lo + share * (hi - lo)
+    }
+
+    /// The static margins the washer is balanced to: the limits moved inward by
+    /// [`MARGIN_INSET`].
+    fn balanced_margins(&self) -> (f64, f64) {
         let st = &self.options.stability;
-        st.static_margin_min + share * (st.static_margin_max - st.static_margin_min)
+        let (lo, hi) = (st.static_margin_min, st.static_margin_max);
+        if hi - lo > 2.0 * MARGIN_INSET {
+            (lo + MARGIN_INSET, hi - MARGIN_INSET)
+        } else {
+            (0.5 * (lo + hi), 0.5 * (lo + hi))
+        }
     }
 
     /// The design of a clamped point with the given wing semispan and root chord.
@@ -874,12 +895,9 @@ impl GliderProblem {
     /// A design's static margin as a share of [floor, ceiling] (NaN when the lifting line
     /// fails: `encode` then takes the middle).
     fn share_of_margin(&self, d: &Design) -> f64 {
-        let st = &self.options.stability;
+        let (lo, hi) = self.balanced_margins();
         margin_line(d, &self.grid(Grid::Search))
-            .map(|l| {
-                (l.static_margin - st.static_margin_min)
-                    / (st.static_margin_max - st.static_margin_min)
-            })
+            .map(|l| (l.static_margin - lo) / (hi - lo))
             .unwrap_or(f64::NAN)
     }
 

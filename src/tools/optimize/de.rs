@@ -13,7 +13,8 @@
 //! along: on the glider, the last 90% of the budget as CMA-ES gave 83.8-97.6% (mean 91.7%) of
 //! the then best known design (3,983.9 ft) on the bench's five seeds, where the former 15% of
 //! pattern search gave 77.8-89.0% (mean 84.0%); against today's (4,097.1 ft) the same runs are
-//! 81.5-94.9% (mean 89.2%; README).
+//! 81.5-94.9% (mean 89.2%), and with the washer balanced inside the margin limits 85.9-95.3%
+//! (mean 89.5%; README).
 //!
 //! Reproducibility: every random number of candidate i in generation g comes from its own
 //! SplitMix64 stream seeded by (seed, g, i), evaluations are collected in candidate order and

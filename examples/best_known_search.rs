@@ -7,9 +7,10 @@
 //!
 //! It found the former best known design (3,983.9 ft, now
 //! `tests/data/former-best-known-design.json`). The present one (4,097.1 ft) came from a scratch
-//! variant of the default search; from it this search ends at 3,800.2 ft, since that design,
-//! balanced on `design`'s grid, fails the static margin floor on the search grid by 5.4e-3 and
-//! the evolution drops it as infeasible (README, "glidersim optimize").
+//! variant of the default search. Before the washer was balanced inside the margin limits
+//! (`MARGIN_INSET`), this search from it ended at 3,800.2 ft: that design, re-encoded onto the
+//! margin floor, came out 2.9e-15 below it and the evolution dropped it as infeasible (README,
+//! "glidersim optimize"); not re-run since.
 //!
 //!     cargo run --release --example best_known_search -- OUTPUT.json
 

@@ -892,8 +892,8 @@ impl GliderProblem {
         Some(x)
     }
 
-    /// A design's static margin as a share of [floor, ceiling] (NaN when the lifting line
-    /// fails: `encode` then takes the middle).
+    /// A design's static margin as a share of [floor + inset, ceiling - inset] (the inverse of
+    /// `margin_of_share`; NaN when the lifting line fails: `encode` then takes the middle).
     fn share_of_margin(&self, d: &Design) -> f64 {
         let (lo, hi) = self.balanced_margins();
         margin_line(d, &self.grid(Grid::Search))

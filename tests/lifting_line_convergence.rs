@@ -198,8 +198,9 @@ fn all_geometries_are_grid_converged() {
 /// term exceeds the 0.5%, and the test holds it to that: the flat wing's CS_Lpbar (0.0017-0.0020,
 /// below the 0.002 floor) with its tail 0.02 / 0.05 / 0.15 ft below the wing's wake plane,
 /// 0.71 / 0.99 / 1.25% of the floor (1.4e-5 to 2.5e-5), set mostly by the wing's count in its
-/// inner 0.5 ft, behind which the fin and tail sit (20 more elements there bring the 0.02 ft
-/// case within 0.03%; README, grid convergence); those tails break the join rule (off the tube
+/// inner 0.5 ft, behind which the fin and tail sit (with 20 more elements in the wing's inner
+/// 0.3 ft, the 0.02 ft case's wing at 40 is within 0.03% of the floor of the wing at 320, tail
+/// and fin held; README, grid convergence); those tails break the join rule (off the tube
 /// axis). At the
 /// previous default (Scully's core at 0.05 chord, the tail at half the count) the fin over the
 /// tail's legs was 1.34% and the tapered swept wing's CD_L2qbar 0.55% (README).

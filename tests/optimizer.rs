@@ -620,36 +620,63 @@ fn the_local_stage_follows_a_turned_ill_conditioned_valley_to_its_optimum() {
     assert!(r.evaluations <= opts.budget());
 }
 
-/// [`TurnedEllipsoid`] with 40 fixed variables (lower == upper) after its eight.
+/// [`TurnedEllipsoid`] with 40 fixed variables (lower == upper) between its eight: variable
+/// `6 k` is the ellipsoid's k-th, the five after it fixed at 0.1 times their index.
 struct PaddedEllipsoid;
+
+impl PaddedEllipsoid {
+    const N: usize = 6 * TurnedEllipsoid::N;
+    fn free(i: usize) -> bool {
+        i % 6 == 0
+    }
+}
 
 impl Problem for PaddedEllipsoid {
     type Detail = ();
     fn bounds(&self) -> Vec<(f64, f64)> {
-        let mut b = TurnedEllipsoid.bounds();
-        b.extend((0..40).map(|i| (0.1 * i as f64, 0.1 * i as f64)));
-        b
+        (0..Self::N)
+            .map(|i| {
+                if Self::free(i) {
+                    (-3.0, 3.0)
+                } else {
+                    (0.1 * i as f64, 0.1 * i as f64)
+                }
+            })
+            .collect()
     }
     fn evaluate(&self, x: &[f64]) -> Scored<()> {
-        TurnedEllipsoid.evaluate(&x[..TurnedEllipsoid::N])
+        let y: Vec<f64> = x.iter().step_by(6).copied().collect();
+        TurnedEllipsoid.evaluate(&y)
     }
 }
 
-/// Fixed variables are no dimensions of the local stage: padded with 40 of them, the turned
-/// ellipsoid reaches its optimum as it does without (when the stage sized its constants for all
-/// 48 variables, its covariance learnt at a rate 2 / (n + 1.3)^2 about 28 times slower, and the
-/// same budget ended at f = -2.13 instead), and the stage's generations are Hansen's
-/// population for the eight free variables, 4 + floor(3 ln 8) = 10 (15 for 48).
+/// Fixed variables are no dimensions of the local stage: with 40 of them between its eight, the
+/// turned ellipsoid reaches its optimum as it does without (when the stage sized its constants
+/// for all 48 variables, its covariance learnt at a rate 2 / (n + 1.3)^2 about 28 times slower,
+/// and the same budget ended at an objective of -2.13 instead, with the fixed variables last;
+/// with them between, as here, the eigensolver left their axes of C at rounding size, not zero,
+/// and until the samples pinned them the stage ended at -430), and the stage's generations are
+/// Hansen's population for the eight free variables, 4 + floor(3 ln 8) = 10 (15 for 48),
+/// doubled at each restart.
 #[test]
 fn fixed_variables_do_not_count_in_the_local_stage() {
     let opts = ellipsoid_search();
     let r = differential_evolution(&PaddedEllipsoid, &opts, &|| {}).unwrap();
     assert!(r.best.objective > -1e-6, "{:?}", r.best.objective);
-    // The last generation is the local stage's (IPOP doubles the population at a restart).
-    let last = r.history.last().unwrap().population;
-    assert!(last == 10 || last == 20, "{last}");
-    for (i, x) in r.best_x.iter().enumerate().skip(TurnedEllipsoid::N) {
-        assert_eq!(*x, 0.1 * (i - TurnedEllipsoid::N) as f64);
+    // The local stage's rows: those past the evolution's tenth of the budget.
+    let de_budget = opts.budget() - (opts.polish * opts.budget() as f64) as usize;
+    let local: Vec<usize> = r
+        .history
+        .iter()
+        .filter(|h| h.evaluations > de_budget)
+        .map(|h| h.population)
+        .collect();
+    assert!(local.len() > 100, "{}", local.len());
+    assert!(local.iter().all(|p| [10, 20, 40].contains(p)), "{local:?}");
+    for (i, x) in r.best_x.iter().enumerate() {
+        if !PaddedEllipsoid::free(i) {
+            assert_eq!(*x, 0.1 * i as f64);
+        }
     }
 }
 

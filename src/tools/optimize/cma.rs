@@ -173,7 +173,15 @@ pub(crate) fn polish<P: Problem>(
                     let mut rng = stream(seed, g, i);
                     let z = DVector::from_fn(n, |_, _| normal(&mut rng));
                     let u = &mean + sigma * (&b * d.component_mul(&z));
-                    u.map(|v| v.clamp(0.0, 1.0))
+                    // A fixed variable stays at 0 exactly: its axis of C is zero only up to
+                    // the eigensolver's rounding where free variables lie on both sides of it.
+                    DVector::from_fn(n, |j, _| {
+                        if width[j] > 0.0 {
+                            u[j].clamp(0.0, 1.0)
+                        } else {
+                            0.0
+                        }
+                    })
                 })
                 .collect();
             let points: Vec<Vec<f64>> = samples.iter().map(&from_unit).collect();
@@ -192,7 +200,9 @@ pub(crate) fn polish<P: Problem>(
                 kept.push(u);
                 kept_scores.push(s);
             }
-            record(&out.score, &kept_scores, g, out.evaluations);
+            if !kept_scores.is_empty() {
+                record(&out.score, &kept_scores, g, out.evaluations);
+            }
             out.stopped = ev.halted();
             if kept.len() < lambda {
                 break 'restarts;

@@ -298,11 +298,12 @@ pub fn differential_evolution<P: Problem>(
     let np_min = opts.final_population.clamp(4, np0);
     let budget = opts.budget();
     // The local stage's share, if it allows a few generations (2 n points, at least one
-    // population of it); else the evolution uses it.
+    // population of it, n the free variables); else the evolution uses it.
+    let free = bounds.iter().filter(|(a, b)| b > a).count();
     let polish_budget = Some(
         ((opts.polish.clamp(0.0, 1.0) * budget as f64) as usize).min(budget.saturating_sub(np0)),
     )
-    .filter(|&b| n > 0 && b >= (2 * n).max(super::cma::population(n)))
+    .filter(|&b| free > 0 && b >= (2 * free).max(super::cma::population(free)))
     .unwrap_or(0);
     let de_budget = budget - polish_budget;
     let ev = Evaluator {

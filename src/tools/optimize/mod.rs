@@ -126,11 +126,11 @@ const fn var(
 }
 
 /// How far inside its limits the washer is balanced [static margin]: the balance meets its
-/// target to about 1e-8 (the lifting line's Newton tolerance; test
+/// target to rounding (1e-16 to 1e-14 measured on 24 random designs, test
+/// `designs_balanced_onto_the_margin_floor_meet_it`; within 1e-6 asserted by
 /// `the_balanced_ballast_gives_its_static_margin_when_derived`), so a design balanced onto the
-/// floor itself lands on either side of it by rounding, and the half below it ranked as
-/// infeasible (the best known design re-encoded: 2.9e-15 below the floor, so a warm start from
-/// it was dropped).
+/// floor itself lands on either side of it, and the half below it ranked as infeasible (the
+/// best known design re-encoded: 2.9e-15 below the floor, so a warm start from it was dropped).
 pub const MARGIN_INSET: f64 = 1e-6;
 
 const SEARCH: &str = "search range, not a rule (`active` reports a design that ends on it)";

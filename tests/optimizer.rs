@@ -627,7 +627,7 @@ struct PaddedEllipsoid;
 impl PaddedEllipsoid {
     const N: usize = 6 * TurnedEllipsoid::N;
     fn free(i: usize) -> bool {
-        i % 6 == 0
+        i.is_multiple_of(6)
     }
 }
 

@@ -423,7 +423,10 @@ fn designs_balanced_onto_the_margin_floor_meet_it() {
     let bounds = p.bounds();
     let mut rng = glidersim::model::SplitMix64::new(23);
     let mut checked = 0;
-    while checked < 24 {
+    for _ in 0..1000 {
+        if checked == 24 {
+            break;
+        }
         let mut x: Vec<f64> = bounds.iter().map(|(a, b)| rng.range(*a, *b)).collect();
         x[26] = 0.0;
         let design = p.design_on(&x, Grid::Search);
@@ -442,6 +445,10 @@ fn designs_balanced_onto_the_margin_floor_meet_it() {
         assert!((sm - floor - MARGIN_INSET).abs() < 1e-7, "{sm}");
         checked += 1;
     }
+    assert_eq!(
+        checked, 24,
+        "too few designs reached the balance in 1,000 draws"
+    );
 }
 
 /// The Rosenbrock problem, stopping its search through a token after `after` evaluations.

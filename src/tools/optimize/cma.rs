@@ -39,6 +39,11 @@ pub(crate) struct Local<D> {
     pub stopped: Option<StopReason>,
 }
 
+/// The free variables of `bounds` (upper above lower): the dimensions of the local stage.
+pub(crate) fn free_variables(bounds: &[(f64, f64)]) -> usize {
+    bounds.iter().filter(|(a, b)| b > a).count()
+}
+
 /// Hansen's default population for `n` variables, 4 + floor(3 ln n) (13 for 27).
 pub(crate) fn population(n: usize) -> usize {
     4 + (3.0 * (n.max(1) as f64).ln()).floor() as usize
@@ -56,6 +61,8 @@ struct Constants {
     c_mu: f64,
     /// E|N(0, I)|.
     chi_n: f64,
+    /// The Mahalanobis length a projected sample's step is capped to, sqrt(n) + 2n/(n + 2).
+    c_y: f64,
 }
 
 impl Constants {
@@ -76,6 +83,7 @@ impl Constants {
             (1.0 - c_1).min(2.0 * (mu_eff - 2.0 + 1.0 / mu_eff) / ((nf + 2.0).powi(2) + mu_eff));
         let chi_n = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
         Constants {
+            c_y: nf.sqrt() + 2.0 * nf / (nf + 2.0),
             mu,
             weights,
             mu_eff,
@@ -119,7 +127,7 @@ pub(crate) fn polish<P: Problem>(
     let width: Vec<f64> = bounds.iter().map(|(a, b)| b - a).collect();
     // The strategy's constants count the free variables only: a fixed one (lower == upper)
     // has no axis in C, and counting it would size the step-size path for a space it lacks.
-    let free = width.iter().filter(|w| **w > 0.0).count();
+    let free = free_variables(bounds);
     if free == 0 {
         return out;
     }
@@ -214,14 +222,13 @@ pub(crate) fn polish<P: Problem>(
             // The selected steps y = (u - m) / sigma of the projected samples, each capped to
             // the Mahalanobis length c_y (Hansen's handling of repaired samples): a projection
             // along a short axis of C would otherwise read as a long step and inflate sigma.
-            let c_y = (free as f64).sqrt() + 2.0 * free as f64 / (free as f64 + 2.0);
             let ys: Vec<DVector<f64>> = order[..k.mu]
                 .iter()
                 .map(|&i| {
                     let y = (&kept[i] - &mean) / sigma;
                     let length = whiten(&y).norm();
-                    if length > c_y {
-                        y * (c_y / length)
+                    if length > k.c_y {
+                        y * (k.c_y / length)
                     } else {
                         y
                     }

@@ -299,7 +299,7 @@ pub fn differential_evolution<P: Problem>(
     let budget = opts.budget();
     // The local stage's share, if it allows a few generations (2 n points, at least one
     // population of it, n the free variables); else the evolution uses it.
-    let free = bounds.iter().filter(|(a, b)| b > a).count();
+    let free = super::cma::free_variables(&bounds);
     let polish_budget = Some(
         ((opts.polish.clamp(0.0, 1.0) * budget as f64) as usize).min(budget.saturating_sub(np0)),
     )

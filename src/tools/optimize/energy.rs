@@ -491,13 +491,6 @@ mod tests {
         }
     }
 
-    /// From any start, clean energies that are all those below the cliff give the cliff of
-    /// the search from the top (the second method) exactly, on cliffs at and between grid
-    /// points and at the ends, for both tolerances the optimizer uses; a start a grid step
-    /// from the cliff takes 2-3 probes, fewer than the search from the top (7-15 on these
-    /// cliffs). A band that stalls below 1.3 ft-lbf too: started inside it, the band's top (the
-    /// largest grid point below its cliff), which the search from the top misses where the
-    /// band holds none of its 2 ft-lbf steps.
     /// A "does it stall" question that counts how often it is asked.
     fn counted<'a>(
         asked: &'a mut usize,
@@ -509,6 +502,13 @@ mod tests {
         }
     }
 
+    /// From any start, clean energies that are all those below the cliff give the cliff of
+    /// the search from the top (the second method) exactly, on cliffs at and between grid
+    /// points and at the ends, for both tolerances the optimizer uses; a start a grid step
+    /// from the cliff takes 2-3 probes, fewer than the search from the top (7-15 on these
+    /// cliffs). A band that stalls below 1.3 ft-lbf too: started inside it, the band's top (the
+    /// largest grid point below its cliff), which the search from the top misses where the
+    /// band holds none of its 2 ft-lbf steps.
     #[test]
     fn the_cliff_from_a_start_is_the_cliff_from_the_top() {
         for tol in [0.1, 0.05] {
